@@ -2,14 +2,13 @@
 refused with the node's reason); swap_controller.py without a graph; a realtime run where
 SCHED_FIFO is not permitted. Late commands are counted and reported, never asserted absent:
 how many a loaded machine misses is a benchmark figure (benchmarks/graph.py), not behaviour."""
+import json
 import re
-import shutil
-import subprocess
-import sys
 
 import pytest
 
-from ros.graph_support import domain_of, kill_group, processes_in_domain, run_script, start_script, wait_script
+from ros.graph_support import (domain_of, kill_group, processes_in_domain, run_script, sched_fifo_refused_prefix,
+                               start_script, wait_script)
 from ros.support import require_ros
 
 
@@ -59,40 +58,21 @@ def test_realtime_run_switched_by_swap_controller(tmp_path):
     assert n_late == int(late.group(1)) + int(late.group(2))
 
 
-def _sched_fifo_refused() -> list | None:
-    """A command prefix under which SCHED_FIFO is refused (EPERM), or None if none is found.
-
-    [] where it is refused already (a non-root user, a container without CAP_SYS_NICE); as
-    root, setpriv without CAP_SYS_NICE in the bounding set (refused where root's
-    RLIMIT_RTPRIO is 0, as here: nothing else grants it)."""
-    probe = [sys.executable, "-c", "import os\ntry:\n    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))\n"
-                                   "except PermissionError:\n    print('refused')"]
-
-    def refused(prefix) -> bool:
-        run = subprocess.run(prefix + probe, capture_output=True, text=True)
-        return run.returncode == 0 and run.stdout.strip() == "refused"
-
-    if refused([]):
-        return []
-    setpriv = shutil.which("setpriv")
-    if setpriv and refused([setpriv, "--bounding-set", "-sys_nice"]):
-        return [setpriv, "--bounding-set", "-sys_nice"]
-    return None
-
-
 def test_realtime_where_sched_fifo_is_not_permitted_runs_on_with_one_note(tmp_path):
     require_ros()
     from hfv_tools.bag_io import open_bag
 
-    prefix = _sched_fifo_refused()
+    prefix = sched_fifo_refused_prefix()
     if prefix is None:
         pytest.skip("SCHED_FIFO is permitted here and setpriv cannot take CAP_SYS_NICE away")
     bag = tmp_path / "no_fifo"
     res = run_script("run_graph.py", "--realtime", "--duration", "2", "--bag", str(bag), "--quiet",
-                     timeout=90, prefix=prefix)
+                     "--stats-json", str(tmp_path / "stats.json"), timeout=90, prefix=prefix)
     assert res.returncode == 0, res.stderr
     notes = [line for line in res.stderr.splitlines() if "SCHED_FIFO" in line]
     assert len(notes) == 1 and notes[0].startswith("run_graph: note: SCHED_FIFO not permitted here"), res.stderr
+    sched = json.loads((tmp_path / "stats.json").read_text())["scheduling"]
+    assert all(s["threads"] > 0 and s["fifo"] == 0 for s in sched.values()), sched
     assert re.search(r"late commands \d+ velocity, \d+ altitude", res.stdout), res.stdout
     with open_bag(bag) as b:
         assert [m.step for _, _, m in b.messages(["/hfv/state"])] == list(range(201))

@@ -6,7 +6,7 @@ import signal
 
 import pytest
 
-from ros.graph_support import domain_of, kill_group, processes_in_domain, run_script, start_script
+from ros.graph_support import domain_of, fifo_permitted, kill_group, processes_in_domain, run_script, start_script
 from ros.support import require_ros
 
 DT = 0.01
@@ -59,6 +59,14 @@ def test_lockstep_run_records_every_step_and_the_swap(lockstep_run):
     # /clock at the default lockstep rate (20 Hz): right after the states of steps 0, 5, 10, ...
     stats = json.loads((bag.parent / "stats.json").read_text())
     assert (stats["clock_rate"], stats["plant"]["clock_published"]) == (20.0, 61)
+    # priorities, set once every node was ready: every thread of the round trip SCHED_FIFO 10
+    # and of the recorder 5 where permitted, the reference niced 10
+    sched = stats["scheduling"]
+    assert sched["reference"]["fifo"] == 0 and sched["reference"]["nice"] == [10]
+    if fifo_permitted():
+        for name, prio in (("plant", 10), ("velocity_controller", 10), ("altitude_controller", 10), ("recorder", 5)):
+            assert sched[name]["threads"] >= 3 and sched[name]["fifo"] == sched[name]["threads"], (name, sched)
+            assert sched[name]["fifo_priorities"] == [prio], (name, sched)
     clock_ns = [m.clock.sec * 10**9 + m.clock.nanosec for m in msgs.get("/clock", [])]
     assert clock_ns and set(clock_ns) <= {k * 50_000_000 for k in range(61)}  # best effort: maybe not all
     elevator = {m.step: m for m in msgs["/hfv/altitude/command"]}

@@ -131,6 +131,9 @@ def test_step_result_fields():
     r0 = plant.reset(tp.x)
     assert r0.step == 0 and r0.t == 0.0 and r0.x == tp.x and r0.factor == 1.0
     assert math.isnan(r0.Phi_applied) and math.isnan(r0.de_applied) and not r0.Phi_clipped
+    held = plant.reset(tp.x, held=tp.u)  # a trimmed vehicle: x_0 reports the inputs that held it
+    assert (held.Phi_applied, held.de_applied, held.Phi_clipped, held.de_clipped) == (*tp.u, False, False)
+    assert held.x == r0.x and held.step == 0
     r1 = plant.step(*tp.u)
     assert (r1.step, r1.t) == (1, 0.01)
     assert (r1.Phi_applied, r1.de_applied, r1.Phi_clipped, r1.de_clipped) == (tp.Phi, tp.delta_e, False, False)

@@ -50,9 +50,9 @@ def test_timing_convention_x_k_to_u_k_to_x_k1():
     laws = {ch: law_factory(SC, ch, res.dt)("hb") for ch in ("velocity", "altitude")}
     before = initial_inputs(SC)
     plant = Plant(uncertainty=Uncertainty.off(), limits=SC.limits, rate=SC.rate, substeps=SC.substeps)
+    assert (res.Phi_applied[0], res.de_applied[0]) == before  # x_0 carries the trim inputs that held it
     for k in range(len(res.t) - 1):
-        Pa = res.Phi_applied[k] if k else before[0]
-        da = res.de_applied[k] if k else before[1]
+        Pa, da = res.Phi_applied[k], res.de_applied[k]
         s = PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da)
         r = ReferenceSample(k, res.t[k], *res.ref[k])
         u = (laws["velocity"].step(s, r).value, laws["altitude"].step(s, r).value)

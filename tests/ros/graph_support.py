@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -66,3 +67,31 @@ def processes_in_domain(domain: int) -> list:
         if want in env:
             found.append(f"{proc.name} {cmd}")
     return found
+
+
+_FIFO_PROBE = [sys.executable, "-c", "import os\ntry:\n    os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10))\n"
+                                     "except PermissionError:\n    print('refused')"]
+
+
+def fifo_refused_under(prefix: list) -> bool:
+    """Is SCHED_FIFO 10 refused (EPERM) to a process started under ``prefix``?"""
+    run = subprocess.run(prefix + _FIFO_PROBE, capture_output=True, text=True)
+    return run.returncode == 0 and run.stdout.strip() == "refused"
+
+
+def fifo_permitted() -> bool:
+    return not fifo_refused_under([])
+
+
+def sched_fifo_refused_prefix() -> list | None:
+    """A command prefix under which SCHED_FIFO is refused, or None if none is found.
+
+    [] where it is refused already (a non-root user, a container without CAP_SYS_NICE); as
+    root, setpriv without CAP_SYS_NICE in the bounding set (refused where root's
+    RLIMIT_RTPRIO is 0, as here: nothing else grants it)."""
+    if fifo_refused_under([]):
+        return []
+    setpriv = shutil.which("setpriv")
+    if setpriv and fifo_refused_under([setpriv, "--bounding-set", "-sys_nice"]):
+        return [setpriv, "--bounding-set", "-sys_nice"]
+    return None

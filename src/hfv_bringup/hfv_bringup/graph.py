@@ -389,19 +389,12 @@ RT_PRIORITY = 10
 RECORDER_PRIORITY = 5
 
 
-def _child_setup(nice: int = 0, rt_priority: int = 0):
-    """In the child: die with run_graph even if it is SIGKILLed (no orphans); priority."""
+def _child_setup():
+    """In the child: die with run_graph even if it is SIGKILLed (no orphans)."""
     try:
         ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
     except Exception:
         pass
-    if nice:
-        os.nice(nice)
-    if rt_priority:
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(rt_priority))
-        except OSError:  # not permitted (no CAP_SYS_NICE / RLIMIT_RTPRIO): stays SCHED_OTHER
-            pass
 
 
 def child_env(domain: int, workdir: Path) -> dict:
@@ -422,12 +415,11 @@ def child_env(domain: int, workdir: Path) -> dict:
 class Child:
     """One process of the graph: its own process group, stdout protocol, stderr tail."""
 
-    def __init__(self, name: str, cmd: list, env: dict, on_line, rt_priority: int = 0):
+    def __init__(self, name: str, cmd: list, env: dict, on_line):
         self.name = name
         self.proc = subprocess.Popen(cmd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, text=True, bufsize=1,
-                                     start_new_session=True,
-                                     preexec_fn=lambda: _child_setup(NICE.get(name, 0), rt_priority))
+                                     start_new_session=True, preexec_fn=_child_setup)
         self.pid = self.proc.pid
         self.stderr_tail = collections.deque(maxlen=TAIL_LINES)
         self.shm = set()
@@ -457,11 +449,49 @@ class Child:
     def alive(self) -> bool:
         return self.proc.poll() is None
 
-    def realtime_scheduled(self) -> bool:
+    def threads(self) -> list:
+        """Thread ids of the child (empty once it has exited)."""
         try:
-            return os.sched_getscheduler(self.pid) == os.SCHED_FIFO
+            return [int(t) for t in os.listdir(f"/proc/{self.pid}/task")]
         except OSError:
-            return False
+            return []
+
+    def set_priority(self, rt_priority: int = 0, nice: int = 0) -> bool:
+        """Every thread of the child (Fast DDS's receive threads too) to SCHED_FIFO
+        ``rt_priority``, or niced by ``nice``; False if SCHED_FIFO was refused (EPERM).
+
+        Called once the child is ready, not at its start: its imports and discovery then
+        run at normal priority, so that three SCHED_FIFO children busy importing on 2 cores
+        do not starve run_graph and the other children (start-up took 1.7 s longer so).
+        """
+        ok = bool(self.threads())
+        for tid in self.threads():
+            try:
+                if rt_priority:
+                    os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(rt_priority))
+                elif nice:
+                    os.setpriority(os.PRIO_PROCESS, tid, nice)
+            except ProcessLookupError:  # a thread that has just ended
+                pass
+            except PermissionError:  # no CAP_SYS_NICE / RLIMIT_RTPRIO: stays SCHED_OTHER
+                ok = False
+        return ok
+
+    def scheduling(self) -> dict:
+        """How the child's threads are scheduled: counts by policy, SCHED_FIFO priorities, nice values."""
+        out = {"threads": 0, "fifo": 0, "fifo_priorities": [], "nice": []}
+        for tid in self.threads():
+            try:
+                fifo = os.sched_getscheduler(tid) == os.SCHED_FIFO
+                prio = os.sched_getparam(tid).sched_priority
+                nice = os.getpriority(os.PRIO_PROCESS, tid)
+            except OSError:
+                continue
+            out["threads"] += 1
+            out["fifo"] += fifo
+            out["fifo_priorities"] = sorted(set(out["fifo_priorities"]) | ({prio} if fifo else set()))
+            out["nice"] = sorted(set(out["nice"]) | {nice})
+        return out
 
     def signal(self, sig: int):
         if self.alive():
@@ -548,6 +578,7 @@ class Graph:
         self.cpu_start = {}
         self.cpu_flight = {}
         self.ready_time = None
+        self.scheduling = {}
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -567,16 +598,26 @@ class Graph:
         env = child_env(self.domain, self.workdir)
         params = write_params_file(self.config.node_parameters(), self.workdir)
         ros_args = ["--ros-args", "--params-file", str(params), "--log-level", "warn"]
-        prio = RT_PRIORITY if self.config.rt_priority and (self.config.realtime or not self.config.composed) else 0
         if self.config.composed:
             cmd = [sys.executable, "-m", "hfv_bringup.composed"] + ([] if self.config.record else ["--no-recorder"])
-            self.children.append(Child("composed", cmd + ros_args, env, self._on_line, prio))
+            self.children.append(Child("composed", cmd + ros_args, env, self._on_line))
         else:
             for name in self.config.nodes:
-                self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line,
-                                           prio if name in RT_NODES else
-                                           (RECORDER_PRIORITY if prio and name == "recorder" else 0)))
-        if prio and not all(c.realtime_scheduled() for c in self.children if c.name in RT_NODES):
+                self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
+
+    def set_priorities(self):
+        """Once every child is ready: the round trip SCHED_FIFO, the recorder below it, the reference niced."""
+        prio = RT_PRIORITY if self.config.rt_priority and (self.config.realtime or not self.config.composed) else 0
+        refused = False
+        for c in self.children:
+            if c.name in RT_NODES and prio:
+                refused |= not c.set_priority(rt_priority=prio)
+            elif c.name == "recorder" and prio:
+                c.set_priority(rt_priority=RECORDER_PRIORITY)
+            elif NICE.get(c.name):
+                c.set_priority(nice=NICE[c.name])
+        self.scheduling = {c.name: c.scheduling() for c in self.children}
+        if refused:
             print(f"run_graph: note: SCHED_FIFO not permitted here (needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at "
                   f"least {RT_PRIORITY}); plant and controllers run at normal priority: a slower lockstep flight, or "
                   "in realtime more latency and maybe late commands (counted and reported); --no-rt-priority "
@@ -606,6 +647,7 @@ class Graph:
             self.wake.clear()
         for c in self.children:
             c.remember_shm()
+        self.set_priorities()
         return True
 
     def fly(self, on_progress) -> None:
@@ -773,7 +815,7 @@ def run(args: argparse.Namespace) -> int:
             "cpu_flight_s": graph.cpu_flight, "mode": config.mode, "composed": config.composed,
             "clock_rate": config.clock_rate, "record": config.record,
             "bag": config.bag and str(config.bag), "bag_complete": bag_ok, "failed": [c.name for c in failed],
-            "interrupted": graph.interrupted}, indent=1, sort_keys=True))
+            "interrupted": graph.interrupted, "scheduling": graph.scheduling}, indent=1, sort_keys=True))
     if bag_ok:
         print(f"run_graph: bag {config.bag}")
         _print_score(config.bag)

@@ -59,9 +59,16 @@ def parse_swaps(entries, channel: str) -> list:
 
 
 def plant_state(m: State, dt: float, inputs_before) -> PlantState:
-    """x_k from a State message; t_k = k*dt as the plant computes it, NaN inputs -> trim's."""
-    Pa = m.throttle_applied if math.isfinite(m.throttle_applied) else inputs_before[0]
-    da = m.elevator_applied if math.isfinite(m.elevator_applied) else inputs_before[1]
+    """x_k from a State message; t_k = k*dt as the plant computes it.
+
+    Our plant reports x_0 with the trim inputs that held it; NaN applied inputs (a plant
+    that does not) are replaced by ``inputs_before()``, the scenario's trim, computed then.
+    """
+    Pa, da = m.throttle_applied, m.elevator_applied
+    if not (math.isfinite(Pa) and math.isfinite(da)):
+        before = inputs_before()
+        Pa = Pa if math.isfinite(Pa) else before[0]
+        da = da if math.isfinite(da) else before[1]
     return PlantState(m.step, m.step * dt, m.velocity, m.altitude, m.flight_path_angle, m.pitch,
                       m.pitch_rate, m.eta1, m.eta1_dot, m.eta2, m.eta2_dot, m.angle_of_attack,
                       m.dynamic_pressure, m.uncertainty_factor, Pa, da)
@@ -104,7 +111,6 @@ class ControllerNode(Node):
                              f"available: {', '.join(available_laws(ch))}")
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
         self.swaps = sorted(own + parse_swaps(swaps, ch))
-        self.inputs_before = initial_inputs(self.scenario)
         self.law_name = law_name
         self.law = self.law_factory(law_name)
         self.requested = None
@@ -185,7 +191,7 @@ class ControllerNode(Node):
         k = m.step
         if k >= self.last_step:
             return  # x_N ends the run: no command, as in the offline simulator
-        state = plant_state(m, self.dt, self.inputs_before)
+        state = plant_state(m, self.dt, lambda: initial_inputs(self.scenario))
         ref = reference_sample(ref_msg, self.dt)
         target = self._switch_to(k)
         before = self.law_name

@@ -8,7 +8,7 @@ graph does (the controller nodes call the same functions):
     u_k = (velocity.step(x_k, r_k), altitude.step(x_k, r_k));  x_{k+1} = plant.step(u_k)
 
 At k = 0 the inputs "held before" are the trim inputs the vehicle was trimmed with (the
-plant reports NaN there). A run that diverges stops at the last finite state and says so.
+plant reports them as x_0's applied inputs, as the plant node does). A run that diverges stops at the last finite state and says so.
 """
 from __future__ import annotations
 
@@ -185,7 +185,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         tr = trim(scenario.initial.V, scenario.initial.h, plant_params, gamma=scenario.initial.gamma,
                   limits=scenario.limits)
         x0, inputs_before = tr.x, (tr.Phi, tr.delta_e)
-    r = plant.reset(x0)
+    r = plant.reset(x0, held=inputs_before)
 
     X = np.full((n + 1, 9), np.nan)
     aux = np.full((n + 1, 5), np.nan)          # alpha, qbar, factor, Phi_applied, de_applied

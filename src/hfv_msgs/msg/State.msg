@@ -14,7 +14,7 @@ float64 eta2_dot                 # its rate, generalized per s
 float64 angle_of_attack          # alpha = theta - gamma, rad
 float64 dynamic_pressure         # qbar = rho V^2 / 2, lbf/ft^2
 float64 uncertainty_factor       # common factor of eq. 60 in force at this time, - (1 = nominal)
-float64 throttle_applied         # Phi held over the step that led here (after limits), -
-float64 elevator_applied         # delta_e held over the step that led here (after limits), rad
+float64 throttle_applied         # Phi held over the step that led here (after limits; at step 0 the trim's), -
+float64 elevator_applied         # delta_e held over the step that led here (after limits; at step 0 the trim's), rad
 bool throttle_clipped            # the commanded Phi was outside its limits and was clipped
 bool elevator_clipped            # the commanded delta_e was outside its limits and was clipped

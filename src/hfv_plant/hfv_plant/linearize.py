@@ -23,7 +23,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
-import scipy.linalg
 
 from .model import N_STATES, STATE_NAMES, derivatives, forces
 from .params import ModelParams
@@ -147,6 +146,8 @@ def transmission_zeros(A, B, C, D=None, scale: Sequence[float] | None = None) ->
     A, B, C = A * s[None, :] / s[:, None], B / s[:, None], C * s[None, :]
     P = np.block([[A, B], [C, D]])
     E = np.block([[np.eye(n), np.zeros((n, m))], [np.zeros((m, n + m))]])
+    import scipy.linalg  # here, not at the top: trim imports this module, and a node's start-up should not pay for it
+
     w = scipy.linalg.eigvals(P, E, homogeneous_eigvals=True)
     alpha, beta = w
     finite = np.abs(beta) > 1e-9 * np.maximum(np.abs(alpha), 1.0)

@@ -41,7 +41,8 @@ class StepResult(NamedTuple):
     """State x_k at t_k and what produced it.
 
     ``Phi_applied``/``de_applied`` and the clip flags describe the command held over
-    [t_{k-1}, t_k] (NaN/False after ``reset``); ``factor``, ``qbar`` and ``alpha`` are
+    [t_{k-1}, t_k] (after ``reset``: the inputs that held x_0, e.g. the trim's, NaN if
+    unknown; not clipped); ``factor``, ``qbar`` and ``alpha`` are
     evaluated at (t_k, x_k).
     """
 
@@ -123,15 +124,19 @@ class Plant:
     def t(self) -> float:
         return self.k * self.dt
 
-    def reset(self, x0: Sequence[float], step: int = 0) -> StepResult:
-        """Set the state x_step at t = step*dt; returns its StepResult (no command yet)."""
+    def reset(self, x0: Sequence[float], step: int = 0, held: Sequence[float] = (math.nan, math.nan)) -> StepResult:
+        """Set the state x_step at t = step*dt; returns its StepResult (no command yet).
+
+        ``held``: the inputs (Phi, delta_e) that held x_step before, reported as its applied
+        inputs (a trimmed vehicle: the trim's), so a controller needs no trim of its own.
+        """
         if not isinstance(step, int) or step < 0:
             raise ValueError(f"Plant.reset: step must be a non-negative integer, got {step!r}")
         x = _check_state(x0, step * self.dt, "Plant.reset")
         k_old, x_old = self.k, self.x
         self.k, self.x = step, x
         try:
-            return self._result(math.nan, math.nan, False, False)
+            return self._result(float(held[0]), float(held[1]), False, False)
         except OverflowError:
             self.k, self.x = k_old, x_old
             raise ValueError(f"Plant.reset: state outside the model's domain (density overflows): {x}") from None

@@ -152,7 +152,7 @@ class PlantNode(Node):
         self.started = True
         self.destroy_timer(self._ready_timer)
         self.wall_start = time.perf_counter()
-        self._publish(self.plant.reset(self.trim.x, 0))
+        self._publish(self.plant.reset(self.trim.x, 0, held=self.trim.u))
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)

@@ -19,7 +19,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
 
 from .actuators import ActuatorLimits
 from .linearize import jacobians_analytic
@@ -185,6 +184,8 @@ def trim(V: float, h: float, params: ModelParams | None = None, gamma: float = 0
         # d/d(alpha) = d/d(theta) at fixed gamma; d/d(eta_i) from columns 5, 7
         cols = np.column_stack([A[:, 3], B[:, 1], B[:, 0], A[:, 5], A[:, 7]])
         return cols[list(_EQS), :] / eq_scale[:, None]
+
+    from scipy.optimize import root  # here: a module that only imports trim (a controller node) skips its 0.3 s
 
     z0 = _initial_guess(qS, gamma, p, c)
     sol = root(F, z0, jac=J, method="hybr", options={"xtol": 1e-14, "maxfev": 400})
