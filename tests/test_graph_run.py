@@ -2,11 +2,13 @@
 simulator (at the default lockstep /clock rate, and composed with /clock every step),
 Ctrl-C mid-run, --help, bad arguments."""
 import json
+import os
 import signal
 
 import pytest
 
 from ros.graph_support import domain_of, fifo_permitted, kill_group, processes_in_domain, run_script, start_script
+from hfv_bringup.graph import cpu_assignment
 from ros.support import require_ros
 
 DT = 0.01
@@ -60,13 +62,20 @@ def test_lockstep_run_records_every_step_and_the_swap(lockstep_run):
     stats = json.loads((bag.parent / "stats.json").read_text())
     assert (stats["clock_rate"], stats["plant"]["clock_published"]) == (20.0, 61)
     # priorities, set once every node was ready: every thread of the round trip SCHED_FIFO 10
-    # and of the recorder 5 where permitted, the reference niced 10
+    # and of the recorder 5 where permitted (but Fast DDS's asynchronous writer threads), the
+    # reference niced 10; the round trip pinned (cpu_assignment), the others free
     sched = stats["scheduling"]
     assert sched["reference"]["fifo"] == 0 and sched["reference"]["nice"] == [10]
     if fifo_permitted():
         for name, prio in (("plant", 10), ("velocity_controller", 10), ("altitude_controller", 10), ("recorder", 5)):
-            assert sched[name]["threads"] >= 3 and sched[name]["fifo"] == sched[name]["threads"], (name, sched)
+            assert sched[name]["threads"] >= 3 and sched[name]["fifo"] >= 3, (name, sched)
+            assert all(t.startswith("dds.asyn") for t in sched[name]["not_fifo"]), (name, sched)
             assert sched[name]["fifo_priorities"] == [prio], (name, sched)
+    cpus = sorted(os.sched_getaffinity(0))
+    for name, cpu in cpu_assignment(cpus).items():
+        assert sched[name]["cpus"] == [cpu], (name, sched)
+    for name in ("recorder", "reference"):
+        assert sched[name]["cpus"] == cpus, (name, sched)
     clock_ns = [m.clock.sec * 10**9 + m.clock.nanosec for m in msgs.get("/clock", [])]
     assert clock_ns and set(clock_ns) <= {k * 50_000_000 for k in range(61)}  # best effort: maybe not all
     elevator = {m.step: m for m in msgs["/hfv/altitude/command"]}
@@ -144,3 +153,9 @@ def test_clock_rate_outside_1_hz_to_the_plant_rate_is_refused(tmp_path):
         assert res.returncode == 2
         assert "--clock-rate must be between 1 Hz and the plant rate (100 Hz)" in res.stderr
     assert not (tmp_path / "b").exists()
+
+
+def test_cpu_assignment_of_the_round_trip():
+    assert cpu_assignment([0]) == {}  # one CPU: nothing to pin
+    assert cpu_assignment([3, 1]) == {"plant": 1, "velocity_controller": 1, "altitude_controller": 3}
+    assert cpu_assignment(range(4)) == {"plant": 0, "velocity_controller": 1, "altitude_controller": 2}

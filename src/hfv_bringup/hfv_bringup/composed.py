@@ -48,6 +48,7 @@ def main(args=None) -> int:
         for node in ([recorder] if recorder else []) + others:
             node.run_stop = stop
             executor.add_node(node)
+        rt.freeze_startup_objects()
         while not stop.requested:
             executor.spin_once(timeout_sec=0.1)
         for node in others:
@@ -75,4 +76,4 @@ def main(args=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rt.exit_process(main())

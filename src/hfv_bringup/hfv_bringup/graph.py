@@ -140,6 +140,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="do not run the plant and the controllers (and, below them, the recorder) SCHED_FIFO (by default they are, where the "
                         "system permits: in realtime lower latency and fewer late commands, in lockstep a faster "
                         "flight; not in --composed lockstep)")
+    p.add_argument("--no-cpu-pinning", action="store_true",
+                   help="do not pin the plant and the controllers to CPUs (by default, with 2 or more CPUs, each "
+                        "of their processes runs on one CPU: plant and velocity controller on the first, altitude "
+                        "controller on the second (on 3 or more CPUs, one each); not in --composed mode)")
     p.add_argument("--no-record", action="store_true",
                    help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
                         "your own)")
@@ -214,6 +218,7 @@ class RunConfig:
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
         self.rt_priority = not args.no_rt_priority
+        self.cpu_pinning = not args.no_cpu_pinning and not self.composed
         self.record = not args.no_record
         #: Every node started reports HFV_READY once its endpoints have matched their peers.
         self.nodes = [name for name in NODES if self.record or name != "recorder"]
@@ -383,10 +388,35 @@ NICE = {"reference": 10}
 #: always has work and would hold a core. --no-rt-priority turns it off.
 RT_NODES = ("plant", "velocity_controller", "altitude_controller", "composed")
 RT_PRIORITY = 10
+#: Fast DDS threads left at normal priority: the asynchronous writer thread resends what a
+#: reader missed, and retries at once while that reader's queue is full. At SCHED_FIFO it
+#: spun at 94 % of a CPU and starved the recorder it waited for (a run that never ended).
+NORMAL_PRIORITY_THREADS = ("dds.asyn",)
 #: The recorder runs SCHED_FIFO below the round trip: it never delays a step, but no
 #: ordinary process can starve it while the round trip waits (a starved recorder took
 #: 100 s to drain after a 7.7 s flight in one lockstep run).
 RECORDER_PRIORITY = 5
+
+
+def cpu_assignment(cpus: list, realtime_nodes=("plant", "velocity_controller", "altitude_controller")) -> dict:
+    """node -> CPU for the round trip (plant -> both controllers -> plant), from the CPUs run_graph may use.
+
+    Why: each node's Python thread and its Fast DDS receive threads then share one CPU (a
+    message handed from the receive thread to the executor wakes a thread on the same CPU),
+    and the two controllers, which answer the same state, run side by side. On 2 CPUs the
+    plant shares the first with the velocity controller: it is idle while they compute.
+    Measured here (2 CPUs, lockstep, 100 s, 3 runs each): 19.2-20.2x with this assignment,
+    10.6-11.1x unpinned, 10.3-11.3x with both controllers on one CPU. Recorder and
+    reference stay free (pinned beside the round trip they were slower, or starved). With
+    fewer than 2 CPUs: no pinning.
+    """
+    cpus = sorted(cpus)
+    if len(cpus) < 2:
+        return {}
+    plant, velocity, altitude = realtime_nodes
+    if len(cpus) == 2:
+        return {plant: cpus[0], velocity: cpus[0], altitude: cpus[1]}
+    return {plant: cpus[0], velocity: cpus[1], altitude: cpus[2]}
 
 
 def _child_setup():
@@ -457,8 +487,9 @@ class Child:
             return []
 
     def set_priority(self, rt_priority: int = 0, nice: int = 0) -> bool:
-        """Every thread of the child (Fast DDS's receive threads too) to SCHED_FIFO
-        ``rt_priority``, or niced by ``nice``; False if SCHED_FIFO was refused (EPERM).
+        """Every thread of the child (Fast DDS's receive threads too, not those of
+        NORMAL_PRIORITY_THREADS) to SCHED_FIFO ``rt_priority``, or niced by ``nice``; False
+        if SCHED_FIFO was refused (EPERM).
 
         Called once the child is ready, not at its start: its imports and discovery then
         run at normal priority, so that three SCHED_FIFO children busy importing on 2 cores
@@ -467,6 +498,8 @@ class Child:
         ok = bool(self.threads())
         for tid in self.threads():
             try:
+                if rt_priority and self.thread_name(tid).startswith(NORMAL_PRIORITY_THREADS):
+                    continue
                 if rt_priority:
                     os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(rt_priority))
                 elif nice:
@@ -477,20 +510,39 @@ class Child:
                 ok = False
         return ok
 
+    def thread_name(self, tid: int) -> str:
+        try:
+            return Path(f"/proc/{self.pid}/task/{tid}/comm").read_text().strip()
+        except OSError:
+            return ""
+
+    def pin(self, cpu: int) -> None:
+        """Every thread of the child to one CPU."""
+        for tid in self.threads():
+            try:
+                os.sched_setaffinity(tid, {cpu})
+            except OSError:  # a thread that has just ended, or a CPU taken away meanwhile
+                pass
+
     def scheduling(self) -> dict:
-        """How the child's threads are scheduled: counts by policy, SCHED_FIFO priorities, nice values."""
-        out = {"threads": 0, "fifo": 0, "fifo_priorities": [], "nice": []}
+        """How the child's threads are scheduled: counts, SCHED_FIFO priorities, names of the
+        threads that are not SCHED_FIFO, nice values, the CPUs they may run on."""
+        out = {"threads": 0, "fifo": 0, "fifo_priorities": [], "not_fifo": [], "nice": [], "cpus": []}
         for tid in self.threads():
             try:
                 fifo = os.sched_getscheduler(tid) == os.SCHED_FIFO
                 prio = os.sched_getparam(tid).sched_priority
                 nice = os.getpriority(os.PRIO_PROCESS, tid)
+                cpus = os.sched_getaffinity(tid)
             except OSError:
                 continue
             out["threads"] += 1
             out["fifo"] += fifo
+            if not fifo:
+                out["not_fifo"] = sorted(set(out["not_fifo"]) | {self.thread_name(tid)})
             out["fifo_priorities"] = sorted(set(out["fifo_priorities"]) | ({prio} if fifo else set()))
             out["nice"] = sorted(set(out["nice"]) | {nice})
+            out["cpus"] = sorted(set(out["cpus"]) | cpus)
         return out
 
     def signal(self, sig: int):
@@ -606,7 +658,8 @@ class Graph:
                 self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
 
     def set_priorities(self):
-        """Once every child is ready: the round trip SCHED_FIFO, the recorder below it, the reference niced."""
+        """Once every child is ready: the round trip SCHED_FIFO and pinned to CPUs, the
+        recorder SCHED_FIFO below it, the reference niced."""
         prio = RT_PRIORITY if self.config.rt_priority and (self.config.realtime or not self.config.composed) else 0
         refused = False
         for c in self.children:
@@ -616,6 +669,11 @@ class Graph:
                 c.set_priority(rt_priority=RECORDER_PRIORITY)
             elif NICE.get(c.name):
                 c.set_priority(nice=NICE[c.name])
+        if self.config.cpu_pinning:
+            pins = cpu_assignment(os.sched_getaffinity(0))
+            for c in self.children:
+                if c.name in pins:
+                    c.pin(pins[c.name])
         self.scheduling = {c.name: c.scheduling() for c in self.children}
         if refused:
             print(f"run_graph: note: SCHED_FIFO not permitted here (needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at "
@@ -771,6 +829,8 @@ def run(args: argparse.Namespace) -> int:
             graph.ready_time = time.perf_counter() - t_launch
             say(f"run_graph: all nodes matched their peers in {graph.ready_time:.2f} s; flying")
             graph.fly(progress)
+            if config.record:  # while the nodes stop: the scorer's imports, its typestore (0.15 s)
+                threading.Thread(target=_load_scorer, name="hfv-load-scorer", daemon=True).start()
     except GraphError as exc:
         failure = str(exc)
     finally:
@@ -826,6 +886,13 @@ def run(args: argparse.Namespace) -> int:
     if graph.interrupted:
         return 130 if graph.interrupted == "SIGINT" else 143
     return 0
+
+
+def _load_scorer() -> None:
+    from hfv_tools.bag_io import typestore
+    from hfv_tools import score  # noqa: F401
+
+    typestore()
 
 
 def _print_score(bag: Path) -> None:

@@ -8,7 +8,6 @@ Samples are ReferenceGenerator(scenario).sample(k, k*dt), exactly the offline si
 """
 from __future__ import annotations
 
-import sys
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -85,4 +84,4 @@ def main(args=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rt.exit_process(main())

@@ -1,6 +1,4 @@
 """The `velocity_controller` node: the velocity channel's law (see controller_node for the contract)."""
-import sys
-
 from hfv_control.controller_node import ControllerNode
 from hfv_tools import node_runtime
 
@@ -14,4 +12,4 @@ def main(args=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    node_runtime.exit_process(main())

@@ -27,7 +27,6 @@ acknowledged, prints ``HFV_DONE plant {stats}`` and exits.
 from __future__ import annotations
 
 import math
-import sys
 import time
 
 from rclpy.clock import Clock, ClockType
@@ -318,4 +317,4 @@ def main(args=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rt.exit_process(main())

@@ -13,7 +13,10 @@ Lines this module prints on stdout, for a supervisor such as run_graph (one per 
 """
 from __future__ import annotations
 
+import ctypes
+import gc
 import json
+import os
 import signal
 import sys
 import threading
@@ -124,6 +127,37 @@ def wait_acked(publishers, timeout: Duration = ACK_TIMEOUT) -> bool:
     return all([pub.wait_for_all_acked(timeout) for pub in publishers])
 
 
+def freeze_startup_objects() -> None:
+    """Exempt every object alive now (modules, classes, the nodes) from the cyclic GC.
+
+    Called once the nodes are built, before the run: the collector then only scans the
+    objects of the run itself. Profiled in a lockstep plant (perf): 5 % of its CPU went to
+    gc_collect_main and its visits, rescanning the hundred thousand objects of numpy, rclpy
+    and the message modules. Nothing is leaked: the frozen objects live as long as the
+    process anyway, and the GC keeps collecting what the run creates.
+    """
+    gc.collect()
+    gc.freeze()
+
+
+def exit_process(code: int) -> None:
+    """End a node process after ``main`` has returned (rclpy shut down, bag closed).
+
+    ``os._exit`` after flushing instead of the interpreter's exit: Fast DDS 2.14's
+    DomainParticipantFactory destructor, run by the C exit handlers, sleeps 100 ms
+    (strace and gdb of a node's exit), and the staged stop of run_graph waits for each
+    group of nodes in turn. By then every participant is deleted (no /dev/shm file left
+    behind: checked) and every reliable writer's data acknowledged, so nothing is lost.
+    """
+    sys.stdout.flush()
+    sys.stderr.flush()
+    try:
+        ctypes.CDLL(None).fflush(None)  # C stdio buffers (Fast DDS and rcutils logging)
+    except (OSError, AttributeError):
+        pass
+    os._exit(code)
+
+
 def spin(nodes: list, stop: Stop, executor=None) -> None:
     """Spin the nodes on one EventsExecutor until ``stop`` is set."""
     from rclpy.experimental import EventsExecutor
@@ -131,6 +165,7 @@ def spin(nodes: list, stop: Stop, executor=None) -> None:
     executor = executor or EventsExecutor()
     for node in nodes:
         executor.add_node(node)
+    freeze_startup_objects()
     try:
         while not stop.requested and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)

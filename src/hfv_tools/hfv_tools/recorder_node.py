@@ -40,8 +40,10 @@ RECORD_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityP
 # /clock as rclpy's TimeSource subscribes it (best effort), with a deeper queue.
 CLOCK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT,
                        durability=DurabilityPolicy.VOLATILE)
-#: Drained once nothing has arrived for this long and no publisher is left (s).
-DRAIN_QUIET = 0.2
+#: Drained once nothing has arrived for this long and no publisher is left (s). Short: a
+#: reliable publisher leaves only once this reader has acknowledged its data, and by then
+#: the data is in this reader's queue, its events already handed to the executor.
+DRAIN_QUIET = 0.05
 READY_PERIOD = 0.005
 
 
@@ -160,6 +162,7 @@ def main(args=None) -> int:
             return 2
         executor = EventsExecutor()
         executor.add_node(node)
+        rt.freeze_startup_objects()
         while not stop.requested and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
         node.drain(executor, stop)
@@ -175,4 +178,4 @@ def main(args=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rt.exit_process(main())
