@@ -3,6 +3,7 @@ refused with the node's reason); swap_controller.py without a graph; a realtime 
 SCHED_FIFO is not permitted. Late commands are counted and reported, never asserted absent:
 how many a loaded machine misses is a benchmark figure (benchmarks/graph.py), not behaviour."""
 import json
+import os
 import re
 
 import pytest
@@ -73,6 +74,7 @@ def test_realtime_where_sched_fifo_is_not_permitted_runs_on_with_one_note(tmp_pa
     assert len(notes) == 1 and notes[0].startswith("run_graph: note: SCHED_FIFO not permitted here"), res.stderr
     sched = json.loads((tmp_path / "stats.json").read_text())["scheduling"]
     assert all(s["threads"] > 0 and s["fifo"] == 0 for s in sched.values()), sched
+    assert all(s["cpus"] == sorted(os.sched_getaffinity(0)) for s in sched.values()), sched  # realtime: not pinned
     assert re.search(r"late commands \d+ velocity, \d+ altitude", res.stdout), res.stdout
     with open_bag(bag) as b:
         assert [m.step for _, _, m in b.messages(["/hfv/state"])] == list(range(201))

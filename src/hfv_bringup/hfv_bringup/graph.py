@@ -141,9 +141,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "system permits: in realtime lower latency and fewer late commands, in lockstep a faster "
                         "flight; not in --composed lockstep)")
     p.add_argument("--no-cpu-pinning", action="store_true",
-                   help="do not pin the plant and the controllers to CPUs (by default, with 2 or more CPUs, each "
-                        "of their processes runs on one CPU: plant and velocity controller on the first, altitude "
-                        "controller on the second (on 3 or more CPUs, one each); not in --composed mode)")
+                   help="lockstep: do not pin the plant and the controllers to CPUs (by default, with 2 or more "
+                        "CPUs, each of their processes runs on one CPU: plant and velocity controller on the first, "
+                        "altitude controller on the second, on 3 or more CPUs one each: a much faster flight; not "
+                        "in realtime, where it costs latency, nor in --composed mode)")
     p.add_argument("--no-record", action="store_true",
                    help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
                         "your own)")
@@ -218,7 +219,9 @@ class RunConfig:
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
         self.rt_priority = not args.no_rt_priority
-        self.cpu_pinning = not args.no_cpu_pinning and not self.composed
+        #: lockstep only: in realtime the velocity controller then waits for the plant's
+        #: bookkeeping after each publish (p99 2.1-2.8 ms pinned, 1.5-1.8 ms not; 30 s, 3 runs each)
+        self.cpu_pinning = not args.no_cpu_pinning and not self.composed and not self.realtime
         self.record = not args.no_record
         #: Every node started reports HFV_READY once its endpoints have matched their peers.
         self.nodes = [name for name in NODES if self.record or name != "recorder"]
@@ -398,8 +401,9 @@ NORMAL_PRIORITY_THREADS = ("dds.asyn",)
 RECORDER_PRIORITY = 5
 
 
-def cpu_assignment(cpus: list, realtime_nodes=("plant", "velocity_controller", "altitude_controller")) -> dict:
-    """node -> CPU for the round trip (plant -> both controllers -> plant), from the CPUs run_graph may use.
+def cpu_assignment(cpus) -> dict:
+    """node -> CPU for the lockstep round trip (plant -> both controllers -> plant), from the
+    CPUs run_graph may use.
 
     Why: each node's Python thread and its Fast DDS receive threads then share one CPU (a
     message handed from the receive thread to the executor wakes a thread on the same CPU),
@@ -408,12 +412,12 @@ def cpu_assignment(cpus: list, realtime_nodes=("plant", "velocity_controller", "
     Measured here (2 CPUs, lockstep, 100 s, 3 runs each): 19.2-20.2x with this assignment,
     10.6-11.1x unpinned, 10.3-11.3x with both controllers on one CPU. Recorder and
     reference stay free (pinned beside the round trip they were slower, or starved). With
-    fewer than 2 CPUs: no pinning.
+    fewer than 2 CPUs: no pinning. 3 or more CPUs (one each) is not measured here.
     """
     cpus = sorted(cpus)
     if len(cpus) < 2:
         return {}
-    plant, velocity, altitude = realtime_nodes
+    plant, velocity, altitude = "plant", "velocity_controller", "altitude_controller"
     if len(cpus) == 2:
         return {plant: cpus[0], velocity: cpus[0], altitude: cpus[1]}
     return {plant: cpus[0], velocity: cpus[1], altitude: cpus[2]}
