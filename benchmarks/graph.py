@@ -6,8 +6,8 @@
   /clock 20 Hz, recorder) and one change at a time from it (LOCKSTEP_SETTINGS): flight
   real-time factor and whole run_graph.py wall time (start-up, stop and scoring included);
 * the same in composed mode (all nodes in one process) at the default /clock rate and 100 Hz;
-* realtime at the default rate (100 Hz; 100 s, quick: 3 s), /clock every step (the default)
-  and at 20 Hz, and at 2x and 5x the default plant rate (200 and 500 Hz; 10 s, quick: 3 s):
+* realtime at the default rate (100 Hz; 100 s, quick: 3 s), /clock at 20 Hz (the default)
+  and every step, and at 2x and 5x the default plant rate (200 and 500 Hz; 10 s, quick: 3 s):
   state-to-command latency median / p99 / max, late commands and CPU per node.
 ``quick`` (for CI trends, under a minute): one run each of the default lockstep and of
 /clock every step, composed, and the realtime runs, all short.
@@ -120,7 +120,7 @@ def run(quick: bool = False) -> dict:
         "lockstep_composed": _run_graph("--duration", lock_s, "--composed"),
         "lockstep_composed_clock_100hz": _run_graph("--duration", lock_s, "--composed", "--clock-rate", "100"),
         "realtime": _run_graph("--duration", rt_s, "--realtime", stall_probe_s=float(rt_s) + 3),
-        "realtime_clock_20hz": _run_graph("--duration", rt_s, "--realtime", "--clock-rate", "20"),
+        "realtime_clock_100hz": _run_graph("--duration", rt_s, "--realtime", "--clock-rate", "100"),
         **{f"realtime_rate_{rate}hz": _run_graph("--duration", "3" if quick else "10", "--realtime", "--rate", str(rate))
            for rate in (200, 500)},
     }

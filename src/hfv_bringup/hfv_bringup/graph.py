@@ -56,8 +56,9 @@ MAX_DOMAIN = 232  # Fast DDS: "Calculated port number is too high" above
 RECORDER_EXPECTS = {"/hfv/state": 1, "/hfv/reference": 1, "/hfv/velocity/command": 1,
                     "/hfv/altitude/command": 1, "/hfv/events": 3, "/clock": 1}
 READY_TIMEOUT = 60.0
-#: /clock rate in lockstep unless --clock-rate says otherwise (measured: docs/graph.md).
-LOCKSTEP_CLOCK_RATE = 20.0
+#: /clock rate unless --clock-rate says otherwise (measured: docs/graph.md): fewer wake-ups
+#: of the five /clock readers, a faster lockstep flight and a lower realtime latency.
+CLOCK_RATE = 20.0
 #: Seconds a child has after SIGINT (then after SIGTERM) before the next signal, when the
 #: run is interrupted or a node failed.
 STOP_GRACE = {"SIGINT": 10.0, "SIGTERM": 3.0}
@@ -131,8 +132,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--clock-rate", type=float, metavar="HZ",
                    help="sim-time rate of /clock, published right after the state on the steps where a tick "
                         "is due (the state stays at the full rate, every message keeps its own stamp); "
-                        f"1 .. --rate; default: {LOCKSTEP_CLOCK_RATE:g} Hz in lockstep (fewer wake-ups of the "
-                        "five /clock readers: faster), every step in realtime")
+                        f"1 .. --rate; default: {CLOCK_RATE:g} Hz (fewer wake-ups of the five /clock readers: "
+                        "a faster lockstep flight, lower realtime latency)")
     p.add_argument("--domain", type=int, metavar="ID", help="ROS domain id 1..232 (default: a free one, printed)")
     p.add_argument("--composed", action="store_true",
                    help="all five nodes in one process on one executor (same node code, same results, faster)")
@@ -212,8 +213,7 @@ class RunConfig:
         self.rate_factor = float(args.rate_factor)
         if not (self.rate_factor > 0 and math.isfinite(self.rate_factor)):
             raise GraphError(f"--rate-factor must be a positive number, got {self.rate_factor}")
-        self.clock_rate = float(args.clock_rate if args.clock_rate is not None
-                                else self.rate if args.realtime else min(LOCKSTEP_CLOCK_RATE, self.rate))
+        self.clock_rate = float(args.clock_rate if args.clock_rate is not None else min(CLOCK_RATE, self.rate))
         if not (1.0 <= self.clock_rate <= self.rate):
             raise GraphError(f"--clock-rate must be between 1 Hz and the plant rate ({self.rate:g} Hz), "
                              f"got {self.clock_rate:g}")
