@@ -20,9 +20,10 @@ import time
 import tracemalloc
 from pathlib import Path
 
-_SRC = str(Path(__file__).resolve().parents[1] / "src" / "hfv_tools")
-if _SRC not in sys.path:
-    sys.path.insert(0, _SRC)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks._support import use_sources  # noqa: E402
+
+use_sources("hfv_tools")
 
 from hfv_tools import bag_io, score, synthetic  # noqa: E402
 

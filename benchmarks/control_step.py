@@ -17,23 +17,16 @@ import sys
 import time
 from pathlib import Path
 
-_ROOT = Path(__file__).resolve().parents[1]
-for _pkg in ("hfv_plant", "hfv_control", "hfv_tools"):
-    _p = str(_ROOT / "src" / _pkg)
-    if _p not in sys.path:
-        sys.path.insert(0, _p)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks._support import stats, use_sources  # noqa: E402
+
+use_sources("hfv_plant", "hfv_control", "hfv_tools")
 
 from hfv_control.fwnn import ConventionalFWNN  # noqa: E402
 from hfv_control.laws import PlantState, ReferenceSample, available_laws, make_law  # noqa: E402
 from hfv_control.laws.hb import HBAltitude, HBVelocity  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
 from hfv_control.simulator import initial_inputs, simulate  # noqa: E402
-
-
-def _stats(samples_us: list) -> dict:
-    q = statistics.quantiles(samples_us, n=10)
-    return {"median_us": statistics.median(samples_us), "p10_us": q[0], "p90_us": q[-1],
-            "min_us": min(samples_us), "repeats": len(samples_us)}
 
 
 class ConventionalVelocity(HBVelocity):
@@ -109,7 +102,7 @@ def _time_law(make, pairs, repeats: int) -> dict:
         for s, r in pairs:
             step(s, r)
         samples.append((clock() - t0) / len(pairs) * 1e6)
-    return _stats(samples)
+    return stats(samples)
 
 
 def run(quick: bool = False) -> dict:
@@ -135,7 +128,7 @@ def run(quick: bool = False) -> dict:
                 for _ in range(n):
                     fn(arg)
                 samples.append((time.perf_counter() - t0) / n * 1e6)
-            out["fwnn"][f"{key}/{label}"] = _stats(samples)
+            out["fwnn"][f"{key}/{label}"] = stats(samples)
     if not quick:
         for law in ("hb", "tbc"):
             walls = [simulate(sc, law, law).wall_time for _ in range(3)]

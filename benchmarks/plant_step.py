@@ -7,24 +7,18 @@ repeats, and one trim + 9-state linearization + poles and zeros.
 """
 from __future__ import annotations
 
-import statistics
 import sys
 import time
 from pathlib import Path
 
-_SRC = str(Path(__file__).resolve().parents[1] / "src" / "hfv_plant")
-if _SRC not in sys.path:
-    sys.path.insert(0, _SRC)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from benchmarks._support import stats, use_sources  # noqa: E402
+
+use_sources("hfv_plant")
 
 from hfv_plant.linearize import linearize  # noqa: E402
 from hfv_plant.plant import Plant  # noqa: E402
 from hfv_plant.trim import trim  # noqa: E402
-
-
-def _stats(samples_us: list) -> dict:
-    q = statistics.quantiles(samples_us, n=10)
-    return {"median_us": statistics.median(samples_us), "p10_us": q[0], "p90_us": q[-1],
-            "min_us": min(samples_us), "repeats": len(samples_us)}
 
 
 def _period(tp, start_step: int, repeats: int, steps: int) -> dict:
@@ -37,7 +31,7 @@ def _period(tp, start_step: int, repeats: int, steps: int) -> dict:
         for _ in range(steps):
             plant.step(Phi, de)
         samples.append((time.perf_counter() - t0) / steps * 1e6)
-    out = _stats(samples)
+    out = stats(samples)
     out["steps_per_repeat"] = steps
     out["substeps"] = plant.substeps
     return out
@@ -53,7 +47,7 @@ def _trim_linearize(repeats: int) -> dict:
         lin.zeros(["delta_e"], ["gamma"])
         lin.zeros(["Phi", "delta_e"], ["V", "h"])
         samples.append((time.perf_counter() - t0) * 1e6)
-    return _stats(samples)
+    return stats(samples)
 
 
 def run(quick: bool = False) -> dict:

@@ -499,8 +499,9 @@ class Child:
         run at normal priority, so that three SCHED_FIFO children busy importing on 2 cores
         do not starve run_graph and the other children (start-up took 1.7 s longer so).
         """
-        ok = bool(self.threads())
-        for tid in self.threads():
+        tids = self.threads()
+        ok = bool(tids)
+        for tid in tids:
             try:
                 if rt_priority and self.thread_name(tid).startswith(NORMAL_PRIORITY_THREADS):
                     continue
@@ -531,23 +532,25 @@ class Child:
     def scheduling(self) -> dict:
         """How the child's threads are scheduled: counts, SCHED_FIFO priorities, names of the
         threads that are not SCHED_FIFO, nice values, the CPUs they may run on."""
-        out = {"threads": 0, "fifo": 0, "fifo_priorities": [], "not_fifo": [], "nice": [], "cpus": []}
+        threads = fifo = 0
+        sets = {"fifo_priorities": set(), "not_fifo": set(), "nice": set(), "cpus": set()}
         for tid in self.threads():
             try:
-                fifo = os.sched_getscheduler(tid) == os.SCHED_FIFO
+                is_fifo = os.sched_getscheduler(tid) == os.SCHED_FIFO
                 prio = os.sched_getparam(tid).sched_priority
                 nice = os.getpriority(os.PRIO_PROCESS, tid)
                 cpus = os.sched_getaffinity(tid)
             except OSError:
                 continue
-            out["threads"] += 1
-            out["fifo"] += fifo
-            if not fifo:
-                out["not_fifo"] = sorted(set(out["not_fifo"]) | {self.thread_name(tid)})
-            out["fifo_priorities"] = sorted(set(out["fifo_priorities"]) | ({prio} if fifo else set()))
-            out["nice"] = sorted(set(out["nice"]) | {nice})
-            out["cpus"] = sorted(set(out["cpus"]) | cpus)
-        return out
+            threads += 1
+            fifo += is_fifo
+            if is_fifo:
+                sets["fifo_priorities"].add(prio)
+            else:
+                sets["not_fifo"].add(self.thread_name(tid))
+            sets["nice"].add(nice)
+            sets["cpus"] |= cpus
+        return {"threads": threads, "fifo": fifo, **{key: sorted(values) for key, values in sets.items()}}
 
     def signal(self, sig: int):
         if self.alive():

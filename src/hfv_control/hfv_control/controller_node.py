@@ -19,6 +19,7 @@ no command.
 """
 from __future__ import annotations
 
+import functools
 import math
 import time
 
@@ -111,6 +112,8 @@ class ControllerNode(Node):
                              f"available: {', '.join(available_laws(ch))}")
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
         self.swaps = sorted(own + parse_swaps(swaps, ch))
+        #: trim inputs for a State whose applied inputs are NaN; computed (scipy) only then
+        self.inputs_before = functools.partial(initial_inputs, self.scenario)
         self.law_name = law_name
         self.law = self.law_factory(law_name)
         self.requested = None
@@ -191,7 +194,7 @@ class ControllerNode(Node):
         k = m.step
         if k >= self.last_step:
             return  # x_N ends the run: no command, as in the offline simulator
-        state = plant_state(m, self.dt, lambda: initial_inputs(self.scenario))
+        state = plant_state(m, self.dt, self.inputs_before)
         ref = reference_sample(ref_msg, self.dt)
         target = self._switch_to(k)
         before = self.law_name

@@ -8,7 +8,6 @@ Samples are ReferenceGenerator(scenario).sample(k, k*dt), exactly the offline si
 """
 from __future__ import annotations
 
-
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 

@@ -8,7 +8,8 @@ graph does (the controller nodes call the same functions):
     u_k = (velocity.step(x_k, r_k), altitude.step(x_k, r_k));  x_{k+1} = plant.step(u_k)
 
 At k = 0 the inputs "held before" are the trim inputs the vehicle was trimmed with (the
-plant reports them as x_0's applied inputs, as the plant node does). A run that diverges stops at the last finite state and says so.
+plant reports them as x_0's applied inputs, as the plant node does). A run that diverges
+stops at the last finite state and says so.
 """
 from __future__ import annotations
 
