@@ -159,3 +159,39 @@ def test_cpu_assignment_of_the_round_trip():
     assert cpu_assignment([0]) == {}  # one CPU: nothing to pin
     assert cpu_assignment([3, 1]) == {"plant": 1, "velocity_controller": 1, "altitude_controller": 3}
     assert cpu_assignment(range(4)) == {"plant": 0, "velocity_controller": 1, "altitude_controller": 2}
+
+
+def _teardown_child(tmp_path, after_finished: str):
+    """A child that reports HFV_FINISHED as node_runtime does, then runs ``after_finished``."""
+    import sys
+    import time
+
+    from hfv_bringup.graph import Child, Graph, child_env
+
+    graph = Graph(None, 0, tmp_path, quiet=True)
+    code = ("from hfv_tools import node_runtime as rt\n"
+            "rt.TEARDOWN_TIMEOUT = 0.5\n"
+            "rt.guard_teardown(['node'])\n" + after_finished)
+    t0 = time.monotonic()
+    child = Child("node", [sys.executable, "-c", code], child_env(0, tmp_path), graph._on_line)
+    graph.children.append(child)
+    child.proc.wait(timeout=20)
+    child.wait_threads()
+    return graph, child, time.monotonic() - t0
+
+
+def test_a_teardown_that_hangs_is_ended_by_its_alarm_and_is_not_a_failure(tmp_path):
+    require_ros()
+    import signal as sig
+
+    graph, child, seconds = _teardown_child(tmp_path, "import time\ntime.sleep(30)\n")  # a teardown that never ends
+    assert child.proc.returncode == -sig.SIGALRM and child.finished
+    assert seconds < 10  # 0.5 s alarm, plus the interpreter's start
+    assert child.teardown_timed_out() and graph.failed_children() == []
+
+
+def test_an_error_after_the_data_was_acknowledged_is_still_a_failure(tmp_path):
+    require_ros()
+    graph, child, _ = _teardown_child(tmp_path, "raise SystemExit(1)\n")
+    assert child.proc.returncode == 1 and child.finished
+    assert not child.teardown_timed_out() and graph.failed_children() == [child]

@@ -70,6 +70,8 @@ def main(args=None) -> int:
             node.destroy_node()
         if recorder is not None:
             print(recorder.close(), flush=True)
+        rt.guard_teardown([recorder.get_name()] if recorder is not None else ["composed"])
+        if recorder is not None:
             recorder.destroy_node()
         rclpy.try_shutdown()
     return code

@@ -458,6 +458,8 @@ class Child:
         self.stderr_tail = collections.deque(maxlen=TAIL_LINES)
         self.shm = set()
         self.signalled = None
+        #: printed HFV_FINISHED: its data is acknowledged, only its teardown is left
+        self.finished = False
         self._threads = [threading.Thread(target=self._read, args=(self.proc.stdout, on_line), daemon=True),
                          threading.Thread(target=self._read_err, daemon=True)]
         for t in self._threads:
@@ -482,6 +484,10 @@ class Child:
 
     def alive(self) -> bool:
         return self.proc.poll() is None
+
+    def teardown_timed_out(self) -> bool:
+        """Ended by node_runtime.guard_teardown's SIGALRM after its data was acknowledged."""
+        return self.finished and self.proc.poll() == -signal.SIGALRM
 
     def threads(self) -> list:
         """Thread ids of the child (empty once it has exited)."""
@@ -642,6 +648,9 @@ class Graph:
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
         name, _, payload = rest.partition(" ")
+        if kind == "HFV_FINISHED":
+            child.finished = True
+            return
         if kind == "HFV_READY":
             with self.lock:
                 self.ready.add(name)
@@ -694,7 +703,8 @@ class Graph:
         return next(c for c in self.children if c.name == name)
 
     def failed_children(self) -> list:
-        return [c for c in self.children if not c.alive() and c.proc.returncode != 0 and c.signalled is None]
+        return [c for c in self.children if not c.alive() and c.proc.returncode != 0 and c.signalled is None
+                and not c.teardown_timed_out()]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT):
         deadline = time.monotonic() + timeout
@@ -860,6 +870,11 @@ def run(args: argparse.Namespace) -> int:
             how = (f"had to be stopped with {c.signalled}" if c.signalled is not None
                    else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
             print(f"run_graph: node {c.name} failed ({how}); the end of its stderr:\n{c.tail()}", file=sys.stderr)
+    for c in graph.children:
+        if c.teardown_timed_out():
+            print(f"run_graph: note: node {c.name} hung in its ROS teardown after its data was acknowledged and "
+                  "was ended by its own alarm (a Fast DDS participant-deletion race; nothing lost, docs/graph.md)",
+                  file=sys.stderr)
     if failure:
         print(f"run_graph: {failure}", file=sys.stderr)
     wall = time.perf_counter() - t_start

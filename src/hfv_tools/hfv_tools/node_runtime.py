@@ -8,8 +8,10 @@ finished (reliable publishers wait until their data is acknowledged, so a record
 the last messages) and destroyed: a clean exit 0, never a traceback.
 
 Lines this module prints on stdout, for a supervisor such as run_graph (one per event):
-``HFV_READY <node>`` once every endpoint of the node has matched its peers, and
-``HFV_DONE <node> <json>`` when a node has finished its run (the plant).
+``HFV_READY <node>`` once every endpoint of the node has matched its peers,
+``HFV_DONE <node> <json>`` when a node has finished its run (the plant), and
+``HFV_FINISHED <node>`` once its data is acknowledged (or its bag closed), before the
+teardown that ``guard_teardown`` bounds.
 """
 from __future__ import annotations
 
@@ -53,6 +55,8 @@ TOPIC_CLOCK = "/clock"
 #: How long a finished node waits for its readers (a lagging recorder) to acknowledge: a
 #: reliable writer that left earlier would take its unacknowledged data with it.
 ACK_TIMEOUT = Duration(seconds=60.0)
+#: Seconds the teardown (destroy_node, rclpy shutdown) may take before SIGALRM ends the process.
+TEARDOWN_TIMEOUT = 5.0
 
 
 def sim_time_overrides(parameter_overrides: Iterable[Parameter] | None) -> list:
@@ -125,6 +129,24 @@ class Stop:
 def wait_acked(publishers, timeout: Duration = ACK_TIMEOUT) -> bool:
     """Block until every reliable publisher's data is acknowledged by all its readers."""
     return all([pub.wait_for_all_acked(timeout) for pub in publishers])
+
+
+def guard_teardown(node_names) -> None:
+    """Report ``HFV_FINISHED`` for each node, then let SIGALRM end the process if the
+    teardown has not ended within TEARDOWN_TIMEOUT.
+
+    Why: Fast DDS 2.14 can deadlock deleting a participant while a peer's endpoint leaves
+    at the same moment (seen in one run of the suite: the main thread spinning in
+    DomainParticipant::set_listener, holding the GIL, a receive thread blocked in
+    onReaderDiscovery); the process then ignored SIGTERM and spun on for good. SIGALRM's
+    default action needs neither the GIL nor a handler. By then the node's data is
+    acknowledged (its publishers destroyed), so nothing is lost; run_graph tells this
+    apart from a failure by the HFV_FINISHED line and the signal.
+    """
+    for name in node_names:
+        report("HFV_FINISHED", name)
+    signal.signal(signal.SIGALRM, signal.SIG_DFL)
+    signal.setitimer(signal.ITIMER_REAL, TEARDOWN_TIMEOUT)
 
 
 def freeze_startup_objects() -> None:
@@ -241,6 +263,8 @@ def main(factories: list, args=None) -> int:
             if failure:
                 print(f"{node.get_name()}: {failure}", file=sys.stderr, flush=True)
                 code = 1
+        guard_teardown([node.get_name() for node in nodes])
+        for node in nodes:
             node.destroy_node()
         rclpy.try_shutdown()
     return code

@@ -172,6 +172,7 @@ def main(args=None) -> int:
     finally:
         if node is not None:
             print(node.close(), flush=True)
+            rt.guard_teardown([node.get_name()])
             node.destroy_node()
         rclpy.try_shutdown()
     return status
