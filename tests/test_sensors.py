@@ -45,6 +45,22 @@ def hand_sensors(p, x, u, factor=1.0):
     return a_body, al, Vdot, gdot
 
 
+def hand_Qdot(p, x, u, factor):
+    """Eq. 5 with eqs. 6-7: one 3x3 linear system in (Q_dot, eta1_ddot, eta2_ddot)."""
+    C = {k: v * factor for k, v in p.coefficients.items()}
+    T, D, L, al = hand_forces(p, x, u, factor)
+    qbar = 0.5 * p.rho0 * math.exp(-(x[1] - p.h0) / p.hs) * x[0] ** 2
+    de = u[1]
+    M = p.z_T * T + qbar * p.S * p.cbar * (C["CM_alpha2"] * al ** 2 + C["CM_alpha"] * al + C["CM_0"] + C["c_e"] * de)
+    N1 = C["N1_alpha2"] * al ** 2 + C["N1_alpha"] * al + C["N1_0"]
+    N2 = C["N2_alpha2"] * al ** 2 + C["N2_alpha"] * al + C["N2_delta_e"] * de + C["N2_0"]
+    I, ps1, ps2 = p.Iyy, p.psi1_tilde, p.psi2_tilde
+    A = np.array([[I, -ps1, -ps2], [0, 1 + ps1 ** 2 / I, ps1 * ps2 / I], [0, ps1 * ps2 / I, 1 + ps2 ** 2 / I]])
+    rhs = [M, -2 * p.zeta1 * p.omega1 * x[6] - p.omega1 ** 2 * x[5] + N1 - ps1 * M / I,
+           -2 * p.zeta2 * p.omega2 * x[8] - p.omega2 ** 2 * x[7] + N2 - ps2 * M / I]
+    return np.linalg.solve(A, rhs)[0]
+
+
 @pytest.mark.parametrize("factor", [1.0, 1.4, 0.6])
 def test_sensor_equations_match_eqs_1_to_3_by_hand(factor):
     p = load_params()
@@ -53,7 +69,8 @@ def test_sensor_equations_match_eqs_1_to_3_by_hand(factor):
     tr = true_readings(X, U, c, p)
     assert tr[0] == pytest.approx(a_body[0], rel=1e-12)
     assert tr[1] == pytest.approx(a_body[1], rel=1e-12)
-    assert tr[2:] == (X[4], pytest.approx(al, rel=1e-14), X[0], X[1], X[2], X[3])
+    assert tr[2] == X[4] and tr[4:] == (pytest.approx(al, rel=1e-14), X[0], X[1], X[2], X[3])
+    assert tr[3] == pytest.approx(hand_Qdot(p, X, U, factor), rel=1e-12)
     m = Sensors().measure(tr, p.g)
     assert m.V_dot == pytest.approx(Vdot, rel=1e-11, abs=1e-12)
     assert m.gamma_dot == pytest.approx(gdot, rel=1e-11, abs=1e-15)
@@ -77,14 +94,14 @@ def test_array_generic():
         np.testing.assert_allclose([ax[i], an[i], Vd[i], gd[i]], [*s, *r], rtol=1e-14, atol=1e-15)
     # noise on arrays: one independent draw per vehicle
     sens = Sensors(SensorConfig(TYPICAL_ERRORS, seed=1), shape=(B,))
-    m = sens.measure((ax, an, np.zeros(B), al, V, np.full(B, 85000.0), gam, gam + al), p.g)
+    m = sens.measure((ax, an, np.zeros(B), np.zeros(B), al, V, np.full(B, 85000.0), gam, gam + al), p.g)
     assert m.a_x.shape == (B,) and len(set(np.round(m.a_x - ax, 12))) == B
 
 
 def test_measured_rates_follow_the_true_trajectory_under_eq_60():
     """Along the paper scenario flown by TBC with eq. 60 on, at t = 52, 53, ..., 69 s: from the
     flown state, the plant integrated at 4 kHz under the held command for +-1 ms; the measured
-    V_dot, gamma_dot equal 4th-order central differences of that true motion, while the
+    V_dot, gamma_dot and Q_dot equal 4th-order central differences of that true motion, while the
     nominal model's prediction at the same states is off by far more."""
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
@@ -108,19 +125,21 @@ def test_measured_rates_follow_the_true_trajectory_under_eq_60():
         m = sens.measure(true_readings(xs[2], u, c, p), p.g)
         fd = (xs[0] - 8 * xs[1] + 8 * xs[3] - xs[4]) / (12 * dt)
         nominal = sens.measure(true_readings(xs[2], u, p.coefficient_vector(), p), p.g)
-        errs.append((m.V_dot - fd[0], m.gamma_dot - fd[2]))
-        model_errs.append((nominal.V_dot - fd[0], nominal.gamma_dot - fd[2]))
+        errs.append((m.V_dot - fd[0], m.gamma_dot - fd[2], m.Q_dot - fd[4]))
+        model_errs.append((nominal.V_dot - fd[0], nominal.gamma_dot - fd[2], nominal.Q_dot - fd[4]))
     errs, model_errs = np.abs(errs), np.abs(model_errs)
-    assert errs[:, 0].max() < 1e-7 and errs[:, 1].max() < 1e-12          # ft/s^2, rad/s (measured 2e-9, 2e-15)
+    # ft/s^2, rad/s, rad/s^2 (measured 2e-9, 2e-15, 4e-13)
+    assert errs[:, 0].max() < 1e-7 and errs[:, 1].max() < 1e-12 and errs[:, 2].max() < 1e-10
     # the nominal model, at the same states and inputs, is wrong by orders of magnitude more
     assert model_errs[:, 0].max() > 0.3 and model_errs[:, 1].max() > 1e-3   # (measured 0.83, 2.7e-3)
+    assert model_errs[:, 2].max() > 0.05                                    # (measured 0.25)
 
 
 def test_noise_and_bias_are_seeded_per_sensor():
     p = load_params()
     true = true_readings(X, U, p.coefficient_vector(), p)
     exact = Sensors().measure(true, p.g)
-    assert tuple(exact[:8]) == true
+    assert tuple(exact[:9]) == true
     cfg = SensorConfig({"a_n": {"noise": 0.01, "bias": 0.002}, "Q": SensorError(noise=1e-4, bias_std=1e-5)}, seed=7)
     runs = [[Sensors(cfg).measure(true, p.g) for _ in range(1)] for _ in range(2)]
     assert runs[0] == runs[1]                                   # reproducible from the seed
@@ -134,7 +153,7 @@ def test_noise_and_bias_are_seeded_per_sensor():
     assert Sensors(SensorConfig(cfg.errors, seed=8)).measure(true, p.g).a_n != s1.measure(true, p.g).a_n
     # derived rates use the measured values
     m = Sensors(SensorConfig({"a_n": {"bias": 0.05}})).measure(true, p.g)
-    assert m.gamma_dot - exact.gamma_dot == pytest.approx(0.05 * math.cos(true[3]) / X[0], rel=1e-6)
+    assert m.gamma_dot - exact.gamma_dot == pytest.approx(0.05 * math.cos(true[4]) / X[0], rel=1e-6)
 
 
 def test_bad_config_is_refused_with_one_line():

@@ -12,7 +12,13 @@ force the IMU senses is not. The sensor equations (docs/sensors.md has the deriv
       a_x = (T - D cos(alpha) + L sin(alpha)) / m
       a_n = (L cos(alpha) + D sin(alpha)) / m                 (n_z = a_n / g, in g)
 
-* **Rate gyro**: the body pitch rate Q. **INS**: pitch attitude theta and flight-path angle
+* **Rate gyro**: the body pitch rate Q. **Angular accelerometer**: Q_dot, as a pair of
+  normal accelerometers at stations x1, x2 measures it on a rigid body,
+  (a_n(x2) - a_n(x1)) / (x2 - x1) = Q_dot; here eq. 5's Q_dot (with the modes' coupling).
+  The synthetic output's rate y_dot = gamma_dot - k Q_dot needs it undelayed: the elevator's
+  lift in gamma_dot and its moment in Q_dot cancel only if both are read at the same instant
+  (k V is a constant of the vehicle, so this is also what one normal accelerometer at
+  x_a = -k V, 58 ft ahead of the c.g., senses: V y_dot up to terms in 1 - cos(alpha)). **INS**: pitch attitude theta and flight-path angle
   gamma (from the inertial velocity vector). **Air data**: alpha, V (airspeed; no wind in this
   model, so V is also the inertial speed), h (altitude).
 * **Derived rates.** Rotating (a_x, a_n) by -alpha into wind axes and adding gravity gives
@@ -46,13 +52,13 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .model import forces
+from .model import forces, modal_accelerations
 from .params import ModelParams
 
-#: the measured quantities, in the order of ``Measurement`` (units: ft/s^2, rad/s, rad, ft/s, ft)
-SENSORS = ("a_x", "a_n", "Q", "alpha", "V", "h", "gamma", "theta")
-UNITS = {"a_x": "ft/s^2", "a_n": "ft/s^2", "Q": "rad/s", "alpha": "rad", "V": "ft/s", "h": "ft",
-         "gamma": "rad", "theta": "rad"}
+#: the measured quantities, in the order of ``Measurement`` (units in UNITS)
+SENSORS = ("a_x", "a_n", "Q", "Q_dot", "alpha", "V", "h", "gamma", "theta")
+UNITS = {"a_x": "ft/s^2", "a_n": "ft/s^2", "Q": "rad/s", "Q_dot": "rad/s^2", "alpha": "rad", "V": "ft/s",
+         "h": "ft", "gamma": "rad", "theta": "rad"}
 
 
 def _lib(a):
@@ -66,6 +72,7 @@ class Measurement(NamedTuple):
     a_x: object
     a_n: object
     Q: object
+    Q_dot: object
     alpha: object
     V: object
     h: object
@@ -95,7 +102,7 @@ def true_readings(x, u, c, p: ModelParams) -> tuple:
     held at that instant and coefficients ``c`` (scalar: uses hfv_plant.model.forces)."""
     f = forces(x, u, c, p)
     a_x, a_n = specific_force(f.T, f.D, f.L, f.alpha, p.m)
-    return a_x, a_n, x[4], f.alpha, x[0], x[1], x[2], x[3]
+    return a_x, a_n, x[4], modal_accelerations(x, f, p)[0], f.alpha, x[0], x[1], x[2], x[3]
 
 
 @dataclass(frozen=True)
@@ -147,12 +154,14 @@ class SensorConfig:
 
 #: Levels used in the analyses (1 sigma per 100 Hz sample; docs/sensors.md): a tactical-grade
 #: IMU (accelerometer ~300 ug noise, ~100 ug bias; gyro 0.1 deg/sqrt(h) random walk, i.e.
-#: 0.017 deg/s per 100 Hz sample, 1 deg/h bias), an INS attitude and flight-path angle to
+#: 0.017 deg/s per 100 Hz sample, 1 deg/h bias; Q_dot from two such accelerometers 50 ft
+#: apart: 0.01 sqrt(2) / 50 rad/s^2), an INS attitude and flight-path angle to
 #: 0.01 deg, and a flush air-data system (alpha to 0.1 deg, V to 1 ft/s, h to 10 ft).
 TYPICAL_ERRORS = {
     "a_x": SensorError(noise=0.01, bias_std=0.003),
     "a_n": SensorError(noise=0.01, bias_std=0.003),
     "Q": SensorError(noise=math.radians(0.1 / 60.0) * 10.0, bias_std=math.radians(1.0 / 3600.0)),
+    "Q_dot": SensorError(noise=0.01 * math.sqrt(2.0) / 50.0, bias_std=0.003 * math.sqrt(2.0) / 50.0),
     "alpha": SensorError(noise=math.radians(0.1)),
     "V": SensorError(noise=1.0),
     "h": SensorError(noise=10.0),

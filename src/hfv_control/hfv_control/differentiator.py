@@ -1,0 +1,107 @@
+"""Derivatives of a sampled signal: a linear discrete high-gain observer (HGO).
+
+HB's xi2 = e_h'' (and the jerk terms of gamma_d) need derivatives no sensor gives. The
+estimator here models the signal as a chain of ``order`` integrators (its value and
+order - 1 derivatives; the highest one held constant over a step), discretised exactly,
+and corrects the prediction with each new sample ("current" form: the estimate at step k
+already uses the sample of step k, no added delay):
+
+    prior_k = Phi @ post_{k-1},   post_k = prior_k + L (y_k - prior_k[0]),
+    Phi_ij = dt^(j-i) / (j-i)!  (j >= i),
+
+with L placing every eigenvalue of the error map (I - L C) Phi at z = exp(-omega dt): the
+sampled image of an observer with all poles at s = -omega (Ackermann on (Phi, C Phi)).
+
+Why this one, and not a derivative filter or Levant's robust exact differentiator:
+* it is linear and time-invariant, so the sampled closed loop's modes on the flexible plant
+  (``hfv_control.stability``, which linearises the loop through the laws' STATE attributes)
+  include the estimator's states exactly; a sliding-mode differentiator has no linearisation
+  (sign functions) and chatters at the sampling rate under noise and sampling;
+* it is exact, after its transient, for every sampled polynomial of degree < order (a
+  derivative filter omega s/(s + omega) lags a ramp by 1/omega for ever);
+* one parameter, omega, trades lag against noise: the derivative-j estimate's error on a
+  smooth signal scales as (w/omega)^(order-j) at frequency w, its noise gain as omega^j;
+  ``noise_gain`` gives the latter exactly (discrete Lyapunov sum), docs/sensors.md the choice.
+
+Arithmetic is array-generic: the state is a tuple of floats or of numpy arrays of one shape.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+class Differentiator:
+    """Discrete HGO of ``order`` states (value, 1st, ..., (order-1)th derivative) at step ``dt``."""
+
+    def __init__(self, order: int, omega: float, dt: float):
+        if isinstance(order, bool) or not isinstance(order, int) or not 2 <= order <= 5:
+            raise ValueError(f"Differentiator: order must be an integer in 2..5, got {order!r}")
+        for name, v in (("omega", omega), ("dt", dt)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
+                raise ValueError(f"Differentiator: {name} must be a positive number, got {v!r}")
+        self.order, self.omega, self.dt = order, float(omega), float(dt)
+        n = order
+        Phi = np.array([[dt ** (j - i) / math.factorial(j - i) if j >= i else 0.0 for j in range(n)]
+                        for i in range(n)])
+        C = np.zeros((1, n))
+        C[0, 0] = 1.0
+        Cp = C @ Phi
+        obs = np.vstack([Cp @ np.linalg.matrix_power(Phi, i) for i in range(n)])
+        pole = math.exp(-self.omega * self.dt)
+        poly = np.poly(np.full(n, pole))   # (z - pole)^n, highest power first
+        alpha = sum(c * np.linalg.matrix_power(Phi, n - i) for i, c in enumerate(poly))
+        e_n = np.zeros(n)
+        e_n[-1] = 1.0
+        L = alpha @ np.linalg.solve(obs, e_n)
+        self.Phi, self.L, self.pole = Phi, L, pole
+        self._phi = tuple(tuple(float(v) for v in row) for row in Phi)
+        self._L = tuple(float(v) for v in L)
+
+    def error_map(self) -> np.ndarray:
+        """(I - L C) Phi: the estimation error's one-step map (eigenvalues all at ``pole``)."""
+        C = np.zeros((1, self.order))
+        C[0, 0] = 1.0
+        return (np.eye(self.order) - np.outer(self.L, C)) @ self.Phi
+
+    def seed(self, value, derivatives=()) -> tuple:
+        """A prior at the current step: the value and known derivatives (missing ones 0)."""
+        d = tuple(derivatives)[: self.order - 1]
+        zero = value * 0.0
+        return (value,) + d + (zero,) * (self.order - 1 - len(d))
+
+    def correct(self, prior: tuple, y) -> tuple:
+        """Posterior at step k (value and derivatives) from the prior and the sample y_k."""
+        r = y - prior[0]
+        return tuple(p + l * r for p, l in zip(prior, self._L))
+
+    def predict(self, post: tuple) -> tuple:
+        """Prior of step k+1 from the posterior of step k."""
+        n = self.order
+        return tuple(sum(self._phi[i][j] * post[j] for j in range(i, n)) for i in range(n))
+
+    def run(self, samples, derivatives=()) -> np.ndarray:
+        """Posteriors (len(samples), order) of a whole sampled signal, seeded at its first sample."""
+        prior = self.seed(samples[0], derivatives)
+        out = []
+        for y in samples:
+            post = self.correct(prior, y)
+            out.append(post)
+            prior = self.predict(post)
+        return np.array(out)
+
+    def noise_gain(self) -> np.ndarray:
+        """Standard deviation of each posterior component per unit white sample noise on y
+        (steady state): sqrt of the diagonal of P = A P A' + b b' for the posterior's
+        recursion post_k = (I - L C) Phi post_{k-1} + L y_k."""
+        A = self.error_map()
+        b = self.L.reshape(-1, 1)
+        P = b @ b.T
+        term = P.copy()
+        for _ in range(100000):   # A's spectral radius is pole < 1: the series converges geometrically
+            term = A @ term @ A.T
+            P += term
+            if np.max(np.abs(term)) < 1e-18 * np.max(np.abs(P)):
+                break
+        return np.sqrt(np.diag(P))
