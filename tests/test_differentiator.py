@@ -60,7 +60,7 @@ def test_array_generic_and_noise_gain():
         out.append(post[1])
         prior = d.predict(post)
     out = np.array(out)
-    np.testing.assert_allclose(out[:, 7], d.run(noise[:, 7])[:, 1], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(out[:, 7], d.run(np.r_[0.0, noise[:, 7]])[1:, 1], rtol=1e-12, atol=1e-12)
     # steady-state standard deviation of the derivative estimate per unit sample noise
     assert out[500:].std() == pytest.approx(d.noise_gain()[1], rel=0.03)
     assert isinstance(d.correct(d.seed(0.0), 1.0)[0], float)
