@@ -58,6 +58,8 @@ class Differentiator:
         self.Phi, self.L, self.pole = Phi, L, pole
         self._phi = tuple(tuple(float(v) for v in row) for row in Phi)
         self._L = tuple(float(v) for v in L)
+        #: how a known input u (the rate of state order-2, besides the top, lumped state) enters
+        self._gamma = tuple(dt ** (n - 1 - i) / math.factorial(n - 1 - i) for i in range(n - 1)) + (0.0,)
 
     def error_map(self) -> np.ndarray:
         """(I - L C) Phi: the estimation error's one-step map (eigenvalues all at ``pole``)."""
@@ -76,10 +78,15 @@ class Differentiator:
         r = y - prior[0]
         return tuple(p + l * r for p, l in zip(prior, self._L))
 
-    def predict(self, post: tuple) -> tuple:
-        """Prior of step k+1 from the posterior of step k."""
+    def predict(self, post: tuple, u=None) -> tuple:
+        """Prior of step k+1 from the posterior of step k. With a known input ``u`` (extended
+        state observer), the signal model is z_{n-2}' = u + z_{n-1}: the top state is then the
+        unknown part of that rate, and the input's effect is predicted instead of lagged."""
         n = self.order
-        return tuple(sum(self._phi[i][j] * post[j] for j in range(i, n)) for i in range(n))
+        prior = tuple(sum(self._phi[i][j] * post[j] for j in range(i, n)) for i in range(n))
+        if u is None:
+            return prior
+        return tuple(p + g * u for p, g in zip(prior, self._gamma))
 
     def run(self, samples, derivatives=()) -> np.ndarray:
         """Posteriors (len(samples), order) of a whole sampled signal, seeded at its first sample."""
@@ -105,3 +112,53 @@ class Differentiator:
             if np.max(np.abs(term)) < 1e-18 * np.max(np.abs(P)):
                 break
         return np.sqrt(np.diag(P))
+
+
+class LowPass:
+    """Critically damped second-order low-pass, two exact-ZOH first-order stages in series
+    ("current" form: the output at step k has seen the sample of step k). In front of an
+    observer it keeps the vehicle's bending out of a measured signal (structural filter)."""
+
+    def __init__(self, omega: float, dt: float):
+        if isinstance(omega, bool) or not isinstance(omega, (int, float)) or not (math.isfinite(omega) and omega > 0):
+            raise ValueError(f"LowPass: omega must be a positive number, got {omega!r}")
+        self.omega = float(omega)
+        self.a = 1.0 - math.exp(-self.omega * dt)
+
+    def seed(self, value) -> tuple:
+        return (value, value)
+
+    def update(self, state: tuple, u) -> tuple:
+        """The new state (x1, x2) after sample u; x2 is the filtered value."""
+        x1 = state[0] + self.a * (u - state[0])
+        return x1, state[1] + self.a * (x1 - state[1])
+
+
+class Notch:
+    """Second-order notch (s^2 + w^2) / (s^2 + 2 zeta w s + w^2), bilinear with the notch
+    frequency pre-warped, as a direct-form-II-transposed biquad: removes one bending mode
+    from a measured signal at little phase cost well below it."""
+
+    def __init__(self, omega: float, zeta: float, dt: float):
+        for name, v in (("omega", omega), ("zeta", zeta)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
+                raise ValueError(f"Notch: {name} must be a positive number, got {v!r}")
+        c = omega / math.tan(omega * dt / 2.0)        # pre-warped bilinear constant
+        w2 = omega * omega
+        a0 = c * c + 2.0 * zeta * omega * c + w2
+        self.b = ((c * c + w2) / a0, 2.0 * (w2 - c * c) / a0, (c * c + w2) / a0)
+        self.a = (2.0 * (w2 - c * c) / a0, (c * c - 2.0 * zeta * omega * c + w2) / a0)
+
+    def seed(self, value) -> tuple:
+        """The state of a filter that has seen ``value`` for ever (unit DC gain)."""
+        b0, b1, b2 = self.b
+        a1, a2 = self.a
+        s2 = (b2 - a2) * value
+        return ((b1 - a1) * value + s2, s2)
+
+    def update(self, state: tuple, u):
+        """(new state, output) after sample u."""
+        b0, b1, b2 = self.b
+        a1, a2 = self.a
+        y = b0 * u + state[0]
+        return (b1 * u - a1 * y + state[1], b2 * u - a2 * y), y
