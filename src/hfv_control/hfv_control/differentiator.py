@@ -114,26 +114,6 @@ class Differentiator:
         return np.sqrt(np.diag(P))
 
 
-class LowPass:
-    """Critically damped second-order low-pass, two exact-ZOH first-order stages in series
-    ("current" form: the output at step k has seen the sample of step k). In front of an
-    observer it keeps the vehicle's bending out of a measured signal (structural filter)."""
-
-    def __init__(self, omega: float, dt: float):
-        if isinstance(omega, bool) or not isinstance(omega, (int, float)) or not (math.isfinite(omega) and omega > 0):
-            raise ValueError(f"LowPass: omega must be a positive number, got {omega!r}")
-        self.omega = float(omega)
-        self.a = 1.0 - math.exp(-self.omega * dt)
-
-    def seed(self, value) -> tuple:
-        return (value, value)
-
-    def update(self, state: tuple, u) -> tuple:
-        """The new state (x1, x2) after sample u; x2 is the filtered value."""
-        x1 = state[0] + self.a * (u - state[0])
-        return x1, state[1] + self.a * (x1 - state[1])
-
-
 class Notch:
     """Second-order notch (s^2 + w^2) / (s^2 + 2 zeta w s + w^2), bilinear with the notch
     frequency pre-warped, as a direct-form-II-transposed biquad: removes one bending mode

@@ -35,7 +35,7 @@ import math
 from hfv_plant.model import perturbed_coefficients
 from hfv_plant.sensors import TYPICAL_ERRORS, Measurement, SensorConfig, Sensors, true_readings
 
-from .differentiator import Differentiator, LowPass, Notch
+from .differentiator import Differentiator, Notch
 from .laws.base import Gain, PlantState, register_law
 from .laws.hb import HBAltitude
 
@@ -73,17 +73,16 @@ class HBAltitudeMeasured(HBAltitude):
 
     name = "hb_measured"
     GAINS = dict(HBAltitude.GAINS, **{
-        "omega_d": Gain(30.0, "positive", "bandwidth of the derivative observers, rad/s"),
+        "omega_d": Gain(10.0, "positive", "bandwidth of the derivative observers, rad/s"),
         "order_d": Gain(3.0, "positive", "states of each observer (value and order_d - 1 derivatives), 2..5"),
         "observer_input": Gain(True, "bool", "drive the y_dot observer with F_hat_h at the command (extended state observer)"),
-        "omega_f": Gain(0.0, "nonnegative", "bandwidth of the structural low-pass on y_dot_m, rad/s (0: none)"),
-        "notch_zeta": Gain(0.0, "nonnegative", "damping of notches at the two bending frequencies on y_dot_m (0: none)"),
-        "xi1_observed": Gain(False, "bool", "xi1 from the observer's estimate of y_dot instead of the raw measurement"),
+        "notch_zeta": Gain(0.5, "nonnegative", "damping of notches at the two bending frequencies on y_dot_m (0: none)"),
+        "xi1_observed": Gain(True, "bool", "xi1 from the observer's estimate of y_dot instead of the raw measurement"),
         "xi2_model": Gain(False, "bool", "diagnosis: xi2 from the nominal model, as hb"),
         "sensor_noise": Gain(0.0, "nonnegative", "sensor errors as a multiple of hfv_plant.sensors.TYPICAL_ERRORS"),
         "sensor_seed": Gain(0.0, "nonnegative", "seed of the sensor errors (an integer)"),
     })
-    STATE = HBAltitude.STATE + _names(5) + ("lp_1", "lp_2", "n1_1", "n1_2", "n2_1", "n2_2")
+    STATE = HBAltitude.STATE + _names(5) + ("n1_1", "n1_2", "n2_1", "n2_2")
     plant_params = None
 
     def _configure(self):
@@ -93,7 +92,6 @@ class HBAltitudeMeasured(HBAltitude):
         if order != g["order_d"] or not 2 <= order <= 5:
             raise ValueError(f"altitude law '{self.name}': order_d must be an integer in 2..5, got {g['order_d']}")
         self._obs = Differentiator(order, g["omega_d"], self.dt)
-        self._lp = LowPass(g["omega_f"], self.dt) if g["omega_f"] else None
         p = self.params
         self._notches = (Notch(p.omega1, g["notch_zeta"], self.dt), Notch(p.omega2, g["notch_zeta"], self.dt)) \
             if g["notch_zeta"] else ()
@@ -107,7 +105,7 @@ class HBAltitudeMeasured(HBAltitude):
 
     def reset(self):
         super().reset()
-        for name in _names(5) + ("lp_1", "lp_2", "n1_1", "n1_2", "n2_1", "n2_2"):
+        for name in _names(5) + ("n1_1", "n1_2", "n2_1", "n2_2"):
             setattr(self, name, math.nan)
         self._pending = None
 
@@ -122,10 +120,6 @@ class HBAltitudeMeasured(HBAltitude):
         k = model.synthetic_gain(m.V) if self.geo.synthetic else 0.0
         sg, cg = math.sin(m.gamma), math.cos(m.gamma)
         y1 = m.gamma_dot - k * m.Q_dot
-        if self._lp is not None:
-            lp = (self.lp_1, self.lp_2) if self.lp_1 == self.lp_1 else self._lp.seed(y1)
-            self._lp_pending = self._lp.update(lp, y1)
-            y1 = self._lp_pending[1]
         if self._notches:
             pend = []
             for i, nf in enumerate(self._notches, 1):
@@ -135,7 +129,9 @@ class HBAltitudeMeasured(HBAltitude):
                 pend.append(st)
             self._notch_pending = pend
         h2 = m.V_dot * sg + m.V * cg * m.gamma_dot
-        inputs = {"y": (y1, (d.g2 - k * d.Q2, d.g3 - k * d.Q3)), "V": (m.V_dot, (d.V2, d.V3)), "h": (h2, (d.h3,))}
+        # driven by F_hat_h, the observer's top state is the model's error in y''' (seeded 0)
+        top = 0.0 if self.gains["observer_input"] else d.g3 - k * d.Q3
+        inputs = {"y": (y1, (d.g2 - k * d.Q2, top)), "V": (m.V_dot, (d.V2, d.V3)), "h": (h2, (d.h3,))}
         return m, d, k, inputs
 
     def _posteriors(self, inputs) -> dict:
@@ -184,8 +180,6 @@ class HBAltitudeMeasured(HBAltitude):
         return value, diag
 
     def _commit_filters(self):
-        if self._lp is not None:
-            self.lp_1, self.lp_2 = self._lp_pending
         for i, st in enumerate(self._notch_pending or (), 1):
             setattr(self, f"n{i}_1", st[0])
             setattr(self, f"n{i}_2", st[1])

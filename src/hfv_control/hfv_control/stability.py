@@ -28,13 +28,15 @@ from .simulator import default_params, simulate
 
 def closed_loop_modes(velocity_law: str = "hb", altitude_law: str = "hb", velocity_gains: dict | None = None,
                       altitude_gains: dict | None = None, V: float = 7846.4, h: float = 85000.0,
-                      rigid: bool = False, rate: float = 100.0, substeps: int = 2) -> np.ndarray:
+                      rigid: bool = False, rate: float = 100.0, substeps: int = 2,
+                      plant_params=None) -> np.ndarray:
     """Continuous-equivalent eigenvalues of the linearised sampled closed loop at trim (V, h).
 
-    ``rigid``: the plant without flexible coupling (psi = 0, N = 0); the laws always use the
-    nominal model. State: plant x (9), held inputs (2), the laws' STATE attributes.
+    ``rigid``: the plant without flexible coupling (psi = 0, N = 0); ``plant_params``: other
+    plant data instead (e.g. eq. 60's coefficients frozen at one factor); the laws always use
+    the nominal model. State: plant x (9), held inputs (2), the laws' STATE attributes.
     """
-    p = default_params().rigid() if rigid else default_params()
+    p = plant_params if plant_params is not None else (default_params().rigid() if rigid else default_params())
     tr = trim(V, h, p)
     dt = 1.0 / rate
     ref = ReferenceSample(0, 0.0, V, 0.0, 0.0, h, 0.0, 0.0, 0.0, 0.0)
