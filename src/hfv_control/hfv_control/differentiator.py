@@ -23,6 +23,7 @@ Why this one, and not a derivative filter or Levant's robust exact differentiato
   smooth signal scales as (w/omega)^(order-j) at frequency w, its noise gain as omega^j;
   ``noise_gain`` gives the latter exactly (discrete Lyapunov sum), docs/sensors.md the choice.
 
+``Notch`` removes one bending mode from a measured signal before it is differentiated.
 Arithmetic is array-generic: the state is a tuple of floats or of numpy arrays of one shape.
 """
 from __future__ import annotations

@@ -49,7 +49,8 @@ def _names(order: int) -> tuple:
 
 class SensorFeed:
     """Sensor readings at x_k from a PlantState: the plant's true forces under the inputs held
-    over the last step and its eq. 60 factor, plus the configured errors (drawn once per step)."""
+    over the last step and its eq. 60 factor, plus the configured errors (drawn once per step
+    index, so a linearisation, which re-evaluates one step, must use the error-free feed)."""
 
     def __init__(self, plant_params, config: SensorConfig):
         self.p = plant_params
