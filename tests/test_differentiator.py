@@ -98,3 +98,28 @@ def test_bad_arguments():
                    {"order": 3, "omega": 1.0, "dt": float("nan")}, {"order": True, "omega": 1.0, "dt": 0.01}):
         with pytest.raises(ValueError, match="Differentiator"):
             Differentiator(**kwargs)
+
+
+def test_notch_removes_its_frequency_and_passes_the_rigid_band():
+    """Steady amplitude of the filtered sinusoid against the closed form |H(jw)| of the
+    continuous notch (pre-warping makes the discrete zero exact at omega)."""
+    from hfv_control.differentiator import Notch
+    dt, omega, zeta = 0.01, 53.9, 0.5
+    nf = Notch(omega, zeta, dt)
+    for w in (omega, 1.0, 5.0):
+        t = np.arange(0.0, 20.0, dt)
+        state, out = nf.seed(0.0), []
+        for yk in np.sin(w * t):
+            state, yo = nf.update(state, yk)
+            out.append(yo)
+        amp = np.abs(np.array(out[-500:])).max()
+        if w == omega:
+            assert amp < 1e-6
+        else:
+            s = 1j * w
+            H = abs((s * s + omega ** 2) / (s * s + 2 * zeta * omega * s + omega ** 2))
+            assert amp == pytest.approx(H, rel=2e-3) and H > 0.99
+    state = nf.seed(2.5)
+    for _ in range(10):
+        state, yo = nf.update(state, 2.5)
+        assert yo == pytest.approx(2.5, rel=1e-12)          # unit DC gain, seeded at rest
