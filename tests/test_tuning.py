@@ -72,3 +72,23 @@ def test_default_callbacks_on_a_tiny_budget():
                  [None, {"enabled": False}], proto) for _ in range(2)]
     assert runs[0].best == runs[1].best and runs[0].evaluated == 2
     assert math.isfinite(runs[0].best_objective) and runs[0].best_objective > 0
+
+
+def test_cli_refuses_bad_input_with_one_line_and_exit_2(capsys):
+    from hfv_control.tune_cli import main
+    assert main(["--channel", "altitude", "--law", "nope"]) == 2
+    assert main(["--channel", "altitude", "--law", "hb", "--budget", "2", "--initial", "5"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 2 and all(line.startswith("tune.py: ") for line in err)
+
+
+def test_cli_tiny_run_and_training_set_from_the_seed(capsys):
+    import json
+
+    from hfv_control.tune_cli import main
+    from hfv_control.tuning import training_realisations
+    assert training_realisations(3, 7) == training_realisations(3, 7) != training_realisations(3, 8)
+    assert main(["--channel", "velocity", "--law", "tbc", "--budget", "2", "--initial", "2", "--training", "1",
+                 "--duration", "6", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["flown"] == 2 and set(out["best"]) == {"k_P", "k_I"} and len(out["training"]) == 2

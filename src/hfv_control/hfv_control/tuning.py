@@ -215,3 +215,22 @@ def sampled_loop_margin(channel: str, law: str, gains: dict) -> float:
     if channel == "velocity":
         return max_real(closed_loop_modes(law, other, velocity_gains=gains))
     return max_real(closed_loop_modes(other, law, altitude_gains=gains))
+
+
+#: declared search ranges, per (channel, law): the same kind of range for both laws' gains
+BOUNDS = {
+    ("velocity", "hb"): {"K_V1": Bound(0.1, 3.0, log=True), "K_V2": Bound(0.1, 3.0, log=True)},
+    ("velocity", "tbc"): {"k_P": Bound(0.1, 3.0, log=True), "k_I": Bound(0.1, 3.0, log=True)},
+    ("altitude", "hb"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
+    ("altitude", "hb_measured"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
+    ("altitude", "tbc"): {"k1": Bound(0.25, 4.0, log=True), "k_i": Bound(0.1, 5.0, log=True),
+                          "k2": Bound(0.25, 4.0, log=True), "k3": Bound(0.5, 8.0, log=True)},
+}
+
+
+def training_realisations(n: int, seed: int) -> list:
+    """n seeded eq. 60 variants (amplitude U[0.2, 0.4], frequency U[0.05, 0.2] pi rad/s), a
+    provisional training set until the campaign branch's generalised uncertainty exists."""
+    rng = np.random.default_rng(seed)
+    return [{"amplitude": float(a), "frequency": float(f) * math.pi}
+            for a, f in zip(rng.uniform(0.2, 0.4, n), rng.uniform(0.05, 0.2, n))]
