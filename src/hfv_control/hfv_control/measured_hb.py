@@ -7,11 +7,15 @@ signals (``_terms``); the error function, the adaptive law and the inversion F_h
 the parent's:
 
 * the states it uses (V, h, gamma, theta, Q, alpha) are the sensors' readings;
-* xi1 = y_dot_m - gamma_d',  y_dot_m = gamma_dot_m - k Q_dot_m: the measured gamma_dot (from
-  the specific force, ``hfv_plant.sensors``) and the angular accelerometer's Q_dot, read at
-  the same instant, so the elevator's lift and moment cancel in it as they do in the plant;
-* xi2 = y_ddot_est - gamma_d'': y_ddot from a high-gain observer on y_dot_m
-  (``hfv_control.differentiator``, bandwidth ``omega_d``, ``order_d`` states);
+* y_dot_m = gamma_dot_m - k Q_dot_m: the measured gamma_dot (from the specific force,
+  ``hfv_plant.sensors``) and the angular accelerometer's Q_dot, read at the same instant, so
+  the elevator's lift and moment cancel in it as they do in the plant; then notches at the
+  two bending frequencies (``notch_zeta``; Q_dot carries the modes, which the raw signal
+  destabilises), then an observer (``hfv_control.differentiator``, ``omega_d``, ``order_d``
+  states) driven by F_hat_h at the command (``observer_input``: an extended state observer;
+  without it the observer's lag destabilises the loop); xi1 = its y_dot (``xi1_observed``;
+  False: the notched measurement) - gamma_d', xi2 = its y_ddot - gamma_d'' (``xi2_model``:
+  the nominal model's, for diagnosis). docs/sensors.md has the evidence for each choice;
 * gamma_d's derivatives from measured h' = V sin(gamma), h'' = V_dot sin(gamma) + V cos(gamma)
   gamma_dot and V' = V_dot, and from observers on h'' (for h''') and on V_dot (for V'', V''');
 * F_hat_h (y''' at the held elevator and its slope b) stays the nominal model's: it is the
