@@ -32,6 +32,7 @@ from .stability import closed_loop_modes
 #: (label, velocity law, altitude law, altitude gains)
 READINGS = (
     ("HB, model-predicted xi (today)", "hb", "hb", {}),
+    ("HB, measured xi1, model xi2", "hb", "hb_measured", {"xi2_model": True}),
     ("HB, measured xi (K_h 3)", "hb", "hb_measured", {}),
     ("HB, measured xi, K_h 2", "hb", "hb_measured", {"K_h": 2.0}),
     ("TBC (today)", "tbc", "tbc", {}),
