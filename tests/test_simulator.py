@@ -105,9 +105,14 @@ def test_too_short_a_run_and_a_non_finite_command(monkeypatch):
         return (math.nan if s.t >= 0.05 else s.Phi_applied), dict.fromkeys(DIAGNOSTICS["velocity"], 0.0)
 
     monkeypatch.setattr(TBCVelocity, "_step", nan_after_a_while)
-    res = simulate(SC, "tbc", "hb", duration=1.0)
-    assert res.diverged.startswith("non-finite command at t = 0.05 s (step 5): velocity tbc nan")
-    assert len(res.t) == 6 and len(res.command["velocity"]) == 5 and np.all(np.isfinite(res.x))
+    res = simulate(SC, "tbc", "hb", duration=0.1)
+    # refused, held, reported, and the run goes on (hfv_plant.loop): the trim input is the last good one
+    assert not res.diverged and len(res.t) == 11 and np.all(np.isfinite(res.x))
+    trim_Phi = float(res.Phi_applied[0])
+    assert np.all(np.isnan(res.command["velocity"][5:])) and np.all(res.Phi_applied[6:] == trim_Phi)
+    assert res.faults == 5 and [e.step for e in res.plant_events] == [5, 6, 7, 8, 9]
+    assert res.plant_events[0].detail == (f"non-finite velocity command nan from law 'tbc' for step 5: "
+                                          f"not integrated, holding the last good command {trim_Phi!r}")
 
 
 def test_cli_bad_inputs_are_one_line_errors(tmp_path, capsys):

@@ -34,6 +34,8 @@ import threading
 import time
 from pathlib import Path
 
+from hfv_tools.contract import EXIT_DEPARTED
+
 CHANNELS = ("velocity", "altitude")
 NODES = {  # name -> module run with python -m (process mode)
     "recorder": "hfv_tools.recorder_node",
@@ -903,8 +905,13 @@ def run(args: argparse.Namespace) -> int:
         _print_score(config.bag)
     elif config.record:
         print(f"run_graph: no complete bag at {config.bag}", file=sys.stderr)
+    verdict = stats.get("verdict")
+    if verdict:
+        print(f"run_graph: DEPARTED: {verdict}", file=sys.stderr)
     if failed or failure:
         return 1
+    if verdict:
+        return EXIT_DEPARTED
     if graph.interrupted:
         return 130 if graph.interrupted == "SIGINT" else 143
     return 0

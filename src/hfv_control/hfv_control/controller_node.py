@@ -28,6 +28,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
 from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityCommand
+from hfv_control.channel import ChannelRunner
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
 from hfv_control.simulator import initial_inputs, law_factory
 from hfv_control.scenario import load_scenario
@@ -39,7 +40,7 @@ READY_PERIOD = 0.005
 
 
 def parse_swaps(entries, channel: str) -> list:
-    """["T=LAW", ...] -> sorted [(T, LAW)], each law checked against the registry."""
+    """["T=LAW", ...] -> [(T, LAW)] (checked by the channel runner)."""
     out = []
     for entry in entries:
         entry = str(entry).strip()
@@ -52,27 +53,15 @@ def parse_swaps(entries, channel: str) -> list:
             t = math.nan
         if not sep or not math.isfinite(t) or t < 0:
             raise ValueError(f"{channel} swap {entry!r}: expected 'T=LAW' with T >= 0 seconds")
-        if law not in available_laws(channel):
-            raise ValueError(f"{channel} swap {entry!r}: unknown {channel} law '{law}'; "
-                             f"available: {', '.join(available_laws(channel))}")
         out.append((t, law))
-    return sorted(out)
+    return out
 
 
-def plant_state(m: State, dt: float, inputs_before) -> PlantState:
-    """x_k from a State message; t_k = k*dt as the plant computes it.
-
-    Our plant reports x_0 with the trim inputs that held it; NaN applied inputs (a plant
-    that does not) are replaced by ``inputs_before()``, the scenario's trim, computed then.
-    """
-    Pa, da = m.throttle_applied, m.elevator_applied
-    if not (math.isfinite(Pa) and math.isfinite(da)):
-        before = inputs_before()
-        Pa = Pa if math.isfinite(Pa) else before[0]
-        da = da if math.isfinite(da) else before[1]
+def plant_state(m: State, dt: float) -> PlantState:
+    """x_k from a State message; t_k = k*dt as the plant computes it."""
     return PlantState(m.step, m.step * dt, m.velocity, m.altitude, m.flight_path_angle, m.pitch,
                       m.pitch_rate, m.eta1, m.eta1_dot, m.eta2, m.eta2_dot, m.angle_of_attack,
-                      m.dynamic_pressure, m.uncertainty_factor, Pa, da)
+                      m.dynamic_pressure, m.uncertainty_factor, m.throttle_applied, m.elevator_applied)
 
 
 def reference_sample(m: Reference, dt: float) -> ReferenceSample:
@@ -93,7 +82,6 @@ class ControllerNode(Node):
         self.scenario = load_scenario(scenario_path or None)
         rate = self.declare_parameter("rate", float(self.scenario.rate)).value
         self.dt = 1.0 / float(rate)
-        self.law_factory = law_factory(self.scenario, ch, self.dt)
         default_law = self.scenario.laws[ch]
         law_name = self.declare_parameter(
             "law", default_law,
@@ -101,23 +89,16 @@ class ControllerNode(Node):
                                 description=f"{ch} law, one of {', '.join(available_laws(ch))}; "
                                             "a change takes effect at the next step, bumplessly")).value
         duration = float(self.declare_parameter("duration", float(self.scenario.duration)).value)
-        self.last_step = round(duration * float(rate))
         swaps = self.declare_parameter(
             "swaps", [""], ParameterDescriptor(type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True,
                                                description="scheduled switches 'T=LAW' (t_k >= T)")).value
         scenario_swaps = self.declare_parameter("scenario_swaps", True).value
         rec = 1 if self.declare_parameter("expect_recorder", True).value else 0
-        if law_name not in available_laws(ch):
-            raise ValueError(f"{self.get_name()}: unknown {ch} law '{law_name}'; "
-                             f"available: {', '.join(available_laws(ch))}")
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
-        self.swaps = sorted(own + parse_swaps(swaps, ch))
         #: trim inputs for a State whose applied inputs are NaN; computed (scipy) only then
-        self.inputs_before = functools.partial(initial_inputs, self.scenario)
-        self.law_name = law_name
-        self.law = self.law_factory(law_name)
-        self.requested = None
-        self.last_command = None
+        self.runner = ChannelRunner(ch, law_factory(self.scenario, ch, self.dt), law_name,
+                                    round(duration * float(rate)), own + parse_swaps(swaps, ch),
+                                    functools.partial(initial_inputs, self.scenario))
         self.states = {}
         self.refs = {}
         self.field = COMMAND_FIELD[ch]
@@ -154,7 +135,7 @@ class ControllerNode(Node):
                     reason=f"unknown {self.channel} law {p.value!r}; available: {', '.join(laws)}")
         for p in params:
             if p.name == "law":
-                self.requested = p.value
+                self.runner.request(p.value)
                 self.get_logger().info(f"law '{p.value}' requested: takes effect at the next step")
         return SetParametersResult(successful=True)
 
@@ -179,55 +160,35 @@ class ControllerNode(Node):
             del self.refs[k]
             self._answer(m, ref)
 
-    def _switch_to(self, k: int) -> str | None:
-        """The law to switch to at step k: a requested one, else a scheduled one due at t_k."""
-        target = None
-        if self.requested is not None:
-            target, self.requested = self.requested, None
-        t = k * self.dt
-        while self.swaps and t >= self.swaps[0][0]:
-            target = self.swaps.pop(0)[1]
-        return target if target != self.law_name else None
-
     def _answer(self, m: State, ref_msg: Reference):
         t0 = time.perf_counter()
-        k = m.step
-        if k >= self.last_step:
-            return  # x_N ends the run: no command, as in the offline simulator
-        state = plant_state(m, self.dt, self.inputs_before)
-        ref = reference_sample(ref_msg, self.dt)
-        target = self._switch_to(k)
-        before = self.law_name
-        if target is not None:
-            law = self.law_factory(target)
-            law.initialize(state, ref, self.last_command)
-            self.law, self.law_name = law, target
-        cmd = self.law.step(state, ref)
-        out = self.msg_type()
-        out.header.stamp = m.header.stamp
-        out.step = k
-        setattr(out, self.field, cmd.value)
-        out.law = self.law_name
-        out.saturated = bool(cmd.saturated)
+        out = self.runner.step(plant_state(m, self.dt), reference_sample(ref_msg, self.dt))
+        if out is None:
+            return  # the run's last state: no command, as in the offline simulator
+        cmd = out.command
+        msg = self.msg_type()
+        msg.header.stamp = m.header.stamp
+        msg.step = m.step
+        setattr(msg, self.field, cmd.value)
+        msg.law = out.law
+        msg.saturated = bool(cmd.saturated)
         for name in self.diag_fields:
-            setattr(out, name, cmd.diagnostics[name])
-        out.compute_time = time.perf_counter() - t0
-        self.pub_command.publish(out)
-        if target is not None:
-            self._switch_event(m, before, target, cmd.value)
-        self.last_command = cmd.value
+            setattr(msg, name, cmd.diagnostics[name])
+        msg.compute_time = time.perf_counter() - t0
+        self.pub_command.publish(msg)
+        if out.switch is not None:
+            self._switch_event(m, out.switch)
 
-    def _switch_event(self, m: State, before: str, after: str, value: float):
+    def _switch_event(self, m: State, sw):
         e = Event()
         e.header.stamp = m.header.stamp
-        e.step = m.step
+        e.step = sw.step
         e.source = self.get_name()
         e.kind = "switch"
-        e.channel = self.channel
-        e.from_law, e.to_law = before, after
-        e.command_before = math.nan if self.last_command is None else self.last_command
-        e.command_after = value
-        e.detail = f"{self.channel} law {before} -> {after} at t = {m.step * self.dt:.6g} s (step {m.step})"
+        e.channel = sw.channel
+        e.from_law, e.to_law = sw.from_law, sw.to_law
+        e.command_before, e.command_after = sw.command_before, sw.command_after
+        e.detail = sw.detail()
         self.pub_events.publish(e)
         self.get_logger().info(e.detail)
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from hfv_plant.params import ModelDataError
 from hfv_plant.trim import TrimError
+from hfv_tools.contract import EXIT_DEPARTED
 
 from .laws import CHANNELS, available_laws
 from .scenario import ScenarioError, Swap, load_scenario
@@ -69,7 +70,7 @@ def format_summary(res) -> str:
         lines.append(f"switch at t = {e['t']:g} s: {e['channel']} {e['from_law']} -> {e['to_law']} "
                      f"(command {e['command_before']:.6g} -> {e.get('command_after', math.nan):.6g})")
     if res.diverged:
-        lines.append(f"DIVERGED: {res.diverged}")
+        lines.append(f"DEPARTED: {res.diverged}")
     return "\n".join(lines)
 
 
@@ -127,4 +128,4 @@ def main(argv=None) -> int:
             print(f"simulate.py: error: cannot write the bag {bag}: {exc.strerror or exc}", file=sys.stderr)
             return 2
         print(f"bag: {bag}")
-    return 1 if res.diverged else 0
+    return EXIT_DEPARTED if res.diverged else 0

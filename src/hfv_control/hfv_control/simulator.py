@@ -20,10 +20,12 @@ from functools import lru_cache
 
 import numpy as np
 
+from hfv_plant.loop import PlantLoop
 from hfv_plant.params import load_params
-from hfv_plant.plant import CommandError, DivergenceError, Plant
+from hfv_plant.plant import Plant
 from hfv_plant.trim import trim
 
+from .channel import ChannelRunner, Switch
 from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
@@ -69,18 +71,6 @@ def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None 
     return make
 
 
-#: beyond these the curve fits of the model are meaningless: a run that gets there has diverged
-ENVELOPE_DEG = {"alpha": 30.0, "gamma": 30.0, "theta": 45.0}
-
-
-def _outside_envelope(r) -> str:
-    a, g, th = math.degrees(r.alpha), math.degrees(r.x[2]), math.degrees(r.x[3])
-    for name, v in (("alpha", a), ("gamma", g), ("theta", th)):
-        if abs(v) > ENVELOPE_DEG[name]:
-            return f"|{name}| = {abs(v):.3g} deg > {ENVELOPE_DEG[name]:g} deg"
-    return ""
-
-
 @dataclass
 class SimResult:
     """Per-step arrays of one run. States and references have N+1 entries (steps 0..N),
@@ -105,8 +95,10 @@ class SimResult:
     law_name: dict                # channel -> list of N names
     diagnostics: dict             # channel -> key -> (N,)
     compute_time: dict            # channel -> (N,) s (wall time; not deterministic)
-    events: list = field(default_factory=list)
-    diverged: str = ""
+    events: list = field(default_factory=list)     # switches (ChannelRunner's Switch as dicts)
+    diverged: str = ""                              # the departure verdict ('' if none)
+    plant_events: list = field(default_factory=list)  # hfv_plant.loop.LoopEvent: faults, departure
+    faults: int = 0
     wall_time: float = 0.0
 
     @property
@@ -163,30 +155,26 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
     unc_on = scenario.uncertainty.enabled if uncertainty is None else bool(uncertainty)
     names = {"velocity": velocity_law or scenario.laws["velocity"],
              "altitude": altitude_law or scenario.laws["altitude"]}
-    factories = {ch: law_factory(scenario, ch, dt, (gains or {}).get(ch)) for ch in CHANNELS}
-    laws = {ch: factories[ch](names[ch]) for ch in CHANNELS}
-    pending = {ch: [] for ch in CHANNELS}
-    for s in (scenario.swaps if swaps is None else swaps):
-        s = s if isinstance(s, Swap) else Swap(float(s[0]), s[1], s[2])
+    swaps = [s if isinstance(s, Swap) else Swap(float(s[0]), s[1], s[2])
+             for s in (scenario.swaps if swaps is None else swaps)]
+    for s in swaps:
         if s.channel not in CHANNELS:
             raise ValueError(f"swap {s}: unknown channel '{s.channel}'")
-        if not (math.isfinite(s.t) and s.t >= 0.0):   # a NaN time would never fire
-            raise ValueError(f"swap {s}: t must be a finite time >= 0 s")
-        factories[s.channel](s.law)  # validates the name now, not mid-run
-        pending[s.channel].append((s.t, s.law))
-    for ch in CHANNELS:
-        pending[ch].sort(key=lambda p: p[0])
 
     plant = Plant(plant_params or default_params(), uncertainty=scenario.uncertainty.make(unc_on),
                   limits=scenario.limits, rate=rate, substeps=scenario.substeps)
-    refgen = ReferenceGenerator(scenario)
     if plant_params is None:
         x0, inputs_before = initial_state(scenario), initial_inputs(scenario)
     else:
         tr = trim(scenario.initial.V, scenario.initial.h, plant_params, gamma=scenario.initial.gamma,
                   limits=scenario.limits)
         x0, inputs_before = tr.x, (tr.Phi, tr.delta_e)
-    r = plant.reset(x0, held=inputs_before)
+    runners = {ch: ChannelRunner(ch, law_factory(scenario, ch, dt, (gains or {}).get(ch)), names[ch], n,
+                                 [(s.t, s.law) for s in swaps if s.channel == ch], lambda: inputs_before)
+               for ch in CHANNELS}
+    refgen = ReferenceGenerator(scenario)
+    loop = PlantLoop(plant, n)
+    r = loop.reset(x0, inputs_before)
 
     X = np.full((n + 1, 9), np.nan)
     aux = np.full((n + 1, 5), np.nan)          # alpha, qbar, factor, Phi_applied, de_applied
@@ -197,10 +185,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
     diag = {ch: {k: np.full(n, np.nan) for k in DIAGNOSTICS[ch]} for ch in CHANNELS}
     ctime = {ch: np.full(n, np.nan) for ch in CHANNELS}
     law_name = {ch: [] for ch in CHANNELS}
-    last = {ch: None for ch in CHANNELS}
-    events = []
-    diverged = ""
-    vel, alt = laws["velocity"], laws["altitude"]
+    events, plant_events = [], []
+    vel, alt = runners["velocity"], runners["altitude"]
     clock = time.perf_counter
     wall0 = clock()
     last_k = n
@@ -208,54 +194,32 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         X[k] = r.x
         aux[k] = (r.alpha, r.qbar, r.factor, r.Phi_applied, r.de_applied)
         clip[k] = (r.Phi_clipped, r.de_clipped)
-        s = PlantState.from_step_result(r, inputs_before)
+        s = PlantState.from_step_result(r)
         rk = refgen.sample(k, r.t)
         ref[k] = rk[2:]
-        if k == n or diverged:
+        if loop.over:
             last_k = k
             break
-        tk = r.t
-        switched = {}
-        for ch in CHANNELS:
-            due = pending[ch]
-            target = None
-            while due and tk >= due[0][0]:
-                target = due.pop(0)[1]
-            if target is not None and target != names[ch]:
-                new = factories[ch](target)
-                new.initialize(s, rk, last[ch])
-                switched[ch] = {"step": k, "t": tk, "channel": ch, "from_law": names[ch], "to_law": target,
-                                "command_before": math.nan if last[ch] is None else last[ch]}
-                events.append(switched[ch])
-                laws[ch], names[ch] = new, target
-                vel, alt = laws["velocity"], laws["altitude"]
         c0 = clock()
         cv = vel.step(s, rk)
         c1 = clock()
         ca = alt.step(s, rk)
         c2 = clock()
         for ch, c, dtc in (("velocity", cv, c1 - c0), ("altitude", ca, c2 - c1)):
-            cmd[ch][k] = c.value
-            sat[ch][k] = c.saturated
+            cmd[ch][k] = c.command.value
+            sat[ch][k] = c.command.saturated
             ctime[ch][k] = dtc
-            law_name[ch].append(names[ch])
+            law_name[ch].append(c.law)
             d = diag[ch]
-            for key, v in c.diagnostics.items():
+            for key, v in c.command.diagnostics.items():
                 d[key][k] = v
-            if ch in switched:
-                switched[ch]["command_after"] = c.value
-            last[ch] = c.value
-        try:
-            r = plant.step(cv.value, ca.value)
-        except (DivergenceError, CommandError) as exc:  # CommandError: a law commanded NaN/inf
-            diverged = str(exc) if isinstance(exc, DivergenceError) else (
-                f"non-finite command at t = {tk:.6g} s (step {k}): velocity {names['velocity']} "
-                f"{cv.value!r}, altitude {names['altitude']} {ca.value!r}; the plant refused it")
+            if c.switch is not None:
+                events.append(c.switch._asdict())
+        r, ev = loop.advance(cv.command.value, ca.command.value, (cv.law, ca.law))
+        plant_events += ev
+        if r is None:  # left the model's domain while integrating: step k is the last state
             last_k = k
             break
-        bad = _outside_envelope(r)
-        if bad:  # recorded as the last state at the top of the loop
-            diverged = f"the vehicle left the model's envelope at t = {r.t:.6g} s (step {r.step}): {bad}"
     wall = clock() - wall0
     m = last_k + 1
     res = SimResult(
@@ -266,8 +230,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         command={ch: cmd[ch][:last_k] for ch in CHANNELS}, saturated={ch: sat[ch][:last_k] for ch in CHANNELS},
         law_name={ch: law_name[ch][:last_k] for ch in CHANNELS},
         diagnostics={ch: {k: v[:last_k] for k, v in diag[ch].items()} for ch in CHANNELS},
-        compute_time={ch: ctime[ch][:last_k] for ch in CHANNELS}, events=events, diverged=diverged,
-        wall_time=wall)
+        compute_time={ch: ctime[ch][:last_k] for ch in CHANNELS}, events=events, diverged=loop.verdict,
+        plant_events=plant_events, faults=loop.faults, wall_time=wall)
     if bag is not None:
         write_bag(res, bag, bag_metadata)
     return res
@@ -286,7 +250,13 @@ def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
     meta.update(metadata or {})
     ev_at = {}
     for e in res.events:
-        ev_at.setdefault(e["step"], []).append(e)
+        ev_at.setdefault(e["step"], []).append({
+            "step": e["step"], "source": "simulator", "kind": "switch", "channel": e["channel"],
+            "from_law": e["from_law"], "to_law": e["to_law"], "command_before": e["command_before"],
+            "command_after": e["command_after"], "detail": Switch(**e).detail()})
+    for e in res.plant_events:
+        ev_at.setdefault(e.step, []).append({"step": e.step, "source": "simulator", "kind": e.kind,
+                                             "channel": e.channel, "detail": e.detail})
     ns = [round(k * 1e9 * res.dt) for k in range(len(res.t))]
     ncmd = len(res.command["velocity"])
     with BagWriter(path, meta) as w:
@@ -304,18 +274,13 @@ def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
             w.write("/hfv/reference", t_ns, {
                 "step": k, "velocity": r[0], "velocity_dot": r[1], "velocity_ddot": r[2], "altitude": r[3],
                 "altitude_dot": r[4], "altitude_ddot": r[5], "altitude_dddot": r[6], "altitude_ddddot": r[7]})
-            if k >= ncmd:
-                continue
             for ch, topic in (("velocity", "/hfv/velocity/command"), ("altitude", "/hfv/altitude/command")):
+                if k >= ncmd:  # the last state gets no command
+                    break
                 fields = {"step": k, COMMAND_FIELD[ch]: res.command[ch][k], "law": res.law_name[ch][k],
                           "saturated": bool(res.saturated[ch][k]), "compute_time": res.compute_time[ch][k]}
                 for key, v in res.diagnostics[ch].items():
                     fields[key] = bool(v[k]) if key == "flight_path_command_clipped" else float(v[k])
                 w.write(topic, t_ns, fields)
             for e in ev_at.get(k, ()):
-                w.write("/hfv/events", t_ns, {
-                    "step": k, "source": "simulator", "kind": "switch", "channel": e["channel"],
-                    "from_law": e["from_law"], "to_law": e["to_law"], "command_before": e["command_before"],
-                    "command_after": e.get("command_after", math.nan),
-                    "detail": f"{e['channel']} law {e['from_law']} -> {e['to_law']} at t = {e['t']:.6g} s "
-                              f"(step {k})"})
+                w.write("/hfv/events", t_ns, e)

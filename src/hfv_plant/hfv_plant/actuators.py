@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from .rules import clip
+
 
 class CommandError(ValueError):
     """A command is not a finite number."""
@@ -77,7 +79,6 @@ class ActuatorLimits:
             raise CommandError(f"non-finite command Phi={Phi!r}: refused, not integrated")
         if not math.isfinite(delta_e):
             raise CommandError(f"non-finite command delta_e={delta_e!r} rad: refused, not integrated")
-        Pa = self.Phi_min if Phi < self.Phi_min else self.Phi_max if Phi > self.Phi_max else Phi
-        da = (self.delta_e_min if delta_e < self.delta_e_min
-              else self.delta_e_max if delta_e > self.delta_e_max else delta_e)
-        return Pa, da, Pa != Phi, da != delta_e
+        Pa, Pc = clip(Phi, self.Phi_min, self.Phi_max)
+        da, dc = clip(delta_e, self.delta_e_min, self.delta_e_max)
+        return Pa, da, Pc, dc

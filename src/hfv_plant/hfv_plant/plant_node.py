@@ -36,7 +36,8 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
 from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.params import load_params
-from hfv_plant.plant import DivergenceError, Plant
+from hfv_plant.loop import PlantLoop
+from hfv_plant.plant import Plant
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty
 from hfv_tools import node_runtime as rt
@@ -99,7 +100,7 @@ class PlantNode(Node):
         self.plant = Plant(params, uncertainty=unc, limits=limits, rate=float(p["rate"]), substeps=int(p["substeps"]))
         self.steps = round(float(p["duration"]) * self.plant.rate)
         self.trim = trim(float(p["V0"]), float(p["h0"]), params, gamma=float(p["gamma0"]), limits=limits)  # as the simulator
-        self.last_good = {"velocity": self.trim.Phi, "altitude": self.trim.delta_e}
+        self.loop = PlantLoop(self.plant, self.steps)
         self.exit_when_done = bool(p["exit_when_done"])
 
         self.pub_state = self.create_publisher(State, rt.TOPIC_STATE, rt.DATA_QOS)
@@ -130,7 +131,6 @@ class PlantNode(Node):
         self.latency = {"velocity": [], "altitude": []}
         self.latency_by_step = {}
         self.late = {"velocity": 0, "altitude": 0}
-        self.faults = 0
         self.wall_start = None
         self._last_progress = 0.0
         self.wall_end = None
@@ -151,7 +151,7 @@ class PlantNode(Node):
         self.started = True
         self.destroy_timer(self._ready_timer)
         self.wall_start = time.perf_counter()
-        self._publish(self.plant.reset(self.trim.x, 0, held=self.trim.u))
+        self._publish(self.loop.reset(self.trim.x, self.trim.u))
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
@@ -181,10 +181,8 @@ class PlantNode(Node):
             self.clock_published += 1
         if r.step % 50 == 0:
             self._progress()
-        if r.step >= self.steps:
-            self.done = True
-            if self.mode == "lockstep":
-                self._finish()
+        if self.loop.over:
+            self._end()
 
     def _progress(self):
         """``HFV_PROGRESS plant {sim_time, rtf}`` on stdout, at most every 0.25 s of wall time."""
@@ -195,6 +193,14 @@ class PlantNode(Node):
             rt.report("HFV_PROGRESS", self.get_name(),
                       {"sim_time": self.plant.t, "rtf": self.plant.t / wall if wall > 0 else 0.0})
 
+    def _end(self):
+        """The run is over (its last state published): lockstep finishes now, realtime at the next tick."""
+        self.done = True
+        if self.loop.verdict:
+            self.get_logger().error(self.loop.verdict)
+        if self.mode == "lockstep":
+            self._finish()
+
     def event(self, kind: str, detail: str, channel: str = "", step: int | None = None):
         step = self.plant.k if step is None else step
         e = Event()
@@ -202,7 +208,7 @@ class PlantNode(Node):
         e.step, e.source, e.kind, e.channel, e.detail = step, self.get_name(), kind, channel, detail
         self.pub_events.publish(e)
         text = f"{kind} at step {step}: {detail}"
-        if kind == "fault":  # one call site per severity: rclpy refuses to mix them
+        if kind in ("fault", "departure"):  # one call site per severity: rclpy refuses to mix them
             self.get_logger().error(text)
         elif kind == "late_command":
             self.get_logger().warning(text)
@@ -228,28 +234,15 @@ class PlantNode(Node):
             if current in self.commands["velocity"] and current in self.commands["altitude"]:
                 self._advance(self.commands["velocity"].pop(current), self.commands["altitude"].pop(current))
 
-    def _value(self, channel: str, msg) -> float:
-        """The command to hold: the message's, or the last good one if it is not finite."""
-        value = msg.throttle if channel == "velocity" else msg.elevator
-        if math.isfinite(value):
-            self.last_good[channel] = value
-            return value
-        self.faults += 1
-        held = self.last_good[channel]
-        self.event("fault", f"non-finite {channel} command {value!r} from law '{msg.law}' for step {msg.step}: "
-                            f"not integrated, holding the last good command {held!r}", channel)
-        return held
-
     def _advance(self, v_msg, a_msg):
-        Phi = self._value("velocity", v_msg)
-        de = self._value("altitude", a_msg)
-        try:
-            r = self.plant.step(Phi, de)
-        except DivergenceError as exc:
-            self.failure = f"plant diverged: {exc}"
-            self.event("fault", self.failure)
-            self.done = True
-            self._finish()
+        """Step k under the commands of step k (None: none arrived); the loop's events, then x_{k+1}."""
+        r, events = self.loop.advance(None if v_msg is None else v_msg.throttle,
+                                      None if a_msg is None else a_msg.elevator,
+                                      ("" if v_msg is None else v_msg.law, "" if a_msg is None else a_msg.law))
+        for e in events:
+            self.event(e.kind, e.detail, e.channel, step=e.step)
+        if r is None:
+            self._end()
             return
         self._publish(r)
 
@@ -272,14 +265,7 @@ class PlantNode(Node):
         for channel in ("velocity", "altitude"):
             for old in [s for s in self.commands[channel] if s <= k]:
                 del self.commands[channel][old]
-        v, a = msgs["velocity"], msgs["altitude"]
-        if v is None or a is None:
-            # nothing received yet: hold the trim inputs (counted late above)
-            r = self.plant.step(self.last_good["velocity"] if v is None else self._value("velocity", v),
-                                self.last_good["altitude"] if a is None else self._value("altitude", a))
-            self._publish(r)
-            return
-        self._advance(v, a)
+        self._advance(msgs["velocity"], msgs["altitude"])  # the latest command, the held one if none yet
 
     # -- end ----------------------------------------------------------------------------------
     def _finish(self):
@@ -288,9 +274,9 @@ class PlantNode(Node):
         self.wall_end = time.perf_counter()
         if self._step_timer is not None:
             self.destroy_timer(self._step_timer)
-        if self.mode == "realtime" or self.faults:
+        if self.mode == "realtime":
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
-                               f"late altitude commands, {self.faults} faults", step=self.plant.k)
+                               f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
         rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
         rt.report("HFV_DONE", self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
@@ -301,7 +287,8 @@ class PlantNode(Node):
         sim = self.plant.t
         both = [max(v) for v in self.latency_by_step.values() if len(v) == 2]
         return {"mode": self.mode, "steps": self.plant.k, "sim_time": sim, "wall_time": wall,
-                "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.faults,
+                "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.loop.faults,
+                "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
                             "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},

@@ -1,7 +1,20 @@
-"""Control laws: the shared interface and registry (base), HB (hb) and TBC (tbc)."""
+"""Control laws: the shared interface and registry (base), HB (hb) and TBC (tbc).
+
+Further law modules named in the environment variable HFV_LAW_MODULES (comma-separated
+importable module names) are imported here too, so every process of a graph (and the
+simulator) knows the same laws: e.g. a test's law that emits NaN on purpose.
+"""
+import importlib
+import os
+
 from .base import (CHANNELS, DIAGNOSTICS, Command, ControlLaw, Gain, PlantState, ReferenceSample,
                    available_laws, law_class, make_law, register_law)
 from . import hb, tbc  # noqa: F401  (registers the laws)
+
+#: environment variable naming extra law modules to import (see the module docstring)
+LAW_MODULES_VARIABLE = "HFV_LAW_MODULES"
+for _name in filter(None, (n.strip() for n in os.environ.get(LAW_MODULES_VARIABLE, "").split(","))):
+    importlib.import_module(_name)
 
 __all__ = ["CHANNELS", "DIAGNOSTICS", "Command", "ControlLaw", "Gain", "PlantState", "ReferenceSample",
            "available_laws", "law_class", "make_law", "register_law"]

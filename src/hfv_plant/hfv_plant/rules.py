@@ -1,0 +1,52 @@
+"""The arithmetic of the loop's rules, written once for floats and numpy arrays alike.
+
+Each function takes Python floats (the scalar loop: simulator, plant node) or numpy arrays
+of one shape (a batched engine) and returns the same kind; no branch depends on a value,
+so a batch evaluates exactly the formula the scalar loop does. The rules that use them
+(hold, clip, refuse, end the run) are in hfv_plant.loop; docs/architecture.md lists them.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: Departure envelope: beyond these |alpha|, |gamma|, |theta| (deg) the curve fits of the
+#: model are meaningless, so a run that gets there has left the model and ends (the
+#: verdict). Not the scorer's "bounded" envelope (hfv_tools.score), which is a quality line.
+ENVELOPE_DEG = {"alpha": 30.0, "gamma": 30.0, "theta": 45.0}
+#: math.degrees' factor: the test is made in degrees, as the verdict reports it
+_DEG_PER_RAD = 180.0 / math.pi
+
+
+def is_finite(x):
+    """True where x is a finite number (x - x is 0 for finite x, NaN for NaN and +-inf)."""
+    return (x - x) == 0.0
+
+
+def clip(value, low, high):
+    """(value limited to [low, high], whether it was limited); value must be finite.
+
+    Floats take the plain comparisons (no numpy call in the scalar hot path); arrays
+    np.minimum/np.maximum, which give the same bits element by element.
+    """
+    if isinstance(value, float):
+        applied = low if value < low else high if value > high else value
+        return applied, applied != value
+    applied = np.minimum(np.maximum(value, low), high)
+    return applied, applied != value
+
+
+def outside_envelope(alpha, gamma, theta):
+    """True where any of |alpha|, |gamma|, |theta| (rad) exceeds ENVELOPE_DEG."""
+    e, d = ENVELOPE_DEG, _DEG_PER_RAD
+    return (abs(alpha * d) > e["alpha"]) | (abs(gamma * d) > e["gamma"]) | (abs(theta * d) > e["theta"])
+
+
+def envelope_breach(alpha: float, gamma: float, theta: float) -> str:
+    """Which limit a scalar state breaks, for the verdict ('' inside the envelope)."""
+    for name, v in (("alpha", alpha), ("gamma", gamma), ("theta", theta)):
+        deg = abs(v * _DEG_PER_RAD)
+        if deg > ENVELOPE_DEG[name]:
+            return f"|{name}| = {deg:.3g} deg > {ENVELOPE_DEG[name]:g} deg"
+    return ""

@@ -1,0 +1,52 @@
+"""The graph's contract, written once: topics, message fields per channel, QoS, the
+supervisor's lines, exit statuses. Pure Python (no rclpy): a user, a bag tool or a test
+reads it without ROS; hfv_tools.node_runtime builds the rclpy QoS profiles from QOS.
+"""
+from __future__ import annotations
+
+CHANNELS = ("velocity", "altitude")
+
+TOPIC_STATE = "/hfv/state"
+TOPIC_REFERENCE = "/hfv/reference"
+TOPIC_COMMAND = {"velocity": "/hfv/velocity/command", "altitude": "/hfv/altitude/command"}
+TOPIC_EVENTS = "/hfv/events"
+TOPIC_CLOCK = "/clock"
+
+#: topic -> message type (rosbag2 / rosbags spelling)
+TOPICS = {
+    TOPIC_STATE: "hfv_msgs/msg/State",
+    TOPIC_REFERENCE: "hfv_msgs/msg/Reference",
+    TOPIC_COMMAND["velocity"]: "hfv_msgs/msg/VelocityCommand",
+    TOPIC_COMMAND["altitude"]: "hfv_msgs/msg/AltitudeCommand",
+    TOPIC_EVENTS: "hfv_msgs/msg/Event",
+    TOPIC_CLOCK: "rosgraph_msgs/msg/Clock",
+}
+
+#: the command message's value field per channel
+COMMAND_FIELD = {"velocity": "throttle", "altitude": "elevator"}
+#: State fields in the order of the plant's state vector x (model.py)
+STATE_X_FIELDS = ("velocity", "altitude", "flight_path_angle", "pitch", "pitch_rate",
+                  "eta1", "eta1_dot", "eta2", "eta2_dot")
+#: Reference fields in the order of ReferenceSample after (step, t)
+REFERENCE_FIELDS = ("velocity", "velocity_dot", "velocity_ddot", "altitude", "altitude_dot",
+                    "altitude_ddot", "altitude_dddot", "altitude_ddddot")
+
+#: Depth of the data topics' histories: 100 s at 100 Hz. Deep, so that a slow recorder
+#: (RELIABLE) can lag far behind without the plant ever waiting for it or a sample being
+#: overwritten before it was acknowledged.
+DEPTH = 10000
+_DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "durability": "volatile"}
+#: The QoS each topic is offered with. /hfv/reference is published ahead of need and kept
+#: for late joiners (TRANSIENT_LOCAL); /clock is offered RELIABLE so that a reliable recorder
+#: gets every tick (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
+QOS = {topic: dict(_DATA) for topic in TOPICS}
+QOS[TOPIC_REFERENCE]["durability"] = "transient_local"
+
+#: Lines a node prints on stdout for a supervisor (hfv_tools.node_runtime.report)
+READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"
+#: What the plant waits for on stdin before its first step when autostart is off
+START_WORD = "start"
+
+#: Exit status of run_graph and simulate when the vehicle departed (left the model's
+#: envelope or domain): the run is complete up to its last state, its verdict says why.
+EXIT_DEPARTED = 3
