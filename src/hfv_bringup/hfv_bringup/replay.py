@@ -9,6 +9,7 @@ check: exit 0 on pass, 1 on fail).
 from __future__ import annotations
 
 import argparse
+import functools
 import math
 import signal
 import sys
@@ -121,6 +122,7 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
     last recorded command, as the simulator does. If the bag never used `law_name` on this
     channel the whole run is compared (a what-if, not a regression check: no verdict).
     """
+    from hfv_control.channel import ChannelRunner
     from hfv_control.laws import PlantState, ReferenceSample, make_law
 
     if channel not in COMMAND:
@@ -130,15 +132,16 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         meta = bag.metadata
         rate = meta.get("rate")
         sc = _scenario_of(meta, scenario)
+        first = {}
         if sc is not None:
             from hfv_control.simulator import initial_inputs, law_factory
 
             rate = sc.rate
             make = law_factory(sc, channel, 1.0 / rate)
-            inputs_before = initial_inputs(sc)
+            inputs_before = functools.partial(initial_inputs, sc)
         else:
             make = None
-            inputs_before = None
+            inputs_before = lambda: _trim_inputs(first["state"])  # noqa: E731
         read_state = bag.field_reader("/hfv/state", STATE_FIELDS).read
         read_ref = bag.field_reader("/hfv/reference", REF_FIELDS).read
         read_cmd = bag.field_reader(topic, ("step", field, "law")).read
@@ -149,7 +152,8 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         if rate is None:
             rate = _rate_from_stamps(bag)
         dt = 1.0 / float(rate)
-        law = make(law_name) if make else make_law(channel, law_name, dt)
+        runner = ChannelRunner(channel, make or (lambda name: make_law(channel, name, dt)), law_name,
+                               last_step=2**62, inputs_before=inputs_before)
         states, refs, cmds = {}, {}, {}
         prev_law, prev_value = None, None
         compared, max_diff, worst = 0, 0.0, None
@@ -157,31 +161,22 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
             if topic_in == "/hfv/state":
                 row = read_state(data)
                 states[row[0]] = row
-                key = row[0]
+                first.setdefault("state", row)
             elif topic_in == "/hfv/reference":
                 row = read_ref(data)
                 refs[row[0]] = row
-                key = row[0]
             else:
                 row = read_cmd(data)
                 cmds[row[0]] = row
-                key = row[0]
-            if key not in states or key not in refs or key not in cmds:
+            k = row[0]
+            if k not in states or k not in refs or k not in cmds:
                 continue
-            k = key
             s, r, c = states.pop(k), refs.pop(k), cmds.pop(k)
             t = k * dt
-            if inputs_before is None:
-                inputs_before = _trim_inputs(s)
-            pa = s[13] if math.isfinite(s[13]) else inputs_before[0]
-            da = s[14] if math.isfinite(s[14]) else inputs_before[1]
-            state = PlantState(k, t, *s[1:11], s[11], s[12], pa, da)
-            ref = ReferenceSample(k, t, *r[1:])
-            active = what_if or c[2] == law_name
-            if active:
+            if what_if or c[2] == law_name:
                 if prev_law is not None and prev_law != law_name and not what_if:
-                    law.initialize(state, ref, prev_value)
-                value = law.step(state, ref).value
+                    runner.take_over(prev_law, prev_value)
+                value = runner.step(PlantState(k, t, *s[1:]), ReferenceSample(k, t, *r[1:])).command.value
                 diff = abs(value - c[1])
                 if diff > max_diff or diff != diff:
                     max_diff, worst = diff, (k, t, value, c[1])

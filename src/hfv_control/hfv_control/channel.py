@@ -87,6 +87,11 @@ class ChannelRunner:
         self.requested = law
 
 
+    def take_over(self, from_law: str, command: float) -> None:
+        """The channel was flown by ``from_law`` until now, last with ``command`` (a bag's
+        record, replayed): switch to this runner's law at the next step, bumplessly from it."""
+        self.requested, self.law_name, self.last_command = self.law_name, from_law, command
+
     def _target(self, t: float) -> str | None:
         target = None
         if self.requested is not None:
