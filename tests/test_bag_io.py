@@ -228,3 +228,22 @@ def test_chunk_scan_matches_rosbags_order(tmp_path):
                       reader._reader.messages(connections=list(reader.connections.values()))]
         assert ours == theirs
         assert [t for _, t, _ in ours] == sorted(t for _, t, _ in ours)
+
+
+def test_metadata_records_the_qos_the_graph_offers(tmp_path):
+    """metadata.yaml's offered_qos_profiles: what `ros2 bag play` offers again."""
+    import yaml
+
+    from hfv_tools.bag_io import BagWriter
+
+    with BagWriter(tmp_path / "bag", {}) as w:
+        w.write("/hfv/state", 0, {"step": 0})
+    info = yaml.safe_load((tmp_path / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    offered = {t["topic_metadata"]["name"]: yaml.safe_load(t["topic_metadata"]["offered_qos_profiles"])[0]
+               for t in info["topics_with_message_count"]}
+    # rosbag2's enum numbers (rmw_qos_*_policy_e): reliability 1 reliable, durability 1 transient
+    # local / 2 volatile, history 1 keep last
+    assert offered["/hfv/reference"]["durability"] == 1 and offered["/hfv/reference"]["reliability"] == 1
+    assert offered["/clock"]["reliability"] == 1 and offered["/clock"]["durability"] == 2
+    assert all(q["history"] == 1 and q["depth"] == 10000 for q in offered.values())
+    assert {t for t, q in offered.items() if q["durability"] == 1} == {"/hfv/reference"}

@@ -34,9 +34,8 @@ import threading
 import time
 from pathlib import Path
 
-from hfv_tools.contract import EXIT_DEPARTED
+from hfv_tools.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, PROGRESS, READY, START_WORD, TOPIC_EVENTS, TOPICS
 
-CHANNELS = ("velocity", "altitude")
 NODES = {  # name -> module run with python -m (process mode)
     "recorder": "hfv_tools.recorder_node",
     "reference": "hfv_control.reference_node",
@@ -55,8 +54,7 @@ GRAPHS_DIR = (REPO / "ros2_ws" / "graphs" if REPO is not None
 SOURCE_PACKAGES = ("hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
 MAX_DOMAIN = 232  # Fast DDS: "Calculated port number is too high" above
 #: Publishers the recorder waits for before it reports ready (the events: plant and controllers).
-RECORDER_EXPECTS = {"/hfv/state": 1, "/hfv/reference": 1, "/hfv/velocity/command": 1,
-                    "/hfv/altitude/command": 1, "/hfv/events": 3, "/clock": 1}
+RECORDER_EXPECTS = {topic: 3 if topic == TOPIC_EVENTS else 1 for topic in TOPICS}
 READY_TIMEOUT = 60.0
 #: /clock rate unless --clock-rate says otherwise (measured: docs/graph.md): fewer wake-ups
 #: of the five /clock readers, a faster lockstep flight and a lower realtime latency.
@@ -650,15 +648,15 @@ class Graph:
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
         name, _, payload = rest.partition(" ")
-        if kind == "HFV_FINISHED":
+        if kind == FINISHED:
             child.finished = True
             return
-        if kind == "HFV_READY":
+        if kind == READY:
             with self.lock:
                 self.ready.add(name)
-        elif kind == "HFV_DONE" and name == "plant":
+        elif kind == DONE and name == "plant":
             self.done = json.loads(payload)
-        elif kind == "HFV_PROGRESS" and name == "plant":
+        elif kind == PROGRESS and name == "plant":
             self.progress = json.loads(payload)
         else:
             return
@@ -730,7 +728,7 @@ class Graph:
     def fly(self, on_progress) -> None:
         """Tell the plant to start; wait until it is done, a node fails or a signal arrives."""
         self.cpu_start = {c.name: c.cpu_seconds() for c in self.children}
-        self.child("plant").send_and_close("start")
+        self.child("plant").send_and_close(START_WORD)
         while self.done is None and not self.interrupted:
             if self.failed_children() or not self.child("plant").alive():
                 return

@@ -16,14 +16,14 @@ import sys
 import time
 from pathlib import Path
 
-from hfv_tools.bag_io import TOPICS, BagError, open_bag
+from hfv_tools.bag_io import BagError, open_bag
+from hfv_tools.contract import (CHANNELS, COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
+                                TOPIC_REFERENCE, TOPIC_STATE, TOPICS)
 
-STATE_FIELDS = ("step", "velocity", "altitude", "flight_path_angle", "pitch", "pitch_rate", "eta1", "eta1_dot",
-                "eta2", "eta2_dot", "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
+STATE_FIELDS = ("step", *STATE_X_FIELDS, "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
                 "throttle_applied", "elevator_applied")
-REF_FIELDS = ("step", "velocity", "velocity_dot", "velocity_ddot", "altitude", "altitude_dot", "altitude_ddot",
-              "altitude_dddot", "altitude_ddddot")
-COMMAND = {"velocity": ("/hfv/velocity/command", "throttle"), "altitude": ("/hfv/altitude/command", "elevator")}
+REF_FIELDS = ("step", *REFERENCE_FIELDS)
+COMMAND = {ch: (TOPIC_COMMAND[ch], COMMAND_FIELD[ch]) for ch in CHANNELS}
 DEFAULT_TOLERANCE = 1e-9
 
 
@@ -32,7 +32,7 @@ DEFAULT_TOLERANCE = 1e-9
 def schedule(bag, rate: float):
     """(seconds after the start, topic, CDR bytes) in time order; /clock synthesized from the
     message stamps when the bag has none."""
-    synth_clock = bag.counts.get("/clock", 0) == 0
+    synth_clock = bag.counts.get(TOPIC_CLOCK, 0) == 0
     t0 = None
     last_clock = None
     for topic, t_ns, data in bag.raw():
@@ -41,7 +41,7 @@ def schedule(bag, rate: float):
         due = (t_ns - t0) / 1e9 / rate
         if synth_clock and t_ns != last_clock:
             last_clock = t_ns
-            yield due, "/clock", clock_cdr(t_ns)
+            yield due, TOPIC_CLOCK, clock_cdr(t_ns)
         yield due, topic, bytes(data)
 
 
@@ -49,16 +49,16 @@ def clock_cdr(t_ns: int) -> bytes:
     """CDR bytes of a rosgraph_msgs/Clock at t_ns."""
     from hfv_tools.bag_io import serialize
 
-    return serialize("/clock", t_ns, {})
+    return serialize(TOPIC_CLOCK, t_ns, {})
 
 
 def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: float = 10.0, ros_args=None) -> dict:
     """Publish the bag; returns {topic: messages published}. Stops early on SIGINT/SIGTERM."""
     import rclpy
     from rclpy.duration import Duration
-    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
     from rclpy.signals import SignalHandlerOptions
 
+    from hfv_tools.node_runtime import qos_profile
     from hfv_tools.recorder_node import message_class
 
     stop = []
@@ -68,13 +68,9 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
         rclpy.init(args=ros_args, signal_handler_options=SignalHandlerOptions.NO)
         try:
             node = rclpy.create_node("replay")
-            reliable = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
-                                  durability=DurabilityPolicy.VOLATILE)
-            clock_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
-                                   reliability=ReliabilityPolicy.RELIABLE)
-            topics = [t for t in TOPICS if bag.counts.get(t, 0) or t == "/clock"]
-            pubs = {t: node.create_publisher(message_class(TOPICS[t]), t, clock_qos if t == "/clock" else reliable)
-                    for t in topics}
+            topics = [t for t in TOPICS if bag.counts.get(t, 0) or t == TOPIC_CLOCK]
+            # offered as the graph offered them when it flew (the contract)
+            pubs = {t: node.create_publisher(message_class(TOPICS[t]), t, qos_profile(t)) for t in topics}
             deadline = time.monotonic() + wait_timeout
             while wait_subscribers and not stop and any(p.get_subscription_count() < wait_subscribers
                                                         for p in pubs.values()):
@@ -92,7 +88,7 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
                 pubs[topic].publish(data)
                 counts[topic] += 1
             for topic, pub in pubs.items():
-                if topic != "/clock" and not stop:
+                if topic != TOPIC_CLOCK and not stop:
                     pub.wait_for_all_acked(Duration(seconds=5))
             node.destroy_node()
         finally:
@@ -142,8 +138,8 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         else:
             make = None
             inputs_before = lambda: _trim_inputs(first["state"])  # noqa: E731
-        read_state = bag.field_reader("/hfv/state", STATE_FIELDS).read
-        read_ref = bag.field_reader("/hfv/reference", REF_FIELDS).read
+        read_state = bag.field_reader(TOPIC_STATE, STATE_FIELDS).read
+        read_ref = bag.field_reader(TOPIC_REFERENCE, REF_FIELDS).read
         read_cmd = bag.field_reader(topic, ("step", field, "law")).read
         recorded_laws = {read_cmd(data)[2] for _, _, data in bag.raw([topic])}  # a first, cheap pass
         if not recorded_laws:
@@ -157,12 +153,12 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         states, refs, cmds = {}, {}, {}
         prev_law, prev_value = None, None
         compared, max_diff, worst = 0, 0.0, None
-        for topic_in, _, data in bag.raw(["/hfv/state", "/hfv/reference", topic]):
-            if topic_in == "/hfv/state":
+        for topic_in, _, data in bag.raw([TOPIC_STATE, TOPIC_REFERENCE, topic]):
+            if topic_in == TOPIC_STATE:
                 row = read_state(data)
                 states[row[0]] = row
                 first.setdefault("state", row)
-            elif topic_in == "/hfv/reference":
+            elif topic_in == TOPIC_REFERENCE:
                 row = read_ref(data)
                 refs[row[0]] = row
             else:
@@ -190,7 +186,7 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
 
 def _rate_from_stamps(bag) -> float:
     stamps = []
-    for _, t_ns, _ in bag.raw(["/hfv/state"]):
+    for _, t_ns, _ in bag.raw([TOPIC_STATE]):
         stamps.append(t_ns)
         if len(stamps) == 2:
             return 1e9 / (stamps[1] - stamps[0])

@@ -33,9 +33,9 @@ from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available
 from hfv_control.simulator import initial_inputs, law_factory
 from hfv_control.scenario import load_scenario
 from hfv_tools import node_runtime as rt
+from hfv_tools.contract import COMMAND_FIELD
 
 COMMAND_TYPE = {"velocity": VelocityCommand, "altitude": AltitudeCommand}
-COMMAND_FIELD = {"velocity": "throttle", "altitude": "elevator"}
 READY_PERIOD = 0.005
 
 

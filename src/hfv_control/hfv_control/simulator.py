@@ -30,8 +30,6 @@ from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
 
-#: the command message's value field per channel (bags)
-COMMAND_FIELD = {"velocity": "throttle", "altitude": "elevator"}
 
 
 @lru_cache(maxsize=1)
@@ -240,6 +238,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
 def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
     """All topics of the run (state, reference, both commands, events, /clock) as an hfv bag."""
     from hfv_tools.bag_io import BagWriter
+    from hfv_tools.contract import (COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
+                                    TOPIC_EVENTS, TOPIC_REFERENCE, TOPIC_STATE)
 
     sc = res.scenario
     meta = {"source": "simulator", "mode": "offline", "scenario": sc.source, "scenario_name": sc.name,
@@ -262,19 +262,14 @@ def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
     with BagWriter(path, meta) as w:
         for k, t_ns in enumerate(ns):
             x = res.x[k]
-            w.write("/clock", t_ns, {})
-            w.write("/hfv/state", t_ns, {
-                "step": k, "velocity": x[0], "altitude": x[1], "flight_path_angle": x[2], "pitch": x[3],
-                "pitch_rate": x[4], "eta1": x[5], "eta1_dot": x[6], "eta2": x[7], "eta2_dot": x[8],
-                "angle_of_attack": res.alpha[k], "dynamic_pressure": res.qbar[k],
+            w.write(TOPIC_CLOCK, t_ns, {})
+            w.write(TOPIC_STATE, t_ns, {
+                "step": k, **dict(zip(STATE_X_FIELDS, x)), "angle_of_attack": res.alpha[k], "dynamic_pressure": res.qbar[k],
                 "uncertainty_factor": res.factor[k], "throttle_applied": res.Phi_applied[k],
                 "elevator_applied": res.de_applied[k], "throttle_clipped": bool(res.Phi_clipped[k]),
                 "elevator_clipped": bool(res.de_clipped[k])})
-            r = res.ref[k]
-            w.write("/hfv/reference", t_ns, {
-                "step": k, "velocity": r[0], "velocity_dot": r[1], "velocity_ddot": r[2], "altitude": r[3],
-                "altitude_dot": r[4], "altitude_ddot": r[5], "altitude_dddot": r[6], "altitude_ddddot": r[7]})
-            for ch, topic in (("velocity", "/hfv/velocity/command"), ("altitude", "/hfv/altitude/command")):
+            w.write(TOPIC_REFERENCE, t_ns, {"step": k, **dict(zip(REFERENCE_FIELDS, res.ref[k]))})
+            for ch, topic in TOPIC_COMMAND.items():
                 if k >= ncmd:  # the last state gets no command
                     break
                 fields = {"step": k, COMMAND_FIELD[ch]: res.command[ch][k], "law": res.law_name[ch][k],
@@ -283,4 +278,4 @@ def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
                     fields[key] = bool(v[k]) if key == "flight_path_command_clipped" else float(v[k])
                 w.write(topic, t_ns, fields)
             for e in ev_at.get(k, ()):
-                w.write("/hfv/events", t_ns, e)
+                w.write(TOPIC_EVENTS, t_ns, e)

@@ -121,7 +121,7 @@ class PlantNode(Node):
         self.readiness.expect(self.subs[1], 1)
         self.readiness.expect(self.pub_events, rec)
         self.readiness.expect(self.pub_clock, rec)
-        self.start_word = None if p["autostart"] else rt.stdin_word("start")
+        self.start_word = None if p["autostart"] else rt.stdin_word(rt.START_WORD)
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._ready_timer = self.create_timer(READY_PERIOD, self._poll_start, clock=self.steady)
         self._step_timer = None
@@ -190,7 +190,7 @@ class PlantNode(Node):
         if now - self._last_progress >= 0.25:
             self._last_progress = now
             wall = now - self.wall_start
-            rt.report("HFV_PROGRESS", self.get_name(),
+            rt.report(rt.PROGRESS, self.get_name(),
                       {"sim_time": self.plant.t, "rtf": self.plant.t / wall if wall > 0 else 0.0})
 
     def _end(self):
@@ -278,7 +278,7 @@ class PlantNode(Node):
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
         rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
-        rt.report("HFV_DONE", self.get_name(), self.stats())
+        rt.report(rt.DONE, self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
             self.run_stop.set("done")
 

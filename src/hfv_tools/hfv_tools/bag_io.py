@@ -19,14 +19,8 @@ from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, Qo
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
-TOPICS = {
-    "/hfv/state": "hfv_msgs/msg/State",
-    "/hfv/reference": "hfv_msgs/msg/Reference",
-    "/hfv/velocity/command": "hfv_msgs/msg/VelocityCommand",
-    "/hfv/altitude/command": "hfv_msgs/msg/AltitudeCommand",
-    "/hfv/events": "hfv_msgs/msg/Event",
-    "/clock": "rosgraph_msgs/msg/Clock",
-}
+from .contract import QOS, TOPICS
+
 HFV_TYPES = ("State", "Reference", "VelocityCommand", "AltitudeCommand", "Event")
 STORAGES = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
 # rosbag2 in Jazzy writes metadata version 8 (version 9 is Kilted's QoS serialization).
@@ -331,15 +325,16 @@ def run_label(metadata: dict, fallback: dict | None = None, path=None) -> str:
     return label + (" +swap" if metadata.get("swaps") else "")
 
 
+_POLICY = {"history": QosHistory, "reliability": QosReliability, "durability": QosDurability}
+
+
 def _qos_for(topic: str) -> list:
-    """Offered QoS recorded for a topic: RELIABLE/VOLATILE, KEEP_ALL (/clock: BEST_EFFORT)."""
+    """The QoS the graph offers on ``topic`` (hfv_tools.contract.QOS), for the bag's metadata:
+    what ``ros2 bag play`` then offers again."""
     infinite = QosTime(sec=2147483647, nsec=4294967295)
-    if topic == "/clock":
-        reliability, history = QosReliability.BEST_EFFORT, QosHistory.KEEP_LAST
-    else:
-        reliability, history = QosReliability.RELIABLE, QosHistory.KEEP_ALL
-    return [Qos(history=history, depth=1 if topic == "/clock" else 0, reliability=reliability,
-                durability=QosDurability.VOLATILE, deadline=infinite, lifespan=infinite,
+    q = QOS[topic]
+    policy = {key: getattr(enum, q[key].upper()) for key, enum in _POLICY.items()}
+    return [Qos(depth=q["depth"], **policy, deadline=infinite, lifespan=infinite,
                 liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=infinite,
                 avoid_ros_namespace_conventions=False)]
 

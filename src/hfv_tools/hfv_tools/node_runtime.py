@@ -31,26 +31,21 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-#: Depth of the data topics' histories: 100 s at 100 Hz. Deep, so that a slow recorder
-#: (RELIABLE) can lag far behind without the plant ever waiting for it or a sample being
-#: overwritten before it was acknowledged.
-DEPTH = 10000
+from .contract import (DONE, FINISHED, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
+                       TOPIC_REFERENCE, TOPIC_STATE)
 
-DATA_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DEPTH, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.VOLATILE)
-#: /hfv/reference is published ahead of need and kept for late joiners (a controller that
-#: matched after a window was sent still gets it).
-REFERENCE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DEPTH, reliability=ReliabilityPolicy.RELIABLE,
-                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
-#: Offered RELIABLE so that a reliable recorder gets every tick; rclpy's own /clock
-#: subscription (TimeSource, BEST_EFFORT depth 1) is compatible with it.
-CLOCK_QOS = DATA_QOS
+_POLICY = {"history": HistoryPolicy, "reliability": ReliabilityPolicy, "durability": DurabilityPolicy}
 
-TOPIC_STATE = "/hfv/state"
-TOPIC_REFERENCE = "/hfv/reference"
-TOPIC_COMMAND = {"velocity": "/hfv/velocity/command", "altitude": "/hfv/altitude/command"}
-TOPIC_EVENTS = "/hfv/events"
-TOPIC_CLOCK = "/clock"
+
+def qos_profile(topic: str) -> QoSProfile:
+    """The rclpy QoSProfile of a topic of the contract (hfv_tools.contract.QOS)."""
+    q = QOS[topic]
+    return QoSProfile(depth=q["depth"], **{key: getattr(enum, q[key].upper()) for key, enum in _POLICY.items()})
+
+
+DATA_QOS = qos_profile(TOPIC_STATE)
+REFERENCE_QOS = qos_profile(TOPIC_REFERENCE)
+CLOCK_QOS = qos_profile(TOPIC_CLOCK)
 
 #: How long a finished node waits for its readers (a lagging recorder) to acknowledge: a
 #: reliable writer that left earlier would take its unacknowledged data with it.
@@ -106,7 +101,7 @@ class Readiness:
     def check(self) -> bool:
         if not self.ready and not self.missing():
             self.ready = True
-            report("HFV_READY", self.node.get_name())
+            report(READY, self.node.get_name())
         return self.ready
 
 
@@ -144,7 +139,7 @@ def guard_teardown(node_names) -> None:
     apart from a failure by the HFV_FINISHED line and the signal.
     """
     for name in node_names:
-        report("HFV_FINISHED", name)
+        report(FINISHED, name)
     signal.signal(signal.SIGALRM, signal.SIG_DFL)
     signal.setitimer(signal.ITIMER_REAL, TEARDOWN_TIMEOUT)
 
