@@ -22,6 +22,7 @@ setup(
             "velocity_controller = hfv_control.velocity_controller_node:main",
             "altitude_controller = hfv_control.altitude_controller_node:main",
             "reference = hfv_control.reference_node:main",
+            "plant = hfv_control.plant_node:main",
         ],
     },
 )

@@ -3,14 +3,10 @@
 <package format="3">
   <name>hfv_plant</name>
   <version>0.1.0</version>
-  <description>Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization, and the plant node.</description>
+  <description>Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization and the plant side of the closed loop (hfv_plant.loop). No ROS: the plant node is hfv_control.plant_node.</description>
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
-  <exec_depend>hfv_msgs</exec_depend>
-  <exec_depend>hfv_tools</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

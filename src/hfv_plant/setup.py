@@ -15,11 +15,6 @@ setup(
     zip_safe=False,
     maintainer="hfv-ros maintainers",
     maintainer_email="maintainers@hfv-ros.org",
-    description="Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization, and the plant node.",
+    description="Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization.",
     license="Apache-2.0",
-    entry_points={
-        "console_scripts": [
-            "plant = hfv_plant.plant_node:main",
-        ],
-    },
 )

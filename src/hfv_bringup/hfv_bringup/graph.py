@@ -41,7 +41,7 @@ NODES = {  # name -> module run with python -m (process mode)
     "reference": "hfv_control.reference_node",
     "velocity_controller": "hfv_control.velocity_controller_node",
     "altitude_controller": "hfv_control.altitude_controller_node",
-    "plant": "hfv_plant.plant_node",
+    "plant": "hfv_control.plant_node",
 }
 #: The checkout this module runs from (src/hfv_bringup/hfv_bringup/graph.py), or None when
 #: it runs installed (e.g. ros2_ws/install/hfv_bringup/...): the children then import the
@@ -256,21 +256,15 @@ class RunConfig:
 
     def node_parameters(self) -> dict:
         """ROS parameters of each node (the params file's content)."""
-        sc = self.scenario
-        unc, lim = sc.uncertainty, sc.limits
+        # one scenario file for every node, read by the simulator's loader; only what the
+        # command line overrides is passed beside it
         common_control = {"scenario": self.scenario_path, "rate": self.rate, "duration": self.duration,
                           "expect_recorder": self.record}
         params = {
             "plant": {
-                "rate": self.rate, "duration": self.duration, "mode": self.mode, "rate_factor": self.rate_factor,
-                "substeps": int(sc.substeps), "V0": float(sc.initial.V), "h0": float(sc.initial.h),
-                "gamma0": float(sc.initial.gamma), "uncertainty": bool(self.uncertainty),
-                "uncertainty_start": float(unc.start), "uncertainty_amplitude": float(unc.amplitude),
-                "uncertainty_frequency": float(unc.frequency),
-                "Phi_min": float(lim.Phi_min), "Phi_max": float(lim.Phi_max),
-                "delta_e_min": float(lim.delta_e_min), "delta_e_max": float(lim.delta_e_max),
-                "clock_rate": self.clock_rate,
-                "autostart": False, "expect_recorder": self.record, "exit_when_done": True,
+                **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
+                "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
+                "autostart": False, "exit_when_done": True,
             },
             "reference": dict(common_control),
         }

@@ -31,7 +31,7 @@ from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityComma
 from hfv_control.channel import ChannelRunner
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
 from hfv_control.simulator import initial_inputs, law_factory
-from hfv_control.scenario import load_scenario
+from hfv_control.run_parameters import declare_run
 from hfv_tools import node_runtime as rt
 from hfv_tools.contract import COMMAND_FIELD
 
@@ -78,17 +78,15 @@ class ControllerNode(Node):
         kwargs["parameter_overrides"] = rt.sim_time_overrides(kwargs.get("parameter_overrides"))
         super().__init__(f"{self.channel}_controller", **kwargs)
         ch = self.channel
-        scenario_path = self.declare_parameter("scenario", "").value
-        self.scenario = load_scenario(scenario_path or None)
-        rate = self.declare_parameter("rate", float(self.scenario.rate)).value
-        self.dt = 1.0 / float(rate)
+        run = declare_run(self)
+        self.scenario = run.scenario
+        self.dt = run.dt
         default_law = self.scenario.laws[ch]
         law_name = self.declare_parameter(
             "law", default_law,
             ParameterDescriptor(type=ParameterType.PARAMETER_STRING,
                                 description=f"{ch} law, one of {', '.join(available_laws(ch))}; "
                                             "a change takes effect at the next step, bumplessly")).value
-        duration = float(self.declare_parameter("duration", float(self.scenario.duration)).value)
         swaps = self.declare_parameter(
             "swaps", [""], ParameterDescriptor(type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True,
                                                description="scheduled switches 'T=LAW' (t_k >= T)")).value
@@ -97,7 +95,7 @@ class ControllerNode(Node):
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
         #: trim inputs for a State whose applied inputs are NaN; computed (scipy) only then
         self.runner = ChannelRunner(ch, law_factory(self.scenario, ch, self.dt), law_name,
-                                    round(duration * float(rate)), own + parse_swaps(swaps, ch),
+                                    run.steps, own + parse_swaps(swaps, ch),
                                     functools.partial(initial_inputs, self.scenario))
         self.states = {}
         self.refs = {}

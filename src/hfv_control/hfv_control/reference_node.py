@@ -13,7 +13,7 @@ from rclpy.node import Node
 
 from hfv_msgs.msg import Reference
 from hfv_control.reference import ReferenceGenerator
-from hfv_control.scenario import load_scenario
+from hfv_control.run_parameters import declare_run
 from hfv_tools import node_runtime as rt
 
 READY_PERIOD = 0.005
@@ -27,17 +27,14 @@ class ReferenceNode(Node):
     def __init__(self, **kwargs):
         kwargs["parameter_overrides"] = rt.sim_time_overrides(kwargs.get("parameter_overrides"))
         super().__init__("reference", **kwargs)
-        scenario_path = self.declare_parameter("scenario", "").value
-        scenario = load_scenario(scenario_path or None)
-        rate = float(self.declare_parameter("rate", float(scenario.rate)).value)
-        duration = float(self.declare_parameter("duration", float(scenario.duration)).value)
+        run = declare_run(self)
         self.window = int(self.declare_parameter("window", 1000).value)
         rec = 1 if self.declare_parameter("expect_recorder", True).value else 0
         if self.window < 1:
             raise ValueError(f"reference: window must be >= 1 step, got {self.window}")
-        self.dt = 1.0 / rate
-        self.last = round(duration * rate)
-        self.generator = ReferenceGenerator(scenario)
+        self.dt = run.dt
+        self.last = run.steps
+        self.generator = ReferenceGenerator(run.scenario)
         self.next = 0
         self.pub = self.create_publisher(Reference, rt.TOPIC_REFERENCE, rt.REFERENCE_QOS)
         self.readiness = rt.Readiness(self)

@@ -13,6 +13,7 @@ stops at the last finite state and says so.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -58,6 +59,27 @@ def initial_state(scenario: Scenario) -> tuple:
 def initial_inputs(scenario: Scenario) -> tuple:
     """(Phi, delta_e) of the trim: what the vehicle held before t = 0."""
     return _trim_of(scenario)[1]
+
+
+def initial_condition(scenario: Scenario, plant_params=None) -> tuple:
+    """(x_0, inputs held before t = 0): the trim of ``plant_params`` (default: the shipped
+    model, cached) at the scenario's (V, h, gamma) within its limits."""
+    if plant_params is None:
+        return initial_state(scenario), initial_inputs(scenario)
+    ini = scenario.initial
+    tr = trim(ini.V, ini.h, plant_params, gamma=ini.gamma, limits=scenario.limits)
+    return tr.x, (tr.Phi, tr.delta_e)
+
+
+def make_plant(scenario: Scenario, uncertainty: bool | None = None, plant_params=None, rate: float | None = None,
+               coefficients=None) -> Plant:
+    """The scenario's plant: its eq. 60 (on/off: ``uncertainty``, default the scenario's;
+    ``coefficients``: the names it scales, default all), limits, rate and sub-steps."""
+    unc = scenario.uncertainty.make(uncertainty)
+    if coefficients:
+        unc = dataclasses.replace(unc, coefficients=frozenset(coefficients))
+    return Plant(plant_params or default_params(), uncertainty=unc, limits=scenario.limits,
+                 rate=scenario.rate if rate is None else rate, substeps=scenario.substeps)
 
 
 def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None):
@@ -159,14 +181,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         if s.channel not in CHANNELS:
             raise ValueError(f"swap {s}: unknown channel '{s.channel}'")
 
-    plant = Plant(plant_params or default_params(), uncertainty=scenario.uncertainty.make(unc_on),
-                  limits=scenario.limits, rate=rate, substeps=scenario.substeps)
-    if plant_params is None:
-        x0, inputs_before = initial_state(scenario), initial_inputs(scenario)
-    else:
-        tr = trim(scenario.initial.V, scenario.initial.h, plant_params, gamma=scenario.initial.gamma,
-                  limits=scenario.limits)
-        x0, inputs_before = tr.x, (tr.Phi, tr.delta_e)
+    plant = make_plant(scenario, unc_on, plant_params)
+    x0, inputs_before = initial_condition(scenario, plant_params)
     runners = {ch: ChannelRunner(ch, law_factory(scenario, ch, dt, (gains or {}).get(ch)), names[ch], n,
                                  [(s.t, s.law) for s in swaps if s.channel == ch], lambda: inputs_before)
                for ch in CHANNELS}

@@ -1,6 +1,8 @@
-"""The `plant` node: a thin ROS 2 shell over hfv_plant.plant.Plant.
+"""The `plant` node: a thin ROS 2 shell over the plant's side of the loop (hfv_plant.loop).
 
-Starts from trim at (V0, h0, gamma0) and publishes /hfv/state (step k, stamp t_k = k/rate)
+Takes its run from one scenario file (parameter ``scenario``, loaded as the simulator
+loads it; ``rate``, ``duration`` and ``uncertainty`` may override it; ``model_data`` and
+``uncertainty_coefficients`` change the truth model), starts from the scenario's trim and publishes /hfv/state (step k, stamp t_k = k/rate)
 each step, and /clock = t_k right after it on the steps where a tick of ``clock_rate`` (Hz
 of sim time; 0: every step) is due (state first: it is what the controllers wait for). Every
 message carries its own stamp, so nothing but the nodes' clocks depends on /clock; fewer
@@ -15,9 +17,10 @@ docs/architecture.md.
   zero-order hold of the latest commands; each step whose commands had not arrived is
   reported (Event kind 'late_command') and counted, never hidden.
 
-A non-finite command is never integrated: the last good value of that channel is held and
-an Event of kind 'fault' says so. The node takes its parameters explicitly (no scenario
-file: hfv_plant does not depend on hfv_control); run_graph passes the scenario's values.
+What a bad or missing command does and when the run ends are the loop's rules
+(hfv_plant.loop.PlantLoop): a non-finite command is held at the last good one and reported
+(Event 'fault'); a departure publishes its last state and an Event 'departure' with the
+verdict, which HFV_DONE carries too (run_graph then exits with contract.EXIT_DEPARTED).
 
 The run starts once every endpoint has matched its peers (and, with ``autostart:=false``,
 once the supervisor writes ``start`` on stdin); after the last state x_N (N = duration*rate;
@@ -34,12 +37,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
-from hfv_plant.actuators import ActuatorLimits
-from hfv_plant.params import load_params
+from hfv_control.run_parameters import declare_run
+from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import PlantLoop
-from hfv_plant.plant import Plant
-from hfv_plant.trim import trim
-from hfv_plant.uncertainty import Uncertainty
+from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
 
 #: Wall-clock period of the readiness check before the start.
@@ -67,13 +68,10 @@ class PlantNode(Node):
     def __init__(self, **kwargs):
         kwargs["parameter_overrides"] = rt.sim_time_overrides(kwargs.get("parameter_overrides"))
         super().__init__("plant", **kwargs)
+        run = declare_run(self)
+        sc = run.scenario
         p = {name: self.declare_parameter(name, default).value for name, default in (
-            ("rate", 100.0), ("duration", 100.0), ("mode", "lockstep"), ("rate_factor", 1.0),
-            ("substeps", 2), ("V0", 7846.4), ("h0", 85000.0), ("gamma0", 0.0),
-            ("uncertainty", True), ("uncertainty_start", 50.0), ("uncertainty_amplitude", 0.4),
-            ("uncertainty_frequency", 0.1 * math.pi),
-            ("Phi_min", ActuatorLimits.Phi_min), ("Phi_max", ActuatorLimits.Phi_max),
-            ("delta_e_min", ActuatorLimits.delta_e_min), ("delta_e_max", ActuatorLimits.delta_e_max),
+            ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True))}
         if p["mode"] not in ("lockstep", "realtime"):
@@ -81,25 +79,21 @@ class PlantNode(Node):
         if not (p["rate_factor"] > 0 and math.isfinite(p["rate_factor"])):
             raise ValueError(f"plant: rate_factor must be a positive number, got {p['rate_factor']!r}")
         clock_rate = float(p["clock_rate"])
-        if not (0.0 <= clock_rate <= float(p["rate"])):
+        if not (0.0 <= clock_rate <= run.rate):
             raise ValueError(f"plant: clock_rate must be 0 (every step) or a rate in Hz up to rate "
-                             f"({p['rate']}), got {p['clock_rate']!r}")
+                             f"({run.rate}), got {p['clock_rate']!r}")
         #: /clock ticks per step: a tick is due at step k when k*q crosses an integer
-        self.clock_per_step = clock_rate / float(p["rate"]) if clock_rate else 1.0
+        self.clock_per_step = clock_rate / run.rate if clock_rate else 1.0
         self.clock_published = 0
         self.mode = p["mode"]
         self.rate_factor = float(p["rate_factor"])
         # model_data: another data file for the plant (the truth); the controllers keep their own
         # nominal model. uncertainty_coefficients: comma-separated names; empty = all of eq. 60.
-        params = load_params(p["model_data"] or None)
+        params = load_params(p["model_data"]) if p["model_data"] else None
         names = [n.strip() for n in str(p["uncertainty_coefficients"]).split(",") if n.strip()]
-        unc = Uncertainty(start=p["uncertainty_start"], amplitude=p["uncertainty_amplitude"],
-                          frequency=p["uncertainty_frequency"], enabled=bool(p["uncertainty"]),
-                          **({"coefficients": frozenset(names)} if names else {}))
-        limits = ActuatorLimits(p["Phi_min"], p["Phi_max"], p["delta_e_min"], p["delta_e_max"])
-        self.plant = Plant(params, uncertainty=unc, limits=limits, rate=float(p["rate"]), substeps=int(p["substeps"]))
-        self.steps = round(float(p["duration"]) * self.plant.rate)
-        self.trim = trim(float(p["V0"]), float(p["h0"]), params, gamma=float(p["gamma0"]), limits=limits)  # as the simulator
+        self.plant = make_plant(sc, bool(p["uncertainty"]), params, run.rate, names)
+        self.steps = run.steps
+        self.x0, self.held = initial_condition(sc, params)  # as the simulator
         self.loop = PlantLoop(self.plant, self.steps)
         self.exit_when_done = bool(p["exit_when_done"])
 
@@ -151,7 +145,7 @@ class PlantNode(Node):
         self.started = True
         self.destroy_timer(self._ready_timer)
         self.wall_start = time.perf_counter()
-        self._publish(self.loop.reset(self.trim.x, self.trim.u))
+        self._publish(self.loop.reset(self.x0, self.held))
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
