@@ -8,7 +8,7 @@ import signal
 import pytest
 
 from ros.graph_support import domain_of, fifo_permitted, kill_group, processes_in_domain, run_script, start_script
-from hfv_bringup.graph import cpu_assignment
+from hfv_bringup.scheduling import cpu_assignment
 from ros.support import require_ros
 
 DT = 0.01
@@ -166,7 +166,8 @@ def _teardown_child(tmp_path, after_finished: str):
     import sys
     import time
 
-    from hfv_bringup.graph import Child, Graph, child_env
+    from hfv_bringup.graph import Graph
+    from hfv_bringup.processes import Child, child_env
 
     graph = Graph(None, 0, tmp_path, quiet=True)
     code = ("from hfv_tools import node_runtime as rt\n"

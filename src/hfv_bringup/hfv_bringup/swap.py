@@ -36,7 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def find_domain(requested: int | None) -> int:
-    from hfv_bringup.graph import GRAPHS_DIR, active_graphs
+    from hfv_bringup.domains import GRAPHS_DIR, active_graphs
 
     if requested is not None:
         return requested

@@ -1,0 +1,208 @@
+"""run_graph's command line and the configuration of one run (what each node is told)."""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import time
+from pathlib import Path
+
+from hfv_tools.contract import CHANNELS, TOPIC_EVENTS, TOPICS
+
+from .errors import GraphError
+
+NODES = {  # name -> module run with python -m (process mode)
+    "recorder": "hfv_tools.recorder_node",
+    "reference": "hfv_control.reference_node",
+    "velocity_controller": "hfv_control.velocity_controller_node",
+    "altitude_controller": "hfv_control.altitude_controller_node",
+    "plant": "hfv_control.plant_node",
+}
+#: Publishers the recorder waits for before it reports ready (the events: plant and controllers).
+RECORDER_EXPECTS = {topic: 3 if topic == TOPIC_EVENTS else 1 for topic in TOPICS}
+#: /clock rate unless --clock-rate says otherwise (measured: docs/graph.md): fewer wake-ups
+#: of the five /clock readers, a faster lockstep flight and a lower realtime latency.
+CLOCK_RATE = 20.0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="run_graph.py",
+        description="Fly the flexible hypersonic vehicle as a ROS 2 graph (plant, reference, "
+                    "velocity and altitude controllers, recorder), record the run as a bag and "
+                    "print its score. See docs/graph.md.")
+    p.add_argument("--scenario", metavar="FILE", help="scenario YAML (default: the paper's, hfv_control/scenarios/paper.yaml)")
+    p.add_argument("--law", metavar="LAW", help="law of both channels (e.g. hb, tbc); default: the scenario's")
+    p.add_argument("--velocity-law", metavar="LAW", help="law of the velocity channel (overrides --law)")
+    p.add_argument("--altitude-law", metavar="LAW", help="law of the altitude channel (overrides --law)")
+    p.add_argument("--no-uncertainty", action="store_true", help="fly the nominal model (eq. 60 uncertainty off)")
+    p.add_argument("--duration", type=float, metavar="S", help="simulated seconds (default: the scenario's)")
+    p.add_argument("--rate", type=float, metavar="HZ", help="plant rate (default: the scenario's, 100 Hz)")
+    p.add_argument("--bag", metavar="PATH", help="bag directory to create (default: runs/<YYYYmmdd-HHMMSS>-<vlaw>-<alaw>/ "
+                                                  "under the current directory)")
+    p.add_argument("--swap", action="append", default=[], metavar="T:CHANNEL=LAW",
+                   help="scheduled switch of law at the first step with t >= T s; CHANNEL is velocity, "
+                        "altitude or both (repeatable), e.g. --swap 40:altitude=tbc")
+    p.add_argument("--realtime", action="store_true",
+                   help="step on a wall-clock timer at rate*rate-factor, holding the latest commands "
+                        "(late commands are counted and reported); default: lockstep (step k waits for "
+                        "both commands of step k: deterministic, equal to the offline simulator)")
+    p.add_argument("--rate-factor", type=float, default=1.0, metavar="F",
+                   help="realtime only: wall-clock speed-up (1 = real time, 2 = twice as fast)")
+    p.add_argument("--clock-rate", type=float, metavar="HZ",
+                   help="sim-time rate of /clock, published right after the state on the steps where a tick "
+                        "is due (the state stays at the full rate, every message keeps its own stamp); "
+                        f"1 .. --rate; default: {CLOCK_RATE:g} Hz (fewer wake-ups of the five /clock readers: "
+                        "a faster lockstep flight, lower realtime latency)")
+    p.add_argument("--domain", type=int, metavar="ID", help="ROS domain id 1..232 (default: a free one, printed)")
+    p.add_argument("--composed", action="store_true",
+                   help="all five nodes in one process on one executor (same node code, same results, faster)")
+    p.add_argument("--no-rt-priority", action="store_true",
+                   help="do not run the plant and the controllers (and, below them, the recorder) SCHED_FIFO (by default they are, where the "
+                        "system permits: in realtime lower latency and fewer late commands, in lockstep a faster "
+                        "flight; not in --composed lockstep)")
+    p.add_argument("--no-cpu-pinning", action="store_true",
+                   help="lockstep: do not pin the plant and the controllers to CPUs (by default, with 2 or more "
+                        "CPUs, each of their processes runs on one CPU: plant and velocity controller on the first, "
+                        "altitude controller on the second, on 3 or more CPUs one each: a much faster flight; not "
+                        "in realtime, where it costs latency, nor in --composed mode)")
+    p.add_argument("--no-record", action="store_true",
+                   help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
+                        "your own)")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--stats-json", metavar="FILE",
+                   help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
+                        "as JSON to FILE (benchmarks/graph.py uses it)")
+    return p
+
+
+def parse_swap(text: str) -> list:
+    """'T:CHANNEL=LAW' -> [(channel, T, LAW)] (CHANNEL 'both' gives two)."""
+    m = re.fullmatch(r"\s*([0-9.eE+-]+)\s*:\s*(velocity|altitude|both)\s*=\s*(\w+)\s*", text)
+    if not m:
+        raise GraphError(f"--swap {text!r}: expected T:CHANNEL=LAW, e.g. 40:altitude=tbc "
+                         "(CHANNEL velocity, altitude or both)")
+    t = float(m.group(1))
+    if not math.isfinite(t) or t < 0:
+        raise GraphError(f"--swap {text!r}: T must be a time >= 0 s")
+    channels = CHANNELS if m.group(2) == "both" else (m.group(2),)
+    return [(ch, t, m.group(3)) for ch in channels]
+
+class RunConfig:
+    """Everything a run needs, resolved from the command line and the scenario."""
+
+    def __init__(self, args: argparse.Namespace):
+        from hfv_control.laws import available_laws
+        from hfv_control.scenario import load_scenario
+
+        try:
+            self.scenario = load_scenario(args.scenario)
+        except Exception as exc:
+            raise GraphError(f"cannot load the scenario: {exc}") from None
+        self.scenario_path = str(Path(args.scenario).resolve()) if args.scenario else ""
+        sc = self.scenario
+        self.rate = float(args.rate if args.rate is not None else sc.rate)
+        self.duration = float(args.duration if args.duration is not None else sc.duration)
+        if not (self.rate > 0 and math.isfinite(self.rate)):
+            raise GraphError(f"--rate must be a positive number of Hz, got {self.rate}")
+        if not (self.duration > 0 and math.isfinite(self.duration)):
+            raise GraphError(f"--duration must be a positive number of seconds, got {self.duration}")
+        self.laws = {}
+        for ch in CHANNELS:
+            law = getattr(args, f"{ch}_law") or args.law or sc.laws[ch]
+            if law not in available_laws(ch):
+                raise GraphError(f"unknown {ch} law '{law}'; available: {', '.join(available_laws(ch))}")
+            self.laws[ch] = law
+        # --swap replaces the scenario's swaps (as in scripts/simulate.py)
+        self.cli_swaps = bool(args.swap)
+        self.swaps = {ch: [] for ch in CHANNELS}
+        if not self.cli_swaps:
+            for s in self.scenario.swaps:
+                self.swaps[s.channel].append((s.t, s.law))
+        for text in args.swap:
+            for ch, t, law in parse_swap(text):
+                if law not in available_laws(ch):
+                    raise GraphError(f"--swap {text!r}: unknown {ch} law '{law}'; "
+                                     f"available: {', '.join(available_laws(ch))}")
+                self.swaps[ch].append((t, law))
+        self.uncertainty = sc.uncertainty.enabled and not args.no_uncertainty
+        self.realtime = bool(args.realtime)
+        self.rate_factor = float(args.rate_factor)
+        if not (self.rate_factor > 0 and math.isfinite(self.rate_factor)):
+            raise GraphError(f"--rate-factor must be a positive number, got {self.rate_factor}")
+        self.clock_rate = float(args.clock_rate if args.clock_rate is not None else min(CLOCK_RATE, self.rate))
+        if not (1.0 <= self.clock_rate <= self.rate):
+            raise GraphError(f"--clock-rate must be between 1 Hz and the plant rate ({self.rate:g} Hz), "
+                             f"got {self.clock_rate:g}")
+        self.composed = bool(args.composed)
+        self.rt_priority = not args.no_rt_priority
+        #: lockstep only: in realtime the velocity controller then waits for the plant's
+        #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
+        self.cpu_pinning = not args.no_cpu_pinning and not self.composed and not self.realtime
+        self.record = not args.no_record
+        #: Every node started reports HFV_READY once its endpoints have matched their peers.
+        self.nodes = [name for name in NODES if self.record or name != "recorder"]
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        self.bag = None
+        if args.bag and not self.record:
+            raise GraphError("--bag and --no-record contradict each other")
+        if self.record:
+            self.bag = Path(args.bag) if args.bag else Path.cwd() / "runs" / f"{stamp}-{self.laws['velocity']}-{self.laws['altitude']}"
+            if self.bag.exists():
+                raise GraphError(f"bag path {self.bag} exists already: choose another --bag")
+
+    @property
+    def mode(self) -> str:
+        return "realtime" if self.realtime else "lockstep"
+
+    def all_swaps(self) -> list:
+        """The run's swaps (the scenario's, or --swap's), as 'T:CHANNEL=LAW' in time order."""
+        swaps = [(t, ch, law) for ch in CHANNELS for t, law in self.swaps[ch]]
+        return [f"{t:g}:{ch}={law}" for t, ch, law in sorted(swaps)]
+
+    def metadata(self) -> dict:
+        sc = self.scenario
+        return {
+            "source": "graph", "mode": self.mode, "scenario": self.scenario_path or "paper",
+            "scenario_name": getattr(sc, "name", ""), "rate": self.rate, "duration": self.duration,
+            "laws": dict(self.laws), "swaps": self.all_swaps(),
+            "uncertainty": self.uncertainty, "uncertainty_start": sc.uncertainty.start,
+            "rate_factor": self.rate_factor if self.realtime else None, "composed": self.composed,
+            "clock_rate": self.clock_rate,
+        }
+
+    def node_parameters(self) -> dict:
+        """ROS parameters of each node (the params file's content)."""
+        # one scenario file for every node, read by the simulator's loader; only what the
+        # command line overrides is passed beside it
+        common_control = {"scenario": self.scenario_path, "rate": self.rate, "duration": self.duration,
+                          "expect_recorder": self.record}
+        params = {
+            "plant": {
+                **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
+                "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
+                "autostart": False, "exit_when_done": True,
+            },
+            "reference": dict(common_control),
+        }
+        if self.record:
+            params["recorder"] = {"bag_path": str(self.bag), "storage": "mcap",
+                                  "metadata_json": json.dumps(self.metadata(), sort_keys=True),
+                                  "expect_publishers": [f"{topic}={n}" for topic, n in RECORDER_EXPECTS.items()]}
+        for ch in CHANNELS:
+            p = dict(common_control, law=self.laws[ch], scenario_swaps=False)
+            if self.swaps[ch]:
+                p["swaps"] = [f"{t!r}={law}" for t, law in self.swaps[ch]]
+            params[f"{ch}_controller"] = p
+        return params
+
+
+def write_params_file(params: dict, folder: Path) -> Path:
+    """A ROS 2 parameters YAML with one section per node."""
+    import yaml
+
+    path = folder / "params.yaml"
+    path.write_text(yaml.safe_dump({name: {"ros__parameters": p} for name, p in params.items()},
+                                   default_flow_style=False))
+    return path
