@@ -1,10 +1,8 @@
 """Realtime and lockstep give the same scores: equal when no command was late, and within a
 stated tolerance when some were (a late command holds the previous one for a step).
 
-Tolerance, from the measured 100 s paper scenario at --rate-factor 2 (15 of 20000 commands
-late): every score line within 1e-4 relative of the lockstep run. The test flies 8 s at 2x
-and allows 2 % relative plus an absolute floor (0.002 ft/s, 0.02 ft, 1e-4 for the commands'
-total variation), wide enough for a loaded CI machine with many more late commands.
+The test flies 8 s at 2x and allows 2 % relative plus an absolute floor (TOLERANCE), wide
+enough for a loaded CI machine with many late commands; README.md quotes this tolerance.
 """
 import json
 

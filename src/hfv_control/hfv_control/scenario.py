@@ -40,9 +40,9 @@ class UncertaintySettings:
     """Eq. 60: C = C0 (1 + amplitude sin(frequency t)) for t > start when enabled."""
 
     enabled: bool = True
-    start: float = 50.0
-    amplitude: float = 0.4
-    frequency: float = 0.1 * math.pi
+    start: float = Uncertainty.start          # eq. 60's defaults: hfv_plant.uncertainty
+    amplitude: float = Uncertainty.amplitude
+    frequency: float = Uncertainty.frequency
 
     def make(self, enabled: bool | None = None) -> Uncertainty:
         on = self.enabled if enabled is None else bool(enabled)
@@ -168,9 +168,9 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     if not isinstance(enabled, bool):
         raise ScenarioError(f"{source}: uncertainty.enabled must be true or false, got {enabled!r}")
     w = f"{source}: uncertainty"
-    unc = UncertaintySettings(enabled, _num(u, "start", w, default=50.0, nonneg=True),
-                              _num(u, "amplitude", w, default=0.4, nonneg=True),
-                              _num(u, "frequency", w, default=0.1 * math.pi, nonneg=True))
+    unc = UncertaintySettings(enabled, _num(u, "start", w, default=Uncertainty.start, nonneg=True),
+                              _num(u, "amplitude", w, default=Uncertainty.amplitude, nonneg=True),
+                              _num(u, "frequency", w, default=Uncertainty.frequency, nonneg=True))
     try:
         unc.make()
     except ValueError as exc:
