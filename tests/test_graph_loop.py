@@ -73,3 +73,17 @@ def test_a_nan_command_is_held_and_reported_on_both_sides(tmp_path, composed):
     assert a["/hfv/state"][31]["throttle_applied"] == a["/hfv/state"][30]["throttle_applied"]
     assert [(e["step"], e["kind"], e["channel"]) for e in a["loop"]] == [(30, "fault", "velocity")]
     assert differences(a, b) == []
+
+
+@pytest.mark.parametrize("composed", [False, True], ids=["process", "composed"])
+def test_a_scheduled_swap_gives_the_same_bag_and_status_on_both_sides(tmp_path, composed):
+    require_ros()
+    scenario = _scenario(tmp_path, "swap", swaps=[{"t": 0.25, "channel": "altitude", "law": "tbc"},
+                                                  {"t": 0.4, "channel": "velocity", "law": "tbc"}])
+    sim, graph = _both(tmp_path, scenario, "0.6", composed)
+    assert sim.returncode == graph.returncode == 0, (sim.stderr, graph.stderr)
+    a, b = by_step(tmp_path / "graph"), by_step(tmp_path / "sim")
+    assert [(e["step"], e["channel"], e["to_law"]) for e in sorted(a["switch"], key=lambda e: e["step"])] == [
+        (25, "altitude", "tbc"), (40, "velocity", "tbc")]
+    assert a["/hfv/altitude/command"][24]["law"] == "hb" and a["/hfv/altitude/command"][25]["law"] == "tbc"
+    assert differences(a, b) == []

@@ -20,8 +20,11 @@ _DEG_PER_RAD = 180.0 / math.pi
 
 
 def is_finite(x):
-    """True where x is a finite number (x - x is 0 for finite x, NaN for NaN and +-inf)."""
-    return (x - x) == 0.0
+    """True where x is a finite number (for a float: x - x is 0 unless x is NaN or +-inf,
+    the cheapest test in the scalar hot path; for an array: np.isfinite, the same answer)."""
+    if isinstance(x, float):
+        return x - x == 0.0
+    return np.isfinite(x)
 
 
 def clip(value, low, high):
