@@ -224,8 +224,6 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
-    if stats.get("failure"):
-        failure = failure or stats["failure"]
     if failed:
         for c in failed:
             rc = c.proc.returncode

@@ -94,7 +94,9 @@ def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None 
 @dataclass
 class SimResult:
     """Per-step arrays of one run. States and references have N+1 entries (steps 0..N),
-    commands N (u_k for k < N). ``diverged`` runs are cut at the last finite state."""
+    commands N (u_k for k < N). A departed run (``diverged``: its verdict) ends at its last
+    state, which gets no command; if the integration itself left the model's domain, the
+    last state's command was sent (as in the graph) and is kept."""
 
     scenario: Scenario
     laws: dict
@@ -203,7 +205,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
     vel, alt = runners["velocity"], runners["altitude"]
     clock = time.perf_counter
     wall0 = clock()
-    last_k = n
+    last_k = n_cmd = n
     for k in range(n + 1):
         X[k] = r.x
         aux[k] = (r.alpha, r.qbar, r.factor, r.Phi_applied, r.de_applied)
@@ -212,7 +214,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         rk = refgen.sample(k, r.t)
         ref[k] = rk[2:]
         if loop.over:
-            last_k = k
+            last_k = n_cmd = k
             break
         c0 = clock()
         cv = vel.step(s, rk)
@@ -231,8 +233,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
                 events.append(c.switch._asdict())
         r, ev = loop.advance(cv.command.value, ca.command.value, (cv.law, ca.law))
         plant_events += ev
-        if r is None:  # left the model's domain while integrating: step k is the last state
-            last_k = k
+        if r is None:  # left the model's domain while integrating: x_k is the last state, u_k was sent
+            last_k, n_cmd = k, k + 1
             break
     wall = clock() - wall0
     m = last_k + 1
@@ -241,10 +243,10 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         uncertainty=unc_on, dt=dt, t=np.arange(m) * dt, x=X[:m], alpha=aux[:m, 0], qbar=aux[:m, 1],
         factor=aux[:m, 2], Phi_applied=aux[:m, 3], de_applied=aux[:m, 4], Phi_clipped=clip[:m, 0],
         de_clipped=clip[:m, 1], ref=ref[:m],
-        command={ch: cmd[ch][:last_k] for ch in CHANNELS}, saturated={ch: sat[ch][:last_k] for ch in CHANNELS},
-        law_name={ch: law_name[ch][:last_k] for ch in CHANNELS},
-        diagnostics={ch: {k: v[:last_k] for k, v in diag[ch].items()} for ch in CHANNELS},
-        compute_time={ch: ctime[ch][:last_k] for ch in CHANNELS}, events=events, diverged=loop.verdict,
+        command={ch: cmd[ch][:n_cmd] for ch in CHANNELS}, saturated={ch: sat[ch][:n_cmd] for ch in CHANNELS},
+        law_name={ch: law_name[ch][:n_cmd] for ch in CHANNELS},
+        diagnostics={ch: {k: v[:n_cmd] for k, v in diag[ch].items()} for ch in CHANNELS},
+        compute_time={ch: ctime[ch][:n_cmd] for ch in CHANNELS}, events=events, diverged=loop.verdict,
         plant_events=plant_events, faults=loop.faults, wall_time=wall)
     if bag is not None:
         write_bag(res, bag, bag_metadata)
