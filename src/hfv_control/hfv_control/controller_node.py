@@ -33,7 +33,7 @@ from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available
 from hfv_control.simulator import initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
 from hfv_tools import node_runtime as rt
-from hfv_tools.contract import COMMAND_FIELD
+from hfv_tools.contract import COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS
 
 COMMAND_TYPE = {"velocity": VelocityCommand, "altitude": AltitudeCommand}
 READY_PERIOD = 0.005
@@ -59,14 +59,12 @@ def parse_swaps(entries, channel: str) -> list:
 
 def plant_state(m: State, dt: float) -> PlantState:
     """x_k from a State message; t_k = k*dt as the plant computes it."""
-    return PlantState(m.step, m.step * dt, m.velocity, m.altitude, m.flight_path_angle, m.pitch,
-                      m.pitch_rate, m.eta1, m.eta1_dot, m.eta2, m.eta2_dot, m.angle_of_attack,
+    return PlantState(m.step, m.step * dt, *[getattr(m, name) for name in STATE_X_FIELDS], m.angle_of_attack,
                       m.dynamic_pressure, m.uncertainty_factor, m.throttle_applied, m.elevator_applied)
 
 
 def reference_sample(m: Reference, dt: float) -> ReferenceSample:
-    return ReferenceSample(m.step, m.step * dt, m.velocity, m.velocity_dot, m.velocity_ddot, m.altitude,
-                           m.altitude_dot, m.altitude_ddot, m.altitude_dddot, m.altitude_ddddot)
+    return ReferenceSample(m.step, m.step * dt, *[getattr(m, name) for name in REFERENCE_FIELDS])
 
 
 class ControllerNode(Node):

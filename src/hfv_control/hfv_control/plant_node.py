@@ -42,6 +42,7 @@ from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
+from hfv_tools.contract import STATE_X_FIELDS
 
 #: Wall-clock period of the readiness check before the start.
 READY_PERIOD = 0.005
@@ -155,8 +156,8 @@ class PlantNode(Node):
         m = State()
         rt.set_step_stamp(m.header.stamp, r.step, self.plant.dt)
         m.step = r.step
-        (m.velocity, m.altitude, m.flight_path_angle, m.pitch, m.pitch_rate,
-         m.eta1, m.eta1_dot, m.eta2, m.eta2_dot) = r.x
+        for name, value in zip(STATE_X_FIELDS, r.x):
+            setattr(m, name, value)
         m.angle_of_attack = r.alpha
         m.dynamic_pressure = r.qbar
         m.uncertainty_factor = r.factor

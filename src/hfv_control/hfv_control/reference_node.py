@@ -15,6 +15,7 @@ from hfv_msgs.msg import Reference
 from hfv_control.reference import ReferenceGenerator
 from hfv_control.run_parameters import declare_run
 from hfv_tools import node_runtime as rt
+from hfv_tools.contract import REFERENCE_FIELDS
 
 READY_PERIOD = 0.005
 #: Wall-clock period of the look at the sim time. Polling the node's clock (which follows
@@ -66,8 +67,8 @@ class ReferenceNode(Node):
             m = Reference()
             rt.set_step_stamp(m.header.stamp, k, dt)
             m.step = k
-            (m.velocity, m.velocity_dot, m.velocity_ddot, m.altitude, m.altitude_dot, m.altitude_ddot,
-             m.altitude_dddot, m.altitude_ddddot) = r[2:]
+            for name, value in zip(REFERENCE_FIELDS, r[2:]):
+                setattr(m, name, value)
             self.pub.publish(m)
             self.next = k + 1
 
