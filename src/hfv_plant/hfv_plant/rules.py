@@ -17,6 +17,7 @@ import numpy as np
 ENVELOPE_DEG = {"alpha": 30.0, "gamma": 30.0, "theta": 45.0}
 #: math.degrees' factor: the test is made in degrees, as the verdict reports it
 _DEG_PER_RAD = 180.0 / math.pi
+_ALPHA, _GAMMA, _THETA = ENVELOPE_DEG["alpha"], ENVELOPE_DEG["gamma"], ENVELOPE_DEG["theta"]
 
 
 def is_finite(x):
@@ -41,9 +42,12 @@ def clip(value, low, high):
 
 
 def outside_envelope(alpha, gamma, theta):
-    """True where any of |alpha|, |gamma|, |theta| (rad) exceeds ENVELOPE_DEG."""
-    e, d = ENVELOPE_DEG, _DEG_PER_RAD
-    return (abs(alpha * d) > e["alpha"]) | (abs(gamma * d) > e["gamma"]) | (abs(theta * d) > e["theta"])
+    """True where any of |alpha|, |gamma|, |theta| (rad) exceeds ENVELOPE_DEG (floats: the
+    same comparisons, short-circuited: the scalar loop asks it three times a step)."""
+    d = _DEG_PER_RAD
+    if isinstance(alpha, float):
+        return abs(alpha * d) > _ALPHA or abs(gamma * d) > _GAMMA or abs(theta * d) > _THETA
+    return (abs(alpha * d) > _ALPHA) | (abs(gamma * d) > _GAMMA) | (abs(theta * d) > _THETA)
 
 
 def envelope_breach(alpha: float, gamma: float, theta: float) -> str:
