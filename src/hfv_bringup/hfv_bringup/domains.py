@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .errors import GraphError
 
-#: The checkout this module runs from (src/hfv_bringup/hfv_bringup/graph.py), or None when
+#: The checkout this module runs from (src/hfv_bringup/hfv_bringup/domains.py), or None when
 #: it runs installed (e.g. ros2_ws/install/hfv_bringup/...): the children then import the
 #: installed packages, and run files go to $ROS_HOME/hfv_graphs (default ~/.ros/hfv_graphs).
 _CHECKOUT = Path(__file__).resolve().parents[3]
