@@ -13,8 +13,9 @@ from rclpy.node import Node
 
 from hfv_msgs.msg import Reference
 from hfv_control.reference import ReferenceGenerator
-from hfv_control.scenario import load_scenario
+from hfv_control.run_parameters import declare_run
 from hfv_tools import node_runtime as rt
+from hfv_tools.contract import REFERENCE_FIELDS
 
 READY_PERIOD = 0.005
 #: Wall-clock period of the look at the sim time. Polling the node's clock (which follows
@@ -27,17 +28,14 @@ class ReferenceNode(Node):
     def __init__(self, **kwargs):
         kwargs["parameter_overrides"] = rt.sim_time_overrides(kwargs.get("parameter_overrides"))
         super().__init__("reference", **kwargs)
-        scenario_path = self.declare_parameter("scenario", "").value
-        scenario = load_scenario(scenario_path or None)
-        rate = float(self.declare_parameter("rate", float(scenario.rate)).value)
-        duration = float(self.declare_parameter("duration", float(scenario.duration)).value)
+        run = declare_run(self)
         self.window = int(self.declare_parameter("window", 1000).value)
         rec = 1 if self.declare_parameter("expect_recorder", True).value else 0
         if self.window < 1:
             raise ValueError(f"reference: window must be >= 1 step, got {self.window}")
-        self.dt = 1.0 / rate
-        self.last = round(duration * rate)
-        self.generator = ReferenceGenerator(scenario)
+        self.dt = run.dt
+        self.last = run.steps
+        self.generator = ReferenceGenerator(run.scenario)
         self.next = 0
         self.pub = self.create_publisher(Reference, rt.TOPIC_REFERENCE, rt.REFERENCE_QOS)
         self.readiness = rt.Readiness(self)
@@ -69,8 +67,8 @@ class ReferenceNode(Node):
             m = Reference()
             rt.set_step_stamp(m.header.stamp, k, dt)
             m.step = k
-            (m.velocity, m.velocity_dot, m.velocity_ddot, m.altitude, m.altitude_dot, m.altitude_ddot,
-             m.altitude_dddot, m.altitude_ddddot) = r[2:]
+            for name, value in zip(REFERENCE_FIELDS, r[2:]):
+                setattr(m, name, value)
             self.pub.publish(m)
             self.next = k + 1
 
