@@ -203,3 +203,40 @@ def test_flat_memory(tmp_path, monkeypatch):
             counts.append(bag.message_count)
     per_message = (peaks[1] - peaks[0]) / (counts[1] - counts[0])
     assert per_message < 16, f"peak memory grows with the bag: {peaks} for {counts} messages"
+
+
+def _assert_same_score(a, b, path="score"):
+    """Equal dicts: strings, ints and bools exactly, floats to 1e-12 relative (the two
+    accumulate the same samples in different blocks, so sums may differ in the last bits)."""
+    if isinstance(a, dict):
+        assert set(a) == set(b), f"{path}: keys {sorted(set(a) ^ set(b))}"
+        for k in a:
+            _assert_same_score(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, float) and isinstance(b, float):
+        assert (a != a and b != b) or a == pytest.approx(b, rel=1e-12, abs=1e-300), f"{path}: {a} != {b}"
+    else:
+        assert a == b and type(a) is type(b), f"{path}: {a!r} != {b!r}"
+
+
+@pytest.mark.parametrize("case", ["swap", "diverges"])
+def test_score_result_equals_score_of_its_bag(case, tmp_path):
+    """score_result(SimResult) gives the dict score_bag gives for the bag of the same run
+    (but bag and metadata): a 60 s run across the uncertainty onset with a swap, and a run
+    of the paper's printed altitude gains, which diverges (its bounded verdict and partial
+    phases included)."""
+    from hfv_control.scenario import load_scenario
+    from hfv_control.simulator import simulate
+
+    sc = load_scenario()
+    if case == "swap":
+        res = simulate(sc, duration=60.0, swaps=[(30.0, "altitude", "tbc")], bag=str(tmp_path / "bag"))
+    else:
+        res = simulate(sc, duration=20.0, gains={"altitude": {"hb": {"gain_set": "paper"}}},
+                       bag=str(tmp_path / "bag"))
+        assert res.diverged
+    from_bag = score.score_bag(tmp_path / "bag")
+    mine = score.score_result(res)
+    for r in (from_bag, mine):
+        r.pop("bag"), r.pop("metadata")
+    _assert_same_score(mine, from_bag)
+    assert mine["bounded"]["ok"] is (case == "swap")

@@ -45,71 +45,116 @@ BLOCK = 8192          # rows buffered per signal before a numpy reduction
 MAX_PENDING = 10_000  # unmatched states/references kept while waiting for their partner
 
 
-def _max_abs(old: float, x: np.ndarray) -> float:
-    """Running max |x| that keeps a NaN once it has seen one (a diverged run)."""
-    m = float(np.max(np.abs(x)))
-    return old if old != old else m if (m > old or m != m) else old
+def _max_abs(old: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """Running max |x| per run that keeps a NaN once it has seen one (a diverged run);
+    ``m`` is the block's max |x| (-inf for a run with no sample in the block)."""
+    return np.where(old != old, old, np.where((m > old) | (m != m), m, old))
+
+
+def stamp_time(step, dt: float):
+    """Time of plant step ``step`` as a bag stamp gives it: ns = round(k 1e9 dt), then
+    sec + nanosec 1e-9 (the scorer's reading of a header), so in-memory scores phase
+    their samples exactly as the bag's do."""
+    ns = np.rint(np.asarray(step, dtype=float) * 1e9 * dt).astype(np.int64)
+    return (ns // 1_000_000_000).astype(float) + (ns % 1_000_000_000).astype(float) * 1e-9
 
 
 class Signals:
-    """Rows (sec, nanosec, x1, x2, ...) of some signals, reduced by phase every BLOCK rows.
+    """Running sums of some signals, by phase, for ``width`` independent runs at once.
 
-    Keeps n, sum, sum of squares and max |x| per signal and phase, the total variation
-    of the signals listed in `tv`, and the first sample outside `limits`.
+    Keeps per signal, phase and run n, sum, sum of squares and max |x|, the total
+    variation of the signals listed in ``tv``, and the first sample outside ``limits``
+    (earliest in time; ties go to the signal listed first). Two ways in, one reduction:
+    ``add(t, columns, mask)`` takes a block of rows for all runs (the batched engine,
+    ``score_result``); ``append(row)``/``flush()`` buffer rows (sec, nanosec, x1, x2, ...)
+    of one run and reduce them every BLOCK rows (the bag scorer).
     """
 
-    def __init__(self, t_u: float, names: tuple, tv: tuple = (), limits: dict | None = None):
+    def __init__(self, t_u: float, names: tuple, tv: tuple = (), limits: dict | None = None, width: int = 1):
         self.t_u, self.names, self.tv, self.limits = t_u, names, tv, limits or {}
+        self.width = width
         self.rows = []
         self.append = self.rows.append
-        self.acc = {(name, p): [0, 0.0, 0.0, 0.0] for name in names for p in PHASES[:2]}
-        self.tv_sum = {(name, p): 0.0 for name in tv for p in PHASES[:2]}
+        zeros = lambda: np.zeros(width)  # noqa: E731
+        self.acc = {(name, p): [zeros(), zeros(), zeros(), zeros()] for name in names for p in PHASES[:2]}
+        self.tv_sum = {(name, p): zeros() for name in tv for p in PHASES[:2]}
         self.last = {}
-        self.t_first = self.t_last = None
-        self.violation = None
+        self.t_first = np.full(width, np.nan)
+        self.t_last = np.full(width, np.nan)
+        self.v_t = np.full(width, np.inf)      # time of the first sample outside the limits
+        self.v_what = [None] * width           # (name, value) of that sample
 
     def flush(self) -> None:
         if not self.rows:
             return
         a = np.array(self.rows, dtype=float)
         self.rows.clear()
-        t = a[:, 0] + a[:, 1] * 1e-9
-        if self.t_first is None:
-            self.t_first = float(t[0])
-        self.t_last = float(t[-1])
-        nominal = t <= self.t_u
-        masks = (("nominal", nominal), ("uncertain", ~nominal))
-        for j, name in enumerate(self.names, 2):
-            x = a[:, j]
-            for phase, mask in masks:
-                xs = x[mask]
-                if xs.size:
-                    acc = self.acc[name, phase]
-                    acc[0] += xs.size
-                    acc[1] += float(xs.sum())
-                    acc[2] += float(xs @ xs)
-                    acc[3] = _max_abs(acc[3], xs)
+        self.add(a[:, 0] + a[:, 1] * 1e-9, {name: a[:, j, None] for j, name in enumerate(self.names, 2)})
+
+    def add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None = None) -> None:
+        """Fold a block in: ``t`` (n,) times, ``columns`` name -> (n, width) values,
+        ``mask`` (n, width) True where a run has a sample (None: every run at every row)."""
+        n = t.shape[0]
+        if n == 0:
+            return
+        valid = np.ones((n, self.width), dtype=bool) if mask is None else mask
+        seen = valid.any(axis=0)
+        first = np.argmax(valid, axis=0)
+        lastrow = n - 1 - np.argmax(valid[::-1], axis=0)
+        self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
+        self.t_last = np.where(seen, t[lastrow], self.t_last)
+        nominal = (t <= self.t_u)[:, None]
+        masks = (("nominal", nominal & valid), ("uncertain", ~nominal & valid))
+        v_idx, v_name = np.full(self.width, n), [None] * self.width
+        for name in self.names:
+            x = columns[name]
+            for phase, sel in masks:
+                acc = self.acc[name, phase]
+                xs = np.where(sel, x, 0.0)
+                acc[0] += sel.sum(axis=0)
+                acc[1] += xs.sum(axis=0)
+                acc[2] += (xs * xs).sum(axis=0)
+                acc[3] = _max_abs(acc[3], np.where(sel, np.abs(x), -np.inf).max(axis=0))
             if name in self.tv:
-                d = np.abs(np.diff(x, prepend=self.last.get(name, x[0])))
+                prev = self.last.get(name)
+                prev = x[0] if prev is None else prev
+                d = np.abs(np.diff(x, axis=0, prepend=prev[None, :]))
                 self.last[name] = x[-1]
-                for phase, mask in masks:
-                    self.tv_sum[name, phase] += float(d[mask].sum())
-            if name in self.limits and self.violation is None:
+                for phase, sel in masks:
+                    self.tv_sum[name, phase] += np.where(sel, d, 0.0).sum(axis=0)
+            if name in self.limits:
                 lo, hi = self.limits[name]
-                bad = np.flatnonzero(~((x >= lo) & (x <= hi)))  # NaN is outside too
-                if bad.size:
-                    i = bad[0]
-                    self.violation = (float(t[i]), f"{name} = {x[i]:.6g} outside [{lo:.6g}, {hi:.6g}] "
-                                                    f"at t = {t[i]:.3f} s")
+                bad = ~((x >= lo) & (x <= hi)) & valid   # NaN is outside too
+                idx = np.where(bad.any(axis=0), np.argmax(bad, axis=0), n)
+                for j in np.flatnonzero(idx < v_idx):
+                    v_idx[j], v_name[j] = idx[j], name
+        for j in np.flatnonzero(v_idx < n):
+            tj = float(t[v_idx[j]])
+            if tj < self.v_t[j]:
+                self.v_t[j] = tj
+                self.v_what[j] = (v_name[j], float(columns[v_name[j]][v_idx[j], j]))
 
-    def count(self, phase: str = "whole") -> int:
-        return sum(self.acc[n, p][0] for n, p in self.acc if n == self.names[0] and phase in (p, "whole"))
+    def violation(self, j: int = 0) -> str:
+        """The first sample of run ``j`` outside the limits, as one line ('' if none)."""
+        if self.v_what[j] is None:
+            return ""
+        name, value = self.v_what[j]
+        lo, hi = self.limits[name]
+        return f"{name} = {value:.6g} outside [{lo:.6g}, {hi:.6g}] at t = {self.v_t[j]:.3f} s"
 
-    def stat(self, name: str, what: str) -> dict:
-        """{phase: rms | mean | peak | sum | tv} of one signal (None for an empty phase)."""
+    def count(self, phase: str = "whole", j: int = 0) -> int:
+        return int(sum(self.acc[self.names[0], p][0][j] for p in PHASES[:2] if phase in (p, "whole")))
+
+    def period(self, j: int = 0) -> float:
+        """Mean sample spacing of run ``j`` (0 with fewer than two samples)."""
+        n = self.count(j=j)
+        return float(self.t_last[j] - self.t_first[j]) / (n - 1) if n > 1 else 0.0
+
+    def stat(self, name: str, what: str, j: int = 0) -> dict:
+        """{phase: rms | mean | peak | sum | tv} of one signal of run ``j`` (None for an empty phase)."""
         out = {}
         for phase in PHASES:
-            parts = [self.acc[name, p] for p in PHASES[:2] if phase in (p, "whole")]
+            parts = [[float(v[j]) for v in self.acc[name, p]] for p in PHASES[:2] if phase in (p, "whole")]
             n = sum(x[0] for x in parts)
             if not n:
                 out[phase] = None
@@ -120,7 +165,7 @@ class Signals:
             elif what == "sum":
                 out[phase] = sum(x[1] for x in parts)
             elif what == "tv":
-                out[phase] = sum(self.tv_sum[name, p] for p in PHASES[:2] if phase in (p, "whole"))
+                out[phase] = sum(float(self.tv_sum[name, p][j]) for p in PHASES[:2] if phase in (p, "whole"))
             else:
                 peaks = [x[3] for x in parts if x[0]]
                 out[phase] = math.nan if any(v != v for v in peaks) else max(peaks)
@@ -146,12 +191,10 @@ def score_bag(path) -> dict:
         meta = bag.metadata
         t_u = uncertainty_start(meta)
         use_refs = bag.counts.get("/hfv/reference", 0) > 0
-        state_names = STATE_FIELDS[2:]
-        states = Signals(t_u, state_names, limits=ENVELOPE)
-        errors = {channel: Signals(t_u, ("error",)) for channel in CHANNELS}
+        states, errors, by_channel = new_signals(t_u)
         commands, laws, read = {}, {}, {}
         for channel, (_, command, topic, _) in CHANNELS.items():
-            commands[topic] = Signals(t_u, (command, "saturated", "tracking_error"), tv=(command,))
+            commands[topic] = by_channel[channel]
             read[topic] = bag.field_reader(topic, (*STAMP, command, "saturated", "tracking_error")).read
             laws[topic] = bag.field_reader(topic, ("law",)).read
         read_state = bag.field_reader("/hfv/state", STATE_FIELDS).read
@@ -200,35 +243,86 @@ def score_bag(path) -> dict:
         for signals in (states, *errors.values(), *commands.values()):
             signals.flush()
 
-    n_states = states.count()
-    result = {"bag": str(path), "metadata": meta, "uncertainty_start": t_u, "states": n_states, "events": events}
-    violation = states.violation[1] if states.violation else ""
-    for channel, (unit, command, topic, _) in CHANNELS.items():
-        result[channel] = {"unit": unit, "rms_error": errors[channel].stat("error", "rms"),
-                           "max_abs_error": errors[channel].stat("error", "peak"),
+    commands = {channel: commands[topic] for channel, (_, _, topic, _) in CHANNELS.items()}
+    laws = {channel: law.get(topic, "") for channel, (_, _, topic, _) in CHANNELS.items()}
+    result = {"bag": str(path), "metadata": meta}
+    result.update(summarize(t_u, states, errors, commands, laws, events, use_refs))
+    result["label"] = run_label(meta, fallback=laws, path=path)
+    return result
+
+
+def new_signals(t_u: float, width: int = 1) -> tuple:
+    """(states, errors, commands) accumulators of one score, for ``width`` runs: the signals
+    and column names that ``summarize`` reads (errors: channel -> 'error'; commands:
+    channel -> (command field, 'saturated', 'tracking_error'))."""
+    states = Signals(t_u, STATE_FIELDS[2:], limits=ENVELOPE, width=width)
+    errors = {channel: Signals(t_u, ("error",), width=width) for channel in CHANNELS}
+    commands = {channel: Signals(t_u, (command, "saturated", "tracking_error"), tv=(command,), width=width)
+                for channel, (_, command, _, _) in CHANNELS.items()}
+    return states, errors, commands
+
+
+def summarize(t_u: float, states: Signals, errors: dict, commands: dict, laws: dict, events: dict,
+              use_refs: bool = True, j: int = 0) -> dict:
+    """The score of run ``j`` from its accumulators (``new_signals``): every key of
+    score_bag's result but bag, metadata and label."""
+    n_states = states.count(j=j)
+    result = {"uncertainty_start": t_u, "states": n_states, "events": dict(events)}
+    violation = states.violation(j)
+    for channel, (unit, command, _, _) in CHANNELS.items():
+        result[channel] = {"unit": unit, "rms_error": errors[channel].stat("error", "rms", j),
+                           "max_abs_error": errors[channel].stat("error", "peak", j),
                            "error_source": "state - reference" if use_refs else "command tracking_error"}
-        c = commands[topic]
-        n = c.count()
-        period = (c.t_last - c.t_first) / (n - 1) if n > 1 else 0.0
-        tv = c.stat(command, "tv")
+        c = commands[channel]
+        period = c.period(j)
+        tv = c.stat(command, "tv", j)
         result[command] = {
-            "law": law.get(topic, ""), "count": n, "rms": c.stat(command, "rms"), "mean": c.stat(command, "mean"),
-            "total_variation": tv["whole"], "total_variation_by_phase": tv,
+            "law": laws.get(channel, ""), "count": c.count(j=j), "rms": c.stat(command, "rms", j),
+            "mean": c.stat(command, "mean", j), "total_variation": tv["whole"], "total_variation_by_phase": tv,
             "time_saturated": {p: (v * period if v is not None else None)
-                               for p, v in c.stat("saturated", "sum").items()},
+                               for p, v in c.stat("saturated", "sum", j).items()},
         }
-        peak = c.stat(command, "peak")["whole"]
+        peak = c.stat(command, "peak", j)["whole"]
         if not violation and peak is not None and not math.isfinite(peak):
             violation = f"{command} command not finite"
-    result["flexible"] = {name: states.stat(name, "peak") for name in ("eta1", "eta2")}
+    result["flexible"] = {name: states.stat(name, "peak", j) for name in ("eta1", "eta2")}
     if not violation and any(v is not None and not math.isfinite(v)
                              for f in result["flexible"].values() for v in f.values()):
         violation = "flexible state not finite"
     result["bounded"] = {"ok": n_states > 0 and not violation,
                          "reason": violation or ("" if n_states else "no states in the bag"),
                          "envelope": {k: list(v) for k, v in ENVELOPE.items()}}
-    result["label"] = run_label(meta, fallback={"velocity": law.get("/hfv/velocity/command", ""),
-                                                "altitude": law.get("/hfv/altitude/command", "")}, path=path)
+    return result
+
+
+def score_result(res, metadata: dict | None = None) -> dict:
+    """The score of an in-memory run (hfv_control.simulator.SimResult): the dict score_bag
+    gives for that run's bag, with ``bag`` None and ``metadata`` the given one (default:
+    the run's laws, swaps and uncertainty onset, which is what the label is made from)."""
+    t_u = float(res.scenario.uncertainty.start)
+    meta = metadata if metadata is not None else {
+        "laws": dict(res.laws), "uncertainty_start": t_u, "diverged": res.diverged,
+        "swaps": [f"{e['t']:g}:{e['channel']}={e['to_law']}" for e in res.events]}
+    states, errors, commands = new_signals(t_u)
+    ns = len(res.t)
+    t = stamp_time(np.arange(ns), res.dt)
+    col = lambda v: np.asarray(v, dtype=float).reshape(-1, 1)  # noqa: E731
+    x = res.x
+    states.add(t, {"step": col(np.arange(ns)), "velocity": col(x[:, 0]), "altitude": col(x[:, 1]),
+                   "eta1": col(x[:, 5]), "eta2": col(x[:, 7]), "flight_path_angle": col(x[:, 2]),
+                   "pitch": col(x[:, 3]), "pitch_rate": col(x[:, 4]), "angle_of_attack": col(res.alpha)})
+    errors["velocity"].add(t, {"error": col(res.V_error)})
+    errors["altitude"].add(t, {"error": col(res.h_error)})
+    laws = {}
+    for channel, (_, command, _, _) in CHANNELS.items():
+        nc = len(res.command[channel])
+        commands[channel].add(t[:nc], {command: col(res.command[channel]), "saturated": col(res.saturated[channel]),
+                                       "tracking_error": col(res.diagnostics[channel]["tracking_error"])})
+        laws[channel] = res.law_name[channel][0] if nc else ""
+    events = {"switch": len(res.events)}
+    result = {"bag": None, "metadata": meta}
+    result.update(summarize(t_u, states, errors, commands, laws, events))
+    result["label"] = run_label(meta, fallback=laws)
     return result
 
 
