@@ -22,6 +22,9 @@ Choice of centres and dilations (ours; the paper gives only the input ranges and
 
 The normalised firing strengths are computed from exponents shifted by their minimum (a
 log-sum-exp guard), so no input underflows all rules to 0/0.
+
+``scale`` and ``psi_sq`` are array-generic (``xp``, hfv_plant.backend): the batched engine
+evaluates them on (B,) arrays of inputs, one entry per run.
 """
 from __future__ import annotations
 
@@ -29,6 +32,8 @@ import math
 from typing import Sequence
 
 import numpy as np
+
+from hfv_plant.backend import SCALAR
 
 # multipliers coprime with 10 (N = 10): 1, 3, 7, 9; more inputs are not needed here
 _LATTICE = (1, 3, 7, 9, 11, 13, 17, 19)
@@ -62,7 +67,8 @@ class FWNN:
     """
 
     def __init__(self, ranges: Sequence[tuple[float, float]], N: int = 10,
-                 centres: np.ndarray | None = None, dilation: float | None = None):
+                 centres: np.ndarray | None = None, dilation: float | None = None, xp=SCALAR):
+        self.xp = xp
         try:
             ranges = [(float(lo), float(hi)) for lo, hi in ranges]
         except (TypeError, ValueError):
@@ -93,11 +99,8 @@ class FWNN:
 
     def scale(self, l: Sequence[float]) -> tuple:
         """Inputs mapped to [-1, 1] and clipped."""
-        out = []
-        for v, m, s in zip(l, self._mid, self._half):
-            z = (v - m) / s
-            out.append(1.0 if z > 1.0 else -1.0 if z < -1.0 else z)
-        return tuple(out)
+        clip = self.xp.clip
+        return tuple([clip((v - m) / s, -1.0, 1.0) for v, m, s in zip(l, self._mid, self._half)])
 
     def psi(self, l: Sequence[float]) -> np.ndarray:
         """The basis vector of eq. 11 (explicit numpy form, the reference implementation)."""
@@ -109,15 +112,17 @@ class FWNN:
         return g * phi / phi.sum()
 
     def psi_sq(self, l: Sequence[float]) -> float:
-        """psi' psi, pure Python (faster than numpy on these small sizes)."""
+        """psi' psi, pure Python on floats (faster than numpy on these small sizes), or
+        elementwise on (B,) arrays with the numpy backend."""
         b2 = self._b2
+        exp, minimum = self.xp.exp, self.xp.minimum
         if self.n == 1:
             z = self.scale(l)[0]
             us = [b2 * (z - c) * (z - c) for c in self._cT[0]]
-            emin = min(us)
+            emin = minimum(us)
             num = den = 0.0
             for u in us:
-                f = math.exp(emin - u)
+                f = exp(emin - u)
                 den += f
                 gf = (1.0 - u) * f
                 num += gf * gf
@@ -132,10 +137,10 @@ class FWNN:
                 g *= 1.0 - u
             es.append(e)
             gs.append(g)
-        emin = min(es)
+        emin = minimum(es)
         num = den = 0.0
         for e, g in zip(es, gs):
-            f = math.exp(emin - e)
+            f = exp(emin - e)
             den += f
             gf = g * f
             num += gf * gf

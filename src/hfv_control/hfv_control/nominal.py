@@ -35,12 +35,15 @@ trajectories). From it:
   assumption that gives gamma relative degree 3); ``True`` keeps it (the plant's truth).
 * gamma_d = arcsin((h_ref_dot - h_tilde/kappa_h)/V) and its first three derivatives from
   Taylor-jet arithmetic on the model's h, V derivatives and the reference's analytic ones.
+
+Array-generic: with ``xp=hfv_plant.backend.NUMPY`` every state argument may be a (B,)
+array (one entry per run of a batch); the scalar laws use the default ``SCALAR``.
 """
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
+from hfv_plant.backend import SCALAR
 from hfv_plant.params import ModelParams, load_params
 
 
@@ -80,9 +83,10 @@ class GammaDemand(NamedTuple):
 class NominalModel:
     """The controllers' nominal rigid model (nominal coefficients, no flexible modes)."""
 
-    def __init__(self, params: ModelParams | None = None, elevator_lift: bool = True):
+    def __init__(self, params: ModelParams | None = None, elevator_lift: bool = True, xp=SCALAR):
         p = params if params is not None else load_params()
         self.params = p
+        self.xp = xp
         self.elevator_lift = bool(elevator_lift)
         c = p.coefficients
         self.m, self.Iyy, self.S, self.cbar = p.m, p.Iyy, p.S, p.cbar
@@ -97,7 +101,7 @@ class NominalModel:
 
     # ------------------------------------------------------------------ common pieces
     def rho(self, h: float) -> float:
-        return self.rho0 * math.exp(-(h - self.h0) / self.hs)
+        return self.rho0 * self.xp.exp(-(h - self.h0) / self.hs)
 
     def synthetic_gain(self, V: float) -> float:
         """k(V) such that y = gamma - k Q has no delta_e in y_dot (uses the true C_L^de)."""
@@ -113,9 +117,9 @@ class NominalModel:
         T0 = b2 * a3 + b4 * a2 + b6 * alpha + b8
         qS = 0.5 * self.rho(h) * V * V * self.S
         D = qS * (self.CDa2 * a2 + self.CDa * alpha + (self.CDde2 * de0 + self.CDde) * de0 + self.CD0)
-        ca = math.cos(alpha)
+        ca = self.xp.cos(alpha)
         m = self.m
-        return (T0 * ca - D) / m - self.g * math.sin(gamma), TPhi * ca / m
+        return (T0 * ca - D) / m - self.g * self.xp.sin(gamma), TPhi * ca / m
 
     def f_hat_V(self, V, h, gamma, alpha, de0, Phi):
         a, b = self.velocity_affine(V, h, gamma, alpha, de0)
@@ -137,8 +141,9 @@ class NominalModel:
         m, S, g, hs, Iyy = self.m, self.S, self.g, self.hs, self.Iyy
         b1, b2, b3, b4, b5, b6, b7, b8 = self.beta
         rho = self.rho(h)
-        sg, cg = math.sin(gamma), math.cos(gamma)
-        sa, ca = math.sin(alpha), math.cos(alpha)
+        sin, cos = self.xp.sin, self.xp.cos
+        sg, cg = sin(gamma), cos(gamma)
+        sa, ca = sin(alpha), cos(alpha)
         t3, t2, t1, t0 = b1 * Phi + b2, b3 * Phi + b4, b5 * Phi + b6, b7 * Phi + b8
         T = ((t3 * alpha + t2) * alpha + t1) * alpha + t0
         T1 = (3.0 * t3 * alpha + 2.0 * t2) * alpha + t1
@@ -219,13 +224,13 @@ class NominalModel:
         m, S = self.m, self.S
         b1, b2, b3, b4, b5, b6, b7, b8 = self.beta
         rho = self.rho(h)
-        sa, ca = math.sin(alpha), math.cos(alpha)
+        sa, ca = self.xp.sin(alpha), self.xp.cos(alpha)
         t3, t2, t1, t0 = b1 * Phi + b2, b3 * Phi + b4, b5 * Phi + b6, b7 * Phi + b8
         T = ((t3 * alpha + t2) * alpha + t1) * alpha + t0
         T1 = (3.0 * t3 * alpha + 2.0 * t2) * alpha + t1
         A = S * (self.CLa * alpha + self.CL0 + self.CLde * de0) / (2.0 * m)
         rV = rho * V
-        G = rV * A + T * sa / (m * V) - self.g * math.cos(gamma) / V
+        G = rV * A + T * sa / (m * V) - self.g * self.xp.cos(gamma) / V
         G_a = rV * S * self.CLa / (2.0 * m) + (T1 * sa + T * ca) / (m * V)
         kP = S * self.cbar / (2.0 * self.Iyy)
         rV2 = rV * V
@@ -250,7 +255,7 @@ class NominalModel:
 
     # ------------------------------------------------------------------ gamma_d
     @staticmethod
-    def gamma_demand(h_jet, V_jet, href_jet, kappa: float, arg_limit: float) -> GammaDemand:
+    def gamma_demand(h_jet, V_jet, href_jet, kappa: float, arg_limit: float, xp=SCALAR) -> GammaDemand:
         """gamma_d = arcsin(u), u = (h_ref_dot - (h - h_ref)/kappa)/V, with 3 derivatives.
 
         ``h_jet`` = (h, h', h'', h'''), ``V_jet`` likewise, ``href_jet`` = (h_ref, ..., h_ref'''').
@@ -263,16 +268,17 @@ class NominalModel:
         n3 = href_jet[4] - (h_jet[3] - href_jet[3]) * ik
         V0, V1, V2, V3 = V_jet
         iV = 1.0 / V0
-        u0 = n0 * iV
-        if u0 > arg_limit or u0 < -arg_limit:
-            u = arg_limit if u0 > 0 else -arg_limit
-            return GammaDemand(math.asin(u), 0.0, 0.0, 0.0, True, u0)
+        u_raw = n0 * iV
+        clipped = (u_raw > arg_limit) | (u_raw < -arg_limit)
+        u0 = xp.clip(u_raw, -arg_limit, arg_limit)   # the derivatives below are 0 where clipped
         u1 = (n1 - u0 * V1) * iV
         u2 = (n2 - 2.0 * u1 * V1 - u0 * V2) * iV
         u3 = (n3 - 3.0 * u2 * V1 - 3.0 * u1 * V2 - u0 * V3) * iV
-        r = 1.0 / math.sqrt(1.0 - u0 * u0)
+        r = 1.0 / xp.sqrt(1.0 - u0 * u0)
         r3 = r * r * r
         d1 = r * u1
         d2 = r * u2 + u0 * u1 * u1 * r3
         d3 = r * u3 + 3.0 * u0 * u1 * u2 * r3 + u1 ** 3 * r3 + 3.0 * u0 * u0 * u1 ** 3 * r3 * r * r
-        return GammaDemand(math.asin(u0), d1, d2, d3, False, u0)
+        w = xp.where
+        return GammaDemand(xp.asin(u0), w(clipped, 0.0, d1), w(clipped, 0.0, d2), w(clipped, 0.0, d3),
+                           clipped, u_raw)

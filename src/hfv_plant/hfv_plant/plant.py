@@ -26,7 +26,7 @@ from typing import NamedTuple, Sequence
 import numpy as np
 
 from .actuators import ActuatorLimits, CommandError
-from .model import N_STATES, derivatives, dynamic_pressure
+from .model import N_STATES, derivatives, dynamic_pressure, rk4_period
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams, load_params
 from .uncertainty import Uncertainty
 
@@ -151,23 +151,9 @@ class Plant:
         if self.x is None:
             raise RuntimeError("Plant.step called before Plant.reset")
         Pa, da, Pc, dc = self.limits.apply(Phi, delta_e)
-        u = (Pa, da)
-        p, coeffs, f = self.params, self._coeffs.at, derivatives
-        n = self.substeps
-        h = self.dt / n
-        h2, h6 = 0.5 * h, h / 6.0
         t0 = self.t
-        x = self.x
         try:
-            for i in range(n):
-                t = t0 + i * h
-                c1, c2, c3 = coeffs(t), coeffs(t + h2), coeffs(t + h)
-                k1 = f(x, u, c1, p)
-                k2 = f([a + h2 * b for a, b in zip(x, k1)], u, c2, p)
-                k3 = f([a + h2 * b for a, b in zip(x, k2)], u, c2, p)
-                k4 = f([a + h * b for a, b in zip(x, k3)], u, c3, p)
-                x = tuple([a + h6 * (b1 + 2.0 * (b2 + b3) + b4)
-                           for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4)])
+            x = rk4_period(self.x, (Pa, da), self._coeffs.at, t0, self.dt, self.substeps, self.params)
         except (OverflowError, ZeroDivisionError, ValueError) as exc:
             raise DivergenceError(
                 f"the vehicle diverged between t = {t0:.6g} s and {t0 + self.dt:.6g} s "

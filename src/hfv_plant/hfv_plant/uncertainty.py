@@ -4,15 +4,23 @@ C = C0 for t <= start, and C = C0 * (1 + amplitude * sin(frequency * t)) after, 
 factor for every coefficient named in ``coefficients``. The sine is of t itself, as printed
 (not of t - start), so the factor jumps from 1 to 1 + 0.4 sin(5 pi) = 1 at t = 50 s (it is
 continuous there by luck of the numbers: sin(0.1 pi * 50) = 0).
-Only the plant uses this; the controllers keep the nominal model.
+Only the plant uses this; the controllers keep the nominal model. ``eq60_factor`` is the
+formula itself, array-generic (hfv_plant.backend): the batched engine evaluates it on (B,)
+arrays of per-run parameters.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
+from .backend import SCALAR
 from .model import perturbed_coefficients
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
+
+
+def eq60_factor(t, start, amplitude, frequency, enabled, xp=SCALAR):
+    """1 + amplitude sin(frequency t) where enabled and t > start, else 1 (floats or arrays)."""
+    return xp.where(enabled & (t > start), 1.0 + amplitude * xp.sin(frequency * t), 1.0)
 
 
 @dataclass(frozen=True)
@@ -64,9 +72,7 @@ class Uncertainty:
 
     def factor(self, t: float) -> float:
         """The common multiplier 1 + amplitude sin(frequency t) for t > start, 1 otherwise."""
-        if not self.enabled or t <= self.start:
-            return 1.0
-        return 1.0 + self.amplitude * math.sin(self.frequency * t)
+        return eq60_factor(t, self.start, self.amplitude, self.frequency, self.enabled)
 
     def coefficients_at(self, p: ModelParams, t: float) -> tuple:
         """Coefficient vector (UNCERTAIN_COEFFICIENTS order) in force at time ``t``."""

@@ -119,7 +119,7 @@ class Signals:
                 prev = self.last.get(name)
                 prev = x[0] if prev is None else prev
                 d = np.abs(np.diff(x, axis=0, prepend=prev[None, :]))
-                self.last[name] = x[-1]
+                self.last[name] = np.array(x[-1])   # a copy: x may be a view of a reused buffer
                 for phase, sel in masks:
                     self.tv_sum[name, phase] += np.where(sel, d, 0.0).sum(axis=0)
             if name in self.limits:

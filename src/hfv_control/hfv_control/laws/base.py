@@ -9,6 +9,11 @@ internal state so that its first command equals the last one applied.
 Adding a law: write one subclass with ``channel``, ``name``, ``GAINS`` and the three
 methods ``reset``, ``_match`` and ``_step``, decorate it with ``@register_law``, and import
 its module in ``hfv_control.laws`` (or anywhere before ``make_law`` is called).
+
+One law, two backends: a law's ``_configure``/``reset``/``_step`` are written against the
+math namespace ``self.xp`` (hfv_plant.backend), so ``ControlLaw.batched`` steps B runs at
+once with the very same code, its gains and states then (B,) arrays (hfv_control.batch).
+Checks between gains go in ``_validate`` (run on every run's scalar gains).
 """
 from __future__ import annotations
 
@@ -17,7 +22,10 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
 
+import numpy as np
+
 from hfv_plant.actuators import ActuatorLimits
+from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import ModelParams, load_params
 
 CHANNELS = ("velocity", "altitude")
@@ -125,6 +133,8 @@ class ControlLaw(ABC):
     #: names of the float attributes that hold the law's internal state (for analyses such as
     #: hfv_control.stability, which linearises the closed loop through them)
     STATE: ClassVar[tuple] = ()
+    #: the math namespace of the law's equations (``batched`` laws: hfv_plant.backend.NUMPY)
+    xp = SCALAR
 
     def __init__(self, dt: float, params: ModelParams | None = None,
                  limits: ActuatorLimits | None = None, gain_set: str | None = None, **gains):
@@ -147,11 +157,47 @@ class ControlLaw(ABC):
         values.update(gains)
         self.gains = {k: self.GAINS[k].validate(label, k, v) for k, v in values.items()}
         self.gain_set = gain_set
+        self._validate()
         self._configure()
         self.reset()
 
+    @classmethod
+    def batched(cls, dt: float, gains_per_run: list, params: ModelParams | None = None,
+                limits: ActuatorLimits | None = None) -> "ControlLaw":
+        """One law stepping len(gains_per_run) runs at once: each run's gains (a dict, may hold
+        ``gain_set``) are validated as a scalar law's would be (same errors), then its numeric
+        gains become (B,) arrays; boolean gains must be the same for every run."""
+        if not gains_per_run:
+            raise ValueError(f"{cls.channel} law '{cls.name}': a batch needs at least one run")
+        built = {}
+        scalars = []
+        for g in gains_per_run:
+            key = repr(sorted(g.items()))
+            if key not in built:
+                built[key] = cls(dt, params=params, limits=limits, **g)
+            scalars.append(built[key])
+        law = cls.__new__(cls)
+        first = scalars[0]
+        law.dt, law.params, law.limits, law.gain_set, law.xp = first.dt, first.params, first.limits, None, NUMPY
+        law.gains = {}
+        for name, gain in cls.GAINS.items():
+            values = [s.gains[name] for s in scalars]
+            if gain.check == "bool":
+                if len(set(values)) > 1:
+                    raise ValueError(f"{cls.channel} law '{cls.name}': boolean gain '{name}' differs between "
+                                     "runs of one batch; group the runs by it")
+                law.gains[name] = values[0]
+            else:
+                law.gains[name] = np.array(values, dtype=float)
+        law._configure()
+        law.reset()
+        return law
+
+    def _validate(self) -> None:
+        """Rules between gains (scalar gains; raise ValueError naming the law)."""
+
     def _configure(self) -> None:
-        """Derived constants from self.gains (called once, after validation)."""
+        """Derived constants from self.gains (called once, after validation; array-generic)."""
 
     @abstractmethod
     def reset(self) -> None:
@@ -177,9 +223,8 @@ class ControlLaw(ABC):
 
     def _saturated(self, value: float) -> bool:
         lim = self.limits
-        if self.channel == "velocity":
-            return not lim.Phi_min <= value <= lim.Phi_max
-        return not lim.delta_e_min <= value <= lim.delta_e_max
+        lo, hi = (lim.Phi_min, lim.Phi_max) if self.channel == "velocity" else (lim.delta_e_min, lim.delta_e_max)
+        return self.xp.not_((lo <= value) & (value <= hi))   # NaN counts as saturated
 
 
 _REGISTRY: dict[str, dict[str, type]] = {c: {} for c in CHANNELS}

@@ -38,6 +38,8 @@ from __future__ import annotations
 
 import math
 
+from hfv_plant.backend import SCALAR
+
 from ..fwnn import FWNN
 from ..nominal import NominalModel
 from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law
@@ -55,9 +57,10 @@ def _leak_step(phi: float, drive: float, decay: float) -> float:
     return decay * phi + 0.5 * (1.0 - decay) * drive
 
 
-def _lowpass_gain(dt: float, tau: float) -> float:
+def _lowpass_gain(dt: float, tau, xp=SCALAR):
     """Per-step gain of the exact ZOH first-order low-pass of time constant tau (0: none, gain 1)."""
-    return 1.0 if tau == 0.0 else 1.0 - math.exp(-dt / tau)
+    held = tau == 0.0
+    return xp.where(held, 1.0, 1.0 - xp.exp(-dt / xp.where(held, 1.0, tau)))
 
 
 def tau_cross_gain(other: str) -> Gain:
@@ -77,19 +80,19 @@ class CrossInput:
     cross: float
 
     def _configure_cross(self) -> None:
-        self._cross_gain = _lowpass_gain(self.dt, self.gains["tau_cross"])
+        self._cross_gain = _lowpass_gain(self.dt, self.gains["tau_cross"], self.xp)
+        self._cross_held = self.xp.uniform(self._cross_gain == 1.0)
 
     def _cross_value(self, held: float) -> float:
-        if self._cross_gain == 1.0:
+        if self._cross_held:
             return held
-        if self.cross != self.cross:
-            self.cross = held
+        self.cross = self.xp.where(self.xp.isnan(self.cross), held, self.cross)
         return self.cross
 
     def _cross_advance(self, held: float) -> None:
         """One step of the low-pass towards the input held over this step."""
-        if self._cross_gain != 1.0:
-            self.cross += self._cross_gain * (held - self.cross)
+        if not self._cross_held:
+            self.cross = self.cross + self._cross_gain * (held - self.cross)
 
 
 @register_law
@@ -111,8 +114,8 @@ class HBVelocity(CrossInput, ControlLaw):
 
     def _configure(self):
         g = self.gains
-        self.model = NominalModel(self.params, elevator_lift=True)
-        self.net = FWNN(V_RANGE)
+        self.model = NominalModel(self.params, elevator_lift=True, xp=self.xp)
+        self.net = FWNN(V_RANGE, xp=self.xp)
         self._decay = math.exp(-2.0 * self.dt)
         self._k_rob = 1.0 / (2.0 * g["rho_V"] ** 2)
         self._configure_cross()
@@ -146,7 +149,7 @@ class HBVelocity(CrossInput, ControlLaw):
         Phi = (v - a) / b
         diag = {"tracking_error": Vt, "integral_error": self.integral,
                 "pseudo_control": v, "adaptive_estimate": self.phi_hat}
-        self.integral += Vt * self.dt
+        self.integral = self.integral + Vt * self.dt
         self.phi_hat = _leak_step(self.phi_hat, 0.5 * self.gains["eta_V"] * Vt * Vt * psq, self._decay)
         self._cross_advance(s.delta_e_applied)
         return Phi, diag
@@ -156,11 +159,11 @@ class AltitudeGeometry:
     """What both altitude laws share: the nominal model, the output y and gamma_d."""
 
     def __init__(self, params, elevator_lift: bool, synthetic_output: bool,
-                 kappa_h: float, gamma_d_max: float):
-        self.model = NominalModel(params, elevator_lift=elevator_lift)
+                 kappa_h: float, gamma_d_max: float, xp=SCALAR):
+        self.model = NominalModel(params, elevator_lift=elevator_lift, xp=xp)
         self.synthetic = synthetic_output
         self.kappa = kappa_h
-        self.arg_limit = math.sin(gamma_d_max)
+        self.arg_limit = xp.sin(gamma_d_max)
 
     def evaluate(self, s: PlantState, r: ReferenceSample, Phi: float):
         """(d, k, y, y1, y2, y3_at_de0, b, gd) at x_k, r_k, with the throttle ``Phi``."""
@@ -169,7 +172,7 @@ class AltitudeGeometry:
         k = m.synthetic_gain(s.V) if self.synthetic else 0.0
         y1, y2, y3, b = m.output_derivatives(d, k)
         gd = m.gamma_demand((s.h, d.h1, d.h2, d.h3), (s.V, d.V1, d.V2, d.V3),
-                            (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), self.kappa, self.arg_limit)
+                            (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), self.kappa, self.arg_limit, m.xp)
         return d, k, s.gamma - k * s.Q, y1, y2, y3, b, gd
 
 
@@ -202,14 +205,17 @@ class HBAltitude(CrossInput, ControlLaw):
     }
     STATE = ("integral", "phi_hat", "cross")
 
-    def _configure(self):
+    def _validate(self):
         g = self.gains
         if g["synthetic_output"] and not g["elevator_lift"]:
             raise ValueError("altitude law 'hb': synthetic_output needs elevator_lift (the output "
                              "cancels the lift that the model would otherwise neglect)")
+
+    def _configure(self):
+        g = self.gains
         self.geo = AltitudeGeometry(self.params, g["elevator_lift"], g["synthetic_output"],
-                                    g["kappa_h"], g["gamma_d_max"])
-        self.net = FWNN(H_RANGE)
+                                    g["kappa_h"], g["gamma_d_max"], self.xp)
+        self.net = FWNN(H_RANGE, xp=self.xp)
         self._decay = math.exp(-2.0 * self.dt)
         mu = g["mu_h"]
         self._c1, self._c2, self._c3 = 3.0 * mu, 3.0 * mu * mu, mu ** 3
@@ -251,7 +257,7 @@ class HBAltitude(CrossInput, ControlLaw):
         diag = {"tracking_error": s.h - r.h, "flight_path_error": e,
                 "flight_path_command": gd.value, "flight_path_command_clipped": gd.clipped,
                 "error_function": E, "pseudo_control": v, "adaptive_estimate": self.phi_hat}
-        self.integral += e * self.dt
+        self.integral = self.integral + e * self.dt
         self.phi_hat = _leak_step(self.phi_hat, 0.5 * self.gains["eta_h"] * E * E * psq, self._decay)
         self._cross_advance(s.Phi_applied)
         return de, diag

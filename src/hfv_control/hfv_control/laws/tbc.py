@@ -47,7 +47,7 @@ class TBCVelocity(CrossInput, ControlLaw):
     STATE = ("integral", "cross")
 
     def _configure(self):
-        self.model = NominalModel(self.params, elevator_lift=True)
+        self.model = NominalModel(self.params, elevator_lift=True, xp=self.xp)
         self._configure_cross()
 
     def reset(self):
@@ -72,7 +72,7 @@ class TBCVelocity(CrossInput, ControlLaw):
         v = self._pseudo(Vt, r)
         diag = {"tracking_error": Vt, "integral_error": self.integral, "pseudo_control": v,
                 "adaptive_estimate": 0.0}
-        self.integral += Vt * self.dt
+        self.integral = self.integral + Vt * self.dt
         self._cross_advance(s.delta_e_applied)
         return (v - a) / b, diag
 
@@ -101,18 +101,21 @@ class TBCAltitude(CrossInput, ControlLaw):
     GAIN_SETS = {"textbook": {"synthetic_output": False, "elevator_lift": False}}
     STATE = ("integral", "theta_c", "Q_c", "cross")
 
+    def _validate(self):
+        g = self.gains
+        if math.isclose(g["k3"], g["omega_Q"]):
+            raise ValueError(f"altitude law 'tbc': k3 must differ from omega_Q (bumpless matching), "
+                             f"both are {g['k3']}")
+
     def _configure(self):
         g = self.gains
         synthetic = g["synthetic_output"]
         self.geo = AltitudeGeometry(self.params, g["elevator_lift"] or synthetic, synthetic,
-                                    g["kappa_h"], g["gamma_d_max"])
+                                    g["kappa_h"], g["gamma_d_max"], self.xp)
         self.model = self.geo.model
         self._configure_cross()
-        self._a_theta = 1.0 - math.exp(-g["omega_theta"] * self.dt)
-        self._a_Q = 1.0 - math.exp(-g["omega_Q"] * self.dt)
-        if math.isclose(g["k3"], g["omega_Q"]):
-            raise ValueError(f"altitude law 'tbc': k3 must differ from omega_Q (bumpless matching), "
-                             f"both are {g['k3']}")
+        self._a_theta = 1.0 - self.xp.exp(-g["omega_theta"] * self.dt)
+        self._a_Q = 1.0 - self.xp.exp(-g["omega_Q"] * self.dt)
 
     def reset(self):
         self.integral = 0.0
@@ -130,15 +133,15 @@ class TBCAltitude(CrossInput, ControlLaw):
         Y, Ya = G - k * q, Ga - k * qa   # y_dot and its alpha-slope; no delta_e in y_dot when k cancels
         a, b = m.velocity_affine(s.V, s.h, s.gamma, s.alpha, s.delta_e_applied)
         V1 = a + b * Phi
-        h1 = s.V * math.sin(s.gamma)
+        h1 = s.V * self.xp.sin(s.gamma)
         # only gamma_d and its first derivative are used: higher entries of the jets are 0
         gd = m.gamma_demand((s.h, h1, 0.0, 0.0), (s.V, V1, 0.0, 0.0),
-                            (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), g["kappa_h"], self.geo.arg_limit)
+                            (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), g["kappa_h"], self.geo.arg_limit,
+                            self.xp)
         z1 = s.gamma - k * s.Q - gd.value
         alpha_d = s.alpha + (gd.d1 - g["k1"] * z1 - g["k_i"] * self.integral - Y) / Ya
         theta_d = s.gamma + alpha_d
-        if self.theta_c != self.theta_c:
-            self.theta_c = theta_d
+        self.theta_c = self.xp.where(self.xp.isnan(self.theta_c), theta_d, self.theta_c)
         theta_c_dot = g["omega_theta"] * (theta_d - self.theta_c)
         z2 = s.theta - self.theta_c
         Q_d = theta_c_dot - g["k2"] * z2 - Ya * z1
@@ -161,14 +164,13 @@ class TBCAltitude(CrossInput, ControlLaw):
 
     def _step(self, s, r):
         gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
-        if self.Q_c != self.Q_c:
-            self.Q_c = Q_d
+        self.Q_c = self.xp.where(self.xp.isnan(self.Q_c), Q_d, self.Q_c)
         z3, Qdot_d, de = self._back(s, z2, Q_d, q, qde)
         diag = {"tracking_error": s.h - r.h, "flight_path_error": z1, "flight_path_command": gd.value,
                 "flight_path_command_clipped": gd.clipped, "error_function": z3,
                 "pseudo_control": Qdot_d, "adaptive_estimate": 0.0}
-        self.integral += z1 * self.dt
-        self.theta_c += self._a_theta * (theta_d - self.theta_c)
-        self.Q_c += self._a_Q * (Q_d - self.Q_c)
+        self.integral = self.integral + z1 * self.dt
+        self.theta_c = self.theta_c + self._a_theta * (theta_d - self.theta_c)
+        self.Q_c = self.Q_c + self._a_Q * (Q_d - self.Q_c)
         self._cross_advance(s.Phi_applied)
         return de, diag

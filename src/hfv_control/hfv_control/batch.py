@@ -1,0 +1,338 @@
+"""The batched engine: B independent runs of the closed loop stepped together on (B,) arrays.
+
+Same equations, not a copy: the plant is hfv_plant.model.ARRAY (eqs. 1-7 and the RK4 period
+built from the one array-generic source, hfv_plant.backend), the laws are the registered
+law classes built with ``ControlLaw.batched`` (their gains and states become (B,) arrays),
+the loop's rules are hfv_control.batch_rules (the scalar definitions applied elementwise),
+the uncertainty is uncertainty.eq60_factor on per-run parameters, and the score is
+hfv_tools.score's own accumulators (``Signals`` with one column per run), fed every
+``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
+
+API (for campaigns)::
+
+    rows = run_batch([RunSpec(scenario, velocity_law="hb", altitude_law="tbc",
+                              gains={"altitude": {"tbc": {"k1": 1.2}}},
+                              uncertainty=Uncertainty(amplitude=0.3, frequency=0.2),
+                              plant_params=load_params().rigid()), ...])
+
+``RunSpec`` fields mirror ``simulate()``'s arguments: the scenario (its trim, reference
+profile, limits, rate, duration, default laws and gains), law names (None: the
+scenario's), gain overrides channel -> law -> {gain: value} (``gain_set`` allowed), the
+plant's uncertainty (an ``Uncertainty``, or a bool for the scenario's schedule on/off,
+None for the scenario's), the plant's model data (None: the shipped data; the laws always
+use the nominal model of the shipped data) and the duration. Each result dict is
+``hfv_tools.score.summarize``'s score of the run (the dict score_bag gives for the run's
+bag, without bag/metadata/label) plus ``label``, ``laws``, ``departure`` (None, or step, t,
+kind in {"envelope", "diverged", "command"} and the simulator's reason), ``final_state``
+(the last recorded state, STATE_NAMES order) and ``wall_time`` (the batch's wall time
+divided by its runs). Results come back in the order of ``rows``.
+
+Rows are grouped by what must be shared: plant data, rate, sub-steps, number of steps,
+limits, uncertainty onset (the score's phase split), the two law names and their structural choices (boolean gains, tau_cross = 0);
+each group is stepped in batches of at most ``max_batch`` runs. Trims are computed once
+per distinct initial condition, references once per distinct profile. Not supported:
+scheduled swaps (use ``simulate``). A run that leaves the envelope, diverges or commands a
+non-finite value is frozen at the step where the scalar simulator stops, with the same
+verdict; the others fly on (the frozen run's arrays keep being computed, masked out of
+the score).
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from types import SimpleNamespace
+
+import numpy as np
+
+from hfv_plant.model import ARRAY
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams
+from hfv_plant.trim import trim
+from hfv_plant.uncertainty import Uncertainty, eq60_factor
+from hfv_plant.backend import NUMPY
+from hfv_tools.bag_io import run_label
+from hfv_tools.score import new_signals, stamp_time, summarize
+
+from . import batch_rules
+from .laws import CHANNELS, PlantState, ReferenceSample, law_class
+from .reference import ReferenceGenerator
+from .scenario import Scenario
+from .simulator import _outside_envelope, default_params, initial_inputs, initial_state
+
+#: steps buffered before they are folded into the score's running sums
+BLOCK = 256
+COMMAND = {"velocity": "throttle", "altitude": "elevator"}
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of a batch (see the module docstring)."""
+
+    scenario: Scenario
+    velocity_law: str | None = None
+    altitude_law: str | None = None
+    gains: dict | None = None
+    uncertainty: Uncertainty | bool | None = None
+    plant_params: ModelParams | None = None
+    duration: float | None = None
+
+
+@dataclass
+class _Run:
+    """A RunSpec resolved: everything the engine needs, checked."""
+
+    index: int
+    spec: RunSpec
+    names: dict
+    gains: dict        # channel -> the law's gain dict
+    uncertainty: Uncertainty
+    params: ModelParams
+    n: int
+    key: tuple
+
+
+def _resolve(i: int, spec: RunSpec) -> _Run:
+    sc = spec.scenario
+    if sc.swaps:
+        raise ValueError(f"run {i}: the batched engine does not fly scheduled swaps; use simulate()")
+    rate = sc.rate
+    T = sc.duration if spec.duration is None else float(spec.duration)
+    n = int(round(T * rate))
+    if not (T > 0 and math.isfinite(T)) or n < 1:
+        raise ValueError(f"run {i}: duration must cover at least one period, got {spec.duration!r}")
+    names = {"velocity": spec.velocity_law or sc.laws["velocity"], "altitude": spec.altitude_law or sc.laws["altitude"]}
+    gains, structure = {}, []
+    for ch in CHANNELS:
+        g = dict(sc.gains.get(ch, {}).get(names[ch], {}))
+        g.update(((spec.gains or {}).get(ch) or {}).get(names[ch], {}))
+        structure.append(_structure(ch, names[ch], rate, sc.limits, repr(sorted(g.items())), g))
+        gains[ch] = g
+    unc = spec.uncertainty
+    if unc is None or isinstance(unc, bool):
+        unc = sc.uncertainty.make(unc)
+    params = spec.plant_params or default_params()
+    key = (id(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start), names["velocity"],
+           names["altitude"], *structure)
+    return _Run(i, spec, names, gains, unc, params, n, key)
+
+
+_STRUCTURES: dict = {}
+
+
+def _structure(channel: str, name: str, rate: float, limits, key: str, gains: dict) -> tuple:
+    """A law's structural choices (boolean gains, tau_cross = 0), from a scalar law built with
+    the run's gains, which validates them too (cached per distinct gain set)."""
+    k = (channel, name, rate, limits, key)
+    if k not in _STRUCTURES:
+        law = law_class(channel, name)(1.0 / rate, params=default_params(), limits=limits, **gains)
+        _STRUCTURES[k] = (tuple(sorted((g, v) for g, v in law.gains.items() if isinstance(v, bool))),
+                          getattr(law, "_cross_held", None))
+    return _STRUCTURES[k]
+
+
+_TRIMS: dict = {}
+
+
+def _trim(run: _Run) -> tuple:
+    """(x0, inputs before) as simulate() takes them: the simulator's cached trim for the
+    shipped data, else a trim of the run's plant data (cached here per condition)."""
+    sc = run.spec.scenario
+    if run.spec.plant_params is None:
+        return initial_state(sc), initial_inputs(sc)
+    ini = sc.initial
+    key = (id(run.params), ini.V, ini.h, ini.gamma, sc.limits)
+    if key not in _TRIMS:
+        tr = trim(ini.V, ini.h, run.params, gamma=ini.gamma, limits=sc.limits)
+        _TRIMS[key] = (run.params, tr.x, (tr.Phi, tr.delta_e))   # keeps params alive: its id stays valid
+    return _TRIMS[key][1:]
+
+
+class BatchCoefficients:
+    """Per-run coefficient vectors c(t) = fixed + factor(t) * scaled (the plant's
+    _Coefficients rule), as 27 rows of a (27, B) array, memoised on t.
+
+    ``factors(t)`` gives the (B,) eq. 60 factor; a per-coefficient generalisation only has
+    to return a (27, B) matrix instead (broadcasting does the rest)."""
+
+    def __init__(self, params: ModelParams, uncertainties: list):
+        nominal = np.array(params.coefficient_vector())
+        affected = np.array([[u.active and name in u.coefficients for u in uncertainties]
+                             for name in UNCERTAIN_COEFFICIENTS])
+        self.nominal = tuple(float(v) for v in nominal)
+        self.fixed = np.where(affected, 0.0, nominal[:, None])
+        self.scaled = np.where(affected, nominal[:, None], 0.0)
+        self.active = np.array([u.active for u in uncertainties])
+        self.any_active = bool(self.active.any())
+        self.start = np.array([u.start for u in uncertainties])
+        self.first_start = float(self.start[self.active].min()) if self.any_active else math.inf
+        self.amplitude = np.array([u.amplitude for u in uncertainties])
+        self.frequency = np.array([u.frequency for u in uncertainties])
+        self.enabled = np.array([u.enabled for u in uncertainties])
+        self._t = None
+        self._c = self.nominal
+
+    def factors(self, t: float) -> np.ndarray:
+        return eq60_factor(t, self.start, self.amplitude, self.frequency, self.enabled, NUMPY)
+
+    def at(self, t: float):
+        if t != self._t:
+            self._t = t
+            self._c = self.nominal if t <= self.first_start else tuple(self.fixed + self.factors(t) * self.scaled)
+        return self._c
+
+    def factor(self, t: float):
+        """The factor reported in the state (1 where a run's uncertainty is inactive)."""
+        return np.where(self.active, self.factors(t), 1.0) if self.any_active else 1.0
+
+
+def _references(runs: list, n: int, dt: float):
+    """ReferenceSample fields per step: one table (n+1, 8) per distinct profile, and each run's profile."""
+    tables, index, which = [], {}, []
+    for run in runs:
+        sc = run.spec.scenario
+        key = (sc.reference, sc.initial.V, sc.initial.h)
+        if key not in index:
+            gen = ReferenceGenerator(sc)
+            index[key] = len(tables)
+            tables.append(np.array([gen.sample(k, k * dt)[2:] for k in range(n + 1)]))
+        which.append(index[key])
+    return np.stack(tables), np.array(which)
+
+
+class _Score:
+    """The score's accumulators for the batch, fed BLOCK steps at a time."""
+
+    STATE = ("step", "velocity", "altitude", "eta1", "eta2", "flight_path_angle", "pitch", "pitch_rate",
+             "angle_of_attack")
+
+    def __init__(self, t_u: float, B: int, dt: float):
+        self.states, self.errors, self.commands = new_signals(t_u, B)
+        self.dt, self.B = dt, B
+        z = lambda: np.zeros((BLOCK, B))  # noqa: E731
+        self.s = {name: z() for name in self.STATE}
+        self.e = {ch: z() for ch in CHANNELS}
+        self.c = {ch: (z(), z(), z()) for ch in CHANNELS}
+        self.s_mask = np.zeros((BLOCK, B), dtype=bool)
+        self.c_mask = np.zeros((BLOCK, B), dtype=bool)
+        self.k0 = 0          # step of the first buffered row
+        self.rows = 0
+
+    def state(self, k: int, x, alpha, ref_V, ref_h, mask):
+        i = k - self.k0
+        s = self.s
+        s["step"][i] = k
+        for name, v in zip(self.STATE[1:], (x[0], x[1], x[5], x[7], x[2], x[3], x[4], alpha)):
+            s[name][i] = v
+        self.e["velocity"][i] = x[0] - ref_V
+        self.e["altitude"][i] = x[1] - ref_h
+        self.s_mask[i] = mask
+        self.c_mask[i] = False
+        self.rows = i + 1
+
+    def command(self, k: int, cmds: dict, mask):
+        i = k - self.k0
+        for ch, c in cmds.items():
+            v, sat, err = self.c[ch]
+            v[i], sat[i], err[i] = c.value, c.saturated, c.diagnostics["tracking_error"]
+        self.c_mask[i] = mask
+
+    def flush(self):
+        m = self.rows
+        if not m:
+            return
+        t = stamp_time(np.arange(self.k0, self.k0 + m), self.dt)
+        sm, cm = self.s_mask[:m], self.c_mask[:m]
+        self.states.add(t, {name: a[:m] for name, a in self.s.items()}, sm)
+        for ch in CHANNELS:
+            self.errors[ch].add(t, {"error": self.e[ch][:m]}, sm)
+            v, sat, err = self.c[ch]
+            self.commands[ch].add(t, {COMMAND[ch]: v[:m], "saturated": sat[:m], "tracking_error": err[:m]}, cm)
+        self.k0 += m
+        self.rows = 0
+
+
+def _run_group(runs: list) -> list:
+    first = runs[0]
+    sc = first.spec.scenario
+    B, n, dt, p, limits = len(runs), first.n, 1.0 / sc.rate, first.params, sc.limits
+    wall0 = time.perf_counter()
+    laws = {ch: law_class(ch, first.names[ch]).batched(dt, [r.gains[ch] for r in runs], params=default_params(),
+                                                       limits=limits) for ch in CHANNELS}
+    trims = [_trim(r) for r in runs]
+    x = tuple(np.array([tr[0][j] for tr in trims], dtype=float) for j in range(9))
+    Pa = np.array([tr[1][0] for tr in trims], dtype=float)
+    da = np.array([tr[1][1] for tr in trims], dtype=float)
+    coeffs = BatchCoefficients(p, [r.uncertainty for r in runs])
+    tables, which = _references(runs, n, dt)
+    shared = tables[0].tolist() if tables.shape[0] == 1 else None   # one profile: Python floats broadcast
+    # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
+    score = _Score(float(sc.uncertainty.start), B, dt)
+    last_x = np.full((9, B), np.nan)
+    alive = np.ones(B, dtype=bool)       # records its state at this step
+    leaving = np.zeros(B, dtype=bool)    # left the envelope: this state is its last
+    departure = [None] * B
+    vel, alt = laws["velocity"], laws["altitude"]
+    eqs, substeps = ARRAY, sc.substeps
+    with np.errstate(all="ignore"):      # frozen runs may overflow; they are masked out
+        for k in range(n + 1):
+            t = k * dt
+            alpha = x[3] - x[2]
+            R = shared[k] if shared is not None else tables[which, k].T
+            score.state(k, x, alpha, R[0], R[3], alive)
+            last_x[:, alive] = np.array(x)[:, alive]
+            alive &= ~leaving
+            if k == n or not alive.any():
+                break
+            s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da)
+            r = ReferenceSample(k, t, *R)
+            cv, ca = vel.step(s, r), alt.step(s, r)
+            refused = batch_rules.command_refused(cv.value, ca.value) & alive
+            Pa, da, _, _ = batch_rules.clip_commands(cv.value, ca.value, limits)
+            x = eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
+            bad = batch_rules.diverged(x) & alive & ~refused
+            for j in np.flatnonzero(refused | bad):
+                if refused[j]:
+                    reason = (f"non-finite command at t = {t:.6g} s (step {k}): velocity {first.names['velocity']} "
+                              f"{float(cv.value[j])!r}, altitude {first.names['altitude']} {float(ca.value[j])!r}; "
+                              "the plant refused it")
+                    departure[j] = {"step": k, "t": t, "kind": "command", "reason": reason}
+                else:
+                    departure[j] = {"step": k, "t": t, "kind": "diverged",
+                                    "reason": f"the vehicle diverged at t = {(k + 1) * dt:.6g} s (step {k + 1}): "
+                                              f"state {tuple(float(v[j]) for v in x)}"}
+            alive &= ~(refused | bad)
+            score.command(k, {"velocity": cv, "altitude": ca}, alive)
+            leaving = batch_rules.outside_envelope(x[3] - x[2], x[2], x[3]) & alive
+            for j in np.flatnonzero(leaving):
+                state = SimpleNamespace(alpha=float(x[3][j] - x[2][j]), x=tuple(float(v[j]) for v in x))
+                departure[j] = {"step": k + 1, "t": (k + 1) * dt, "kind": "envelope",
+                                "reason": f"the vehicle left the model's envelope at t = {(k + 1) * dt:.6g} s "
+                                          f"(step {k + 1}): {_outside_envelope(state)}"}
+            if score.rows == BLOCK:
+                score.flush()
+        score.flush()
+    wall = (time.perf_counter() - wall0) / B
+    out = []
+    for j, run in enumerate(runs):
+        laws_j = dict(run.names)
+        row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, {"switch": 0}, j=j)
+        row.update(label=run_label({"laws": laws_j}), laws=laws_j, departure=departure[j],
+                   final_state=tuple(float(v) for v in last_x[:, j]), wall_time=wall)
+        out.append(row)
+    return out
+
+
+def run_batch(rows: list, max_batch: int = 4096) -> list:
+    """Fly every RunSpec of ``rows`` (grouped and batched, see the module docstring); one
+    result dict per row, in order. Bad rows raise ValueError naming the row, before any run."""
+    runs = [_resolve(i, spec) for i, spec in enumerate(rows)]
+    groups: dict = {}
+    for run in runs:
+        groups.setdefault(run.key, []).append(run)
+    results = [None] * len(runs)
+    for group in groups.values():
+        for lo in range(0, len(group), max_batch):
+            chunk = group[lo:lo + max_batch]
+            for run, res in zip(chunk, _run_group(chunk)):
+                results[run.index] = res
+    return results
