@@ -161,6 +161,7 @@ class BatchCoefficients:
         self.nominal = tuple(float(v) for v in nominal)
         self.fixed = np.where(affected, 0.0, nominal[:, None])
         self.scaled = np.where(affected, nominal[:, None], 0.0)
+        self.all_scaled = not self.fixed.any()
         self.active = np.array([u.active for u in uncertainties])
         self.any_active = bool(self.active.any())
         self.start = np.array([u.start for u in uncertainties])
@@ -177,7 +178,12 @@ class BatchCoefficients:
     def at(self, t: float):
         if t != self._t:
             self._t = t
-            self._c = self.nominal if t <= self.first_start else tuple(self.fixed + self.factors(t) * self.scaled)
+            if t <= self.first_start:
+                self._c = self.nominal
+            elif self.all_scaled:      # 0 + f C0 is f C0: skip the addition
+                self._c = tuple(self.factors(t) * self.scaled)
+            else:
+                self._c = tuple(self.fixed + self.factors(t) * self.scaled)
         return self._c
 
     def factor(self, t: float):
@@ -267,7 +273,7 @@ def _run_group(runs: list) -> list:
     shared = tables[0].tolist() if tables.shape[0] == 1 else None   # one profile: Python floats broadcast
     # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
     score = _Score(float(sc.uncertainty.start), B, dt)
-    last_x = np.full((9, B), np.nan)
+    last_x = np.full((9, B), np.nan)    # each run's last recorded state
     alive = np.ones(B, dtype=bool)       # records its state at this step
     leaving = np.zeros(B, dtype=bool)    # left the envelope: this state is its last
     departure = [None] * B
@@ -279,7 +285,6 @@ def _run_group(runs: list) -> list:
             alpha = x[3] - x[2]
             R = shared[k] if shared is not None else tables[which, k].T
             score.state(k, x, alpha, R[0], R[3], alive)
-            last_x[:, alive] = np.array(x)[:, alive]
             alive &= ~leaving
             if k == n or not alive.any():
                 break
@@ -288,9 +293,10 @@ def _run_group(runs: list) -> list:
             cv, ca = vel.step(s, r), alt.step(s, r)
             refused = batch_rules.command_refused(cv.value, ca.value) & alive
             Pa, da, _, _ = batch_rules.clip_commands(cv.value, ca.value, limits)
-            x = eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
+            x_k, x = x, eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
             bad = batch_rules.diverged(x) & alive & ~refused
             for j in np.flatnonzero(refused | bad):
+                last_x[:, j] = [float(v[j]) for v in x_k]
                 if refused[j]:
                     reason = (f"non-finite command at t = {t:.6g} s (step {k}): velocity {first.names['velocity']} "
                               f"{float(cv.value[j])!r}, altitude {first.names['altitude']} {float(ca.value[j])!r}; "
@@ -304,6 +310,7 @@ def _run_group(runs: list) -> list:
             score.command(k, {"velocity": cv, "altitude": ca}, alive)
             leaving = batch_rules.outside_envelope(x[3] - x[2], x[2], x[3]) & alive
             for j in np.flatnonzero(leaving):
+                last_x[:, j] = [float(v[j]) for v in x]
                 state = SimpleNamespace(alpha=float(x[3][j] - x[2][j]), x=tuple(float(v[j]) for v in x))
                 departure[j] = {"step": k + 1, "t": (k + 1) * dt, "kind": "envelope",
                                 "reason": f"the vehicle left the model's envelope at t = {(k + 1) * dt:.6g} s "
@@ -311,6 +318,7 @@ def _run_group(runs: list) -> list:
             if score.rows == BLOCK:
                 score.flush()
         score.flush()
+    last_x[:, alive] = np.array(x)[:, alive]
     wall = (time.perf_counter() - wall0) / B
     out = []
     for j, run in enumerate(runs):

@@ -42,7 +42,7 @@ def _uniform_array(mask) -> bool:
 
 SCALAR = SimpleNamespace(
     name="scalar", sin=math.sin, cos=math.cos, exp=math.exp, sqrt=math.sqrt, asin=math.asin,
-    where=_where, clip=_clip, isnan=lambda x: x != x, not_=operator.not_, minimum=min, any=bool,
+    where=_where, clip=_clip, isnan=math.isnan, not_=operator.not_, minimum=min, any=bool,
     uniform=bool,
 )
 
