@@ -27,9 +27,11 @@ kind in {"envelope", "diverged", "command"} and the simulator's reason), ``final
 (the last recorded state, STATE_NAMES order) and ``wall_time`` (the batch's wall time
 divided by its runs). Results come back in the order of ``rows``.
 
-Rows are grouped by what must be shared: plant data, rate, sub-steps, number of steps,
-limits, uncertainty onset (the score's phase split), the two law names and their structural choices (boolean gains, tau_cross = 0);
-each group is stepped in batches of at most ``max_batch`` runs. Trims are computed once
+Rows are grouped by what the plant must share: plant data, rate, sub-steps, number of
+steps, limits and the uncertainty onset (the score's phase split); each group is stepped
+in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a batch
+each channel's runs are grouped by law (name and structural choices: boolean gains,
+tau_cross = 0), one batched law per group, on its runs' entries. Trims are computed once
 per distinct initial condition, references once per distinct profile. Not supported:
 scheduled swaps (use ``simulate``). A run that leaves the envelope, diverges or commands a
 non-finite value is frozen at the step where the scalar simulator stops, with the same
@@ -85,6 +87,7 @@ class _Run:
     spec: RunSpec
     names: dict
     gains: dict        # channel -> the law's gain dict
+    structure: dict    # channel -> (law name, structural choices): the law group
     uncertainty: Uncertainty
     params: ModelParams
     n: int
@@ -101,19 +104,18 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     if not (T > 0 and math.isfinite(T)) or n < 1:
         raise ValueError(f"run {i}: duration must cover at least one period, got {spec.duration!r}")
     names = {"velocity": spec.velocity_law or sc.laws["velocity"], "altitude": spec.altitude_law or sc.laws["altitude"]}
-    gains, structure = {}, []
+    gains, structure = {}, {}
     for ch in CHANNELS:
         g = dict(sc.gains.get(ch, {}).get(names[ch], {}))
         g.update(((spec.gains or {}).get(ch) or {}).get(names[ch], {}))
-        structure.append(_structure(ch, names[ch], rate, sc.limits, repr(sorted(g.items())), g))
+        structure[ch] = (names[ch], _structure(ch, names[ch], rate, sc.limits, repr(sorted(g.items())), g))
         gains[ch] = g
     unc = spec.uncertainty
     if unc is None or isinstance(unc, bool):
         unc = sc.uncertainty.make(unc)
     params = spec.plant_params or default_params()
-    key = (id(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start), names["velocity"],
-           names["altitude"], *structure)
-    return _Run(i, spec, names, gains, unc, params, n, key)
+    key = (id(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
+    return _Run(i, spec, names, gains, structure, unc, params, n, key)
 
 
 _STRUCTURES: dict = {}
@@ -236,10 +238,11 @@ class _Score:
         self.rows = i + 1
 
     def command(self, k: int, cmds: dict, mask):
+        """``cmds``: channel -> (value, saturated, tracking_error) of every run."""
         i = k - self.k0
         for ch, c in cmds.items():
             v, sat, err = self.c[ch]
-            v[i], sat[i], err[i] = c.value, c.saturated, c.diagnostics["tracking_error"]
+            v[i], sat[i], err[i] = c
         self.c_mask[i] = mask
 
     def flush(self):
@@ -257,13 +260,43 @@ class _Score:
         self.rows = 0
 
 
+def _law_groups(runs: list, channel: str, dt: float, limits, shared: dict) -> list:
+    """[(batched law, indices of its runs or None for all)] of one channel; equal index sets
+    of the two channels are one array (``shared``), so their runs' entries are gathered once."""
+    groups: dict = {}
+    for j, run in enumerate(runs):
+        groups.setdefault(run.structure[channel], []).append(j)
+    out = []
+    for (name, _), idx in groups.items():
+        law = law_class(channel, name).batched(dt, [runs[j].gains[channel] for j in idx], params=default_params(),
+                                               limits=limits)
+        out.append((law, None if len(idx) == len(runs) else shared.setdefault(tuple(idx), np.array(idx))))
+    return out
+
+
+def _commands(groups: list, s: PlantState, r: ReferenceSample, B: int, gathered: dict) -> tuple:
+    """(value, saturated, tracking_error) of every run, each law group on its runs' entries
+    (``gathered``: this step's (state, reference) per index array, shared by the channels)."""
+    if len(groups) == 1 and groups[0][1] is None:
+        c = groups[0][0].step(s, r)
+        return c.value, c.saturated, c.diagnostics["tracking_error"]
+    value, sat, err = np.empty(B), np.empty(B, dtype=bool), np.empty(B)
+    for law, idx in groups:
+        if id(idx) not in gathered:
+            gathered[id(idx)] = (PlantState(s.step, s.t, *[v[idx] if np.ndim(v) else v for v in s[2:]]),
+                                 ReferenceSample(r.step, r.t, *[v[idx] if np.ndim(v) else v for v in r[2:]]))
+        c = law.step(*gathered[id(idx)])
+        value[idx], sat[idx], err[idx] = c.value, c.saturated, c.diagnostics["tracking_error"]
+    return value, sat, err
+
+
 def _run_group(runs: list) -> list:
     first = runs[0]
     sc = first.spec.scenario
     B, n, dt, p, limits = len(runs), first.n, 1.0 / sc.rate, first.params, sc.limits
     wall0 = time.perf_counter()
-    laws = {ch: law_class(ch, first.names[ch]).batched(dt, [r.gains[ch] for r in runs], params=default_params(),
-                                                       limits=limits) for ch in CHANNELS}
+    shared_idx: dict = {}
+    laws = {ch: _law_groups(runs, ch, dt, limits, shared_idx) for ch in CHANNELS}
     trims = [_trim(r) for r in runs]
     x = tuple(np.array([tr[0][j] for tr in trims], dtype=float) for j in range(9))
     Pa = np.array([tr[1][0] for tr in trims], dtype=float)
@@ -277,7 +310,6 @@ def _run_group(runs: list) -> list:
     alive = np.ones(B, dtype=bool)       # records its state at this step
     leaving = np.zeros(B, dtype=bool)    # left the envelope: this state is its last
     departure = [None] * B
-    vel, alt = laws["velocity"], laws["altitude"]
     eqs, substeps = ARRAY, sc.substeps
     with np.errstate(all="ignore"):      # frozen runs may overflow; they are masked out
         for k in range(n + 1):
@@ -290,24 +322,26 @@ def _run_group(runs: list) -> list:
                 break
             s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da)
             r = ReferenceSample(k, t, *R)
-            cv, ca = vel.step(s, r), alt.step(s, r)
-            refused = batch_rules.command_refused(cv.value, ca.value) & alive
-            Pa, da, _, _ = batch_rules.clip_commands(cv.value, ca.value, limits)
+            gathered: dict = {}
+            cmds = {ch: _commands(laws[ch], s, r, B, gathered) for ch in CHANNELS}
+            cv, ca = cmds["velocity"][0], cmds["altitude"][0]
+            refused = batch_rules.command_refused(cv, ca) & alive
+            Pa, da, _, _ = batch_rules.clip_commands(cv, ca, limits)
             x_k, x = x, eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
             bad = batch_rules.diverged(x) & alive & ~refused
             for j in np.flatnonzero(refused | bad):
                 last_x[:, j] = [float(v[j]) for v in x_k]
                 if refused[j]:
-                    reason = (f"non-finite command at t = {t:.6g} s (step {k}): velocity {first.names['velocity']} "
-                              f"{float(cv.value[j])!r}, altitude {first.names['altitude']} {float(ca.value[j])!r}; "
-                              "the plant refused it")
+                    names = runs[j].names
+                    reason = (f"non-finite command at t = {t:.6g} s (step {k}): velocity {names['velocity']} "
+                              f"{float(cv[j])!r}, altitude {names['altitude']} {float(ca[j])!r}; the plant refused it")
                     departure[j] = {"step": k, "t": t, "kind": "command", "reason": reason}
                 else:
                     departure[j] = {"step": k, "t": t, "kind": "diverged",
                                     "reason": f"the vehicle diverged at t = {(k + 1) * dt:.6g} s (step {k + 1}): "
                                               f"state {tuple(float(v[j]) for v in x)}"}
             alive &= ~(refused | bad)
-            score.command(k, {"velocity": cv, "altitude": ca}, alive)
+            score.command(k, cmds, alive)
             leaving = batch_rules.outside_envelope(x[3] - x[2], x[2], x[3]) & alive
             for j in np.flatnonzero(leaving):
                 last_x[:, j] = [float(v[j]) for v in x]
