@@ -108,3 +108,46 @@ def test_bad_rows_raise_before_any_run():
         run_batch([RunSpec(dataclasses.replace(SC, swaps=(Swap(1.0, "altitude", "tbc"),)))])
     with pytest.raises(ValueError, match="K_h"):
         run_batch([RunSpec(SC, gains={"altitude": {"hb": {"K_h": -1.0}}}, duration=1.0)])
+
+
+def test_backends_agree_entry_by_entry():
+    """The array build of the model, FWNN and gamma_d equals the float build run by run,
+    including the branches written as where/clip (inputs outside the FWNN box, a clipped
+    arcsin argument), to rounding."""
+    from hfv_control.fwnn import FWNN
+    from hfv_control.laws.hb import H_RANGE, V_RANGE, _lowpass_gain
+    from hfv_control.nominal import NominalModel
+    from hfv_plant import model
+
+    rng = np.random.default_rng(3)
+    B = 64
+    p = load_params()
+    x = [rng.uniform(7500, 8500, B), rng.uniform(80000, 90000, B), rng.uniform(-0.05, 0.05, B),
+         rng.uniform(-0.02, 0.08, B), rng.uniform(-0.05, 0.05, B), rng.uniform(-2, 2, B), rng.uniform(-5, 5, B),
+         rng.uniform(-1, 1, B), rng.uniform(-5, 5, B)]
+    u = [rng.uniform(0.1, 0.6, B), rng.uniform(-0.3, 0.3, B)]
+    c = [np.full(B, v) * rng.uniform(0.6, 1.4, B) for v in p.coefficient_vector()]
+    got = model.ARRAY.derivatives(x, u, c, p)
+    for j in range(B):
+        want = model.derivatives([float(v[j]) for v in x], [float(v[j]) for v in u], [float(v[j]) for v in c], p)
+        assert [float(g[j]) for g in got] == pytest.approx(want, rel=1e-13, abs=1e-13)
+    for ranges, n in ((V_RANGE, 1), (H_RANGE, 3)):
+        arr, sca = FWNN(ranges, xp=NUMPY), FWNN(ranges)
+        lo, hi = np.array(ranges).T
+        ins = [rng.uniform(lo[i] - (hi[i] - lo[i]), hi[i] + (hi[i] - lo[i]), B) for i in range(n)]  # half outside
+        got = arr.psi_sq(ins)
+        assert [float(v) for v in got] == pytest.approx([sca.psi_sq([float(v[j]) for v in ins]) for j in range(B)], rel=1e-13)
+    h_jet = (rng.uniform(84000, 86000, B), rng.uniform(-50, 50, B), rng.uniform(-1, 1, B), rng.uniform(-0.1, 0.1, B))
+    V_jet = (rng.uniform(7800, 8200, B), rng.uniform(-5, 5, B), rng.uniform(-1, 1, B), rng.uniform(-0.1, 0.1, B))
+    href = (rng.uniform(75000, 95000, B), *(rng.uniform(-50, 50, B) for _ in range(4)))
+    lim = math.sin(math.radians(5.0))
+    gd = NominalModel.gamma_demand(h_jet, V_jet, href, 12.0, lim, NUMPY)
+    assert 0 < int(np.sum(gd.clipped)) < B
+    for j in range(B):
+        want = NominalModel.gamma_demand(*([float(v[j]) for v in jet] for jet in (h_jet, V_jet, href)), 12.0, lim)
+        assert bool(gd.clipped[j]) is want.clipped
+        assert [float(gd.value[j]), float(gd.d1[j]), float(gd.d2[j]), float(gd.d3[j])] == pytest.approx(
+            [want.value, want.d1, want.d2, want.d3], rel=1e-13, abs=1e-300)
+    tau = np.array([0.0, 0.5, 2.0])
+    assert _lowpass_gain(0.01, tau, NUMPY).tolist() == [_lowpass_gain(0.01, float(v)) for v in tau]
+    assert _lowpass_gain(0.01, 0.0) == 1.0 and _lowpass_gain(0.01, 0.5) == 1.0 - math.exp(-0.02)
