@@ -151,3 +151,34 @@ def test_backends_agree_entry_by_entry():
     tau = np.array([0.0, 0.5, 2.0])
     assert _lowpass_gain(0.01, tau, NUMPY).tolist() == [_lowpass_gain(0.01, float(v)) for v in tau]
     assert _lowpass_gain(0.01, 0.0) == 1.0 and _lowpass_gain(0.01, 0.5) == 1.0 - math.exp(-0.02)
+
+
+def test_batch_rules_are_the_scalar_rules_elementwise():
+    """Clip and clip flags (ActuatorLimits.apply), refused commands (CommandError),
+    divergence (Plant.step's test) and the envelope (simulator._outside_envelope)."""
+    from types import SimpleNamespace
+
+    from hfv_control import batch_rules
+    from hfv_control.simulator import _outside_envelope
+    from hfv_plant.actuators import ActuatorLimits, CommandError
+
+    lim = ActuatorLimits()
+    rng = np.random.default_rng(5)
+    Phi = np.concatenate([rng.uniform(-1, 2, 50), [np.nan, np.inf, 0.05, 1.5]])
+    de = np.concatenate([rng.uniform(-0.6, 0.6, 50), [0.0, 0.0, -np.inf, lim.delta_e_max]])
+    Pa, da, Pc, dc = batch_rules.clip_commands(Phi, de, lim)
+    refused = batch_rules.command_refused(Phi, de)
+    for j in range(len(Phi)):
+        try:
+            want = lim.apply(float(Phi[j]), float(de[j]))
+        except CommandError:
+            assert refused[j]
+            continue
+        assert not refused[j] and (float(Pa[j]), float(da[j]), bool(Pc[j]), bool(dc[j])) == want
+    x = [np.array([8000.0, 8000.0, -1.0, 8000.0, np.inf]), *(np.array([1.0, np.nan, 1.0, 1.0, 1.0]),) * 8]
+    assert batch_rules.diverged(x).tolist() == [False, True, True, False, True]
+    ang = np.radians(rng.uniform(-50, 50, (3, 200)))
+    got = batch_rules.outside_envelope(ang[0], ang[1], ang[2])
+    for j in range(200):
+        state = SimpleNamespace(alpha=float(ang[0, j]), x=(0.0, 0.0, float(ang[1, j]), float(ang[2, j])))
+        assert bool(got[j]) is bool(_outside_envelope(state))

@@ -31,8 +31,7 @@ def command_refused(Phi, delta_e):
 
 def diverged(x) -> np.ndarray:
     """True where the integrated state left the model's domain (Plant.step: NaN/inf, V <= 0)."""
-    s = sum(x)
-    return (s - s != 0.0) | ~(x[0] > 0.0)
+    return ~np.isfinite(sum(x)) | ~(x[0] > 0.0)   # the sum is finite iff every component is
 
 
 def outside_envelope(alpha, gamma, theta) -> np.ndarray:
