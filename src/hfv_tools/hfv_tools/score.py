@@ -104,7 +104,8 @@ class Signals:
         self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
         self.t_last = np.where(seen, t[lastrow], self.t_last)
         nominal = (t <= self.t_u)[:, None]
-        masks = (("nominal", nominal & valid), ("uncertain", ~nominal & valid))
+        masks = [(phase, rows & valid) for phase, rows in (("nominal", nominal), ("uncertain", ~nominal))
+                 if rows.any()]   # a block within one phase reduces once
         v_idx, v_name = np.full(self.width, n), [None] * self.width
         for name in self.names:
             x = columns[name]
