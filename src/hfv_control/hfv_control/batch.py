@@ -100,9 +100,9 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
         raise ValueError(f"run {i}: the batched engine does not fly scheduled swaps; use simulate()")
     rate = sc.rate
     T = sc.duration if spec.duration is None else float(spec.duration)
-    n = int(round(T * rate))
-    if not (T > 0 and math.isfinite(T)) or n < 1:
+    if not (T > 0 and math.isfinite(T)) or round(T * rate) < 1:
         raise ValueError(f"run {i}: duration must cover at least one period, got {spec.duration!r}")
+    n = int(round(T * rate))
     names = {"velocity": spec.velocity_law or sc.laws["velocity"], "altitude": spec.altitude_law or sc.laws["altitude"]}
     gains, structure = {}, {}
     for ch in CHANNELS:
