@@ -1,4 +1,4 @@
-"""The package dependency DAG: hfv_msgs <- hfv_tools <- hfv_plant <- hfv_control <- hfv_bringup.
+"""The package dependency DAG: hfv_msgs <- hfv_tools <- hfv_plant <- hfv_control <- hfv_campaign <- hfv_bringup.
 
 Every module's imports (also those inside functions) are read with ast: a package imports
 only packages below it, and its package.xml lists every ROS package and Python library it
@@ -12,12 +12,12 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
-ORDER = ("hfv_msgs", "hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
+ORDER = ("hfv_msgs", "hfv_tools", "hfv_plant", "hfv_control", "hfv_campaign", "hfv_bringup")
 #: import name -> package.xml key (ROS packages are keyed by their own name)
 ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
           "matplotlib": "python3-matplotlib"}
 ROS = {"rclpy", "rcl_interfaces", "rosgraph_msgs", "ament_index_python", "builtin_interfaces", "std_msgs"}
-PIP_ONLY = {"rosbags", "mcap"}
+PIP_ONLY = {"rosbags", "mcap", "dask", "distributed", "pyarrow", "tqdm"}
 
 
 def imports_of(pkg: str) -> set:

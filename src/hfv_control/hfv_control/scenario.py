@@ -37,16 +37,58 @@ class Initial:
 
 @dataclass(frozen=True)
 class UncertaintySettings:
-    """Eq. 60: C = C0 (1 + amplitude sin(frequency t)) for t > start when enabled."""
+    """The plant's uncertainty (hfv_plant.uncertainty): eq. 60 by default, C = C0 (1 + amplitude
+    sin(frequency t + phase) s(t)) for t > start, s a smooth onset over ``ramp`` s (0: a step);
+    ``coefficients``: the perturbed names (empty: all); ``overrides``: (name, amplitude, frequency,
+    phase) of coefficients with a factor of their own."""
 
     enabled: bool = True
     start: float = 50.0
     amplitude: float = 0.4
     frequency: float = 0.1 * math.pi
+    phase: float = 0.0
+    ramp: float = 0.0
+    coefficients: tuple = ()
+    overrides: tuple = ()
 
     def make(self, enabled: bool | None = None) -> Uncertainty:
         on = self.enabled if enabled is None else bool(enabled)
-        return Uncertainty(start=self.start, amplitude=self.amplitude, frequency=self.frequency, enabled=on)
+        extra = {"coefficients": frozenset(self.coefficients)} if self.coefficients else {}
+        return Uncertainty(start=self.start, amplitude=self.amplitude, frequency=self.frequency, enabled=on,
+                           phase=self.phase, ramp=self.ramp, overrides=self.overrides, **extra)
+
+
+#: keys of a scenario's ``uncertainty`` section
+UNCERTAINTY_KEYS = ("enabled", "start", "amplitude", "frequency", "phase", "ramp", "coefficients", "per_coefficient")
+
+
+def _uncertainty(u: dict, where: str) -> UncertaintySettings:
+    unknown = sorted(set(u) - set(UNCERTAINTY_KEYS))
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(UNCERTAINTY_KEYS)}")
+    enabled = u.get("enabled", True)
+    if not isinstance(enabled, bool):
+        raise ScenarioError(f"{where}.enabled must be true or false, got {enabled!r}")
+    names = u.get("coefficients", [])
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise ScenarioError(f"{where}.coefficients must be a list of coefficient names")
+    common = {k: _num(u, k, where, default=d, nonneg=k != "phase")
+              for k, d in (("start", 50.0), ("amplitude", 0.4), ("frequency", 0.1 * math.pi),
+                           ("phase", 0.0), ("ramp", 0.0))}
+    per = _section(u, "per_coefficient", where, required=False)
+    overrides = []
+    for name, o in per.items():
+        w = f"{where}.per_coefficient.{name}"
+        if not isinstance(o, dict) or set(o) - {"amplitude", "frequency", "phase"}:
+            raise ScenarioError(f"{w}: must be a mapping of amplitude, frequency, phase")
+        overrides.append((name, *(_num(o, k, w, default=common[k]) for k in ("amplitude", "frequency", "phase"))))
+    unc = UncertaintySettings(enabled, common["start"], common["amplitude"], common["frequency"], common["phase"],
+                              common["ramp"], tuple(names), tuple(overrides))
+    try:
+        unc.make()
+    except ValueError as exc:
+        raise ScenarioError(f"{where}: {exc}") from None
+    return unc
 
 
 @dataclass(frozen=True)
@@ -163,18 +205,7 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     substeps = data.get("substeps", 2)
     if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
         raise ScenarioError(f"{source}: 'substeps' must be an integer >= 1, got {substeps!r}")
-    u = _section(data, "uncertainty", source, required=False)
-    enabled = u.get("enabled", True)
-    if not isinstance(enabled, bool):
-        raise ScenarioError(f"{source}: uncertainty.enabled must be true or false, got {enabled!r}")
-    w = f"{source}: uncertainty"
-    unc = UncertaintySettings(enabled, _num(u, "start", w, default=50.0, nonneg=True),
-                              _num(u, "amplitude", w, default=0.4, nonneg=True),
-                              _num(u, "frequency", w, default=0.1 * math.pi, nonneg=True))
-    try:
-        unc.make()
-    except ValueError as exc:
-        raise ScenarioError(f"{w}: {exc}") from None
+    unc = _uncertainty(_section(data, "uncertainty", source, required=False), f"{source}: uncertainty")
     lim = _section(data, "limits", source, required=False)
     w = f"{source}: limits"
     try:

@@ -59,13 +59,15 @@ class StepResult(NamedTuple):
 
 
 class _Coefficients:
-    """Coefficient vector at time t, c(t) = c_fixed + factor(t) * c_scaled, memoised on t.
+    """Coefficient vector at time t, c_i(t) = c_fixed_i + f_i(t) * c_scaled_i, memoised on t.
 
-    RK4's last stage of one sub-step is at the first stage time of the next, so the cache
-    saves a third of the evaluations; before ``start`` the nominal tuple is returned as is.
+    With one common factor (eq. 60) f_i = factor(t) for every perturbed coefficient; with
+    per-coefficient overrides the f_i are ``Uncertainty.factors(t)``. RK4's last stage of
+    one sub-step is at the first stage time of the next, so the cache saves a third of the
+    evaluations; before ``start`` the nominal tuple is returned as is.
     """
 
-    __slots__ = ("unc", "nominal", "fixed", "scaled", "_t", "_f", "_c")
+    __slots__ = ("unc", "nominal", "fixed", "scaled", "common", "_t", "_f", "_c")
 
     def __init__(self, p: ModelParams, unc: Uncertainty):
         self.unc = unc
@@ -73,6 +75,7 @@ class _Coefficients:
         names = unc.coefficients if unc.active else frozenset()
         self.fixed = tuple(0.0 if n in names else p.coefficients[n] for n in UNCERTAIN_COEFFICIENTS)
         self.scaled = tuple(p.coefficients[n] if n in names else 0.0 for n in UNCERTAIN_COEFFICIENTS)
+        self.common = not unc.overrides
         self._t = None
         self._f = 1.0
         self._c = self.nominal
@@ -81,8 +84,12 @@ class _Coefficients:
         if t != self._t:
             f = self.unc.factor(t) if self.unc.active else 1.0
             self._t, self._f = t, f
-            self._c = self.nominal if f == 1.0 else tuple(
-                [a + f * b for a, b in zip(self.fixed, self.scaled)])
+            if self.common:
+                self._c = self.nominal if f == 1.0 else tuple(
+                    [a + f * b for a, b in zip(self.fixed, self.scaled)])
+            else:
+                self._c = self.nominal if t <= self.unc.start or not self.unc.active else tuple(
+                    [a + fi * b for a, fi, b in zip(self.fixed, self.unc.factors(t), self.scaled)])
         return self._c
 
     def factor(self, t: float) -> float:

@@ -1,45 +1,96 @@
-"""Parametric uncertainty of eq. 60 of the seed paper.
+"""Parametric uncertainty: eq. 60 of the seed paper and its generalisation.
 
-C = C0 for t <= start, and C = C0 * (1 + amplitude * sin(frequency * t)) after, one common
-factor for every coefficient named in ``coefficients``. The sine is of t itself, as printed
-(not of t - start), so the factor jumps from 1 to 1 + 0.4 sin(5 pi) = 1 at t = 50 s (it is
-continuous there by luck of the numbers: sin(0.1 pi * 50) = 0).
-Only the plant uses this; the controllers keep the nominal model.
+Each coefficient C_i of UNCERTAIN_COEFFICIENTS named in ``coefficients`` is C0_i * f_i(t) with
+
+    f_i(t) = 1 + a_i sin(w_i t + p_i) s(t),
+    s(t) = 0 for t <= start,  S((t - start) / ramp) for start < t < start + ramp,  1 after,
+
+S(x) = 3x^2 - 2x^3 (a C^1 smooth step); coefficients not named keep f_i = 1. By default every
+a_i, w_i, p_i is the common (amplitude, frequency, phase) and ramp = 0, which is eq. 60 as
+printed, C = C0 (1 + 0.4 sin(0.1 pi t)) for t > 50 s, bit for bit. The sine is of t itself
+(not of t - start), so eq. 60 is continuous at 50 s only by luck of the numbers
+(sin(0.1 pi * 50) = 0); with another phase or frequency it jumps at the onset unless
+ramp > 0, which makes every f_i continuous there for any draw (f_i(start) = 1).
+``overrides`` give single coefficients their own (a_i, w_i, p_i): an independent factor per
+coefficient. The common factor ``factor(t)`` (State.uncertainty_factor) is f itself without
+overrides and the mean of the perturbed coefficients' f_i with them.
+
+``sine_factor`` is the one formula; it takes numpy arrays of any common shape (a batch of
+runs) as well as floats. Only the plant uses this; the controllers keep the nominal model.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 
-from .model import perturbed_coefficients
+import numpy as np
+
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
+
+_INDEX = {name: i for i, name in enumerate(UNCERTAIN_COEFFICIENTS)}
+
+
+def onset_ramp(t, start, ramp):
+    """s(t) of the module docstring: 0 up to ``start``, a smooth step over ``ramp`` s, 1 after."""
+    if isinstance(t, float) and isinstance(start, float) and isinstance(ramp, float):
+        if t <= start:
+            return 0.0
+        if ramp <= 0.0 or t >= start + ramp:
+            return 1.0
+        x = (t - start) / ramp
+        return x * x * (3.0 - 2.0 * x)
+    t, start, ramp = np.asarray(t, float), np.asarray(start, float), np.asarray(ramp, float)
+    x = np.clip((t - start) / np.where(ramp > 0.0, ramp, 1.0), 0.0, 1.0)
+    s = np.where(ramp > 0.0, x * x * (3.0 - 2.0 * x), 1.0)
+    return np.where(t <= start, 0.0, s)
+
+
+def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0):
+    """f(t) = 1 + amplitude sin(frequency t + phase) s(t): floats (math.sin) or numpy arrays."""
+    s = onset_ramp(t, start, ramp)
+    if isinstance(s, float):
+        return 1.0 if s == 0.0 else 1.0 + amplitude * math.sin(frequency * t + phase) * s
+    return 1.0 + np.asarray(amplitude) * np.sin(np.asarray(frequency) * t + phase) * s
+
+
+def _number(owner: str, name: str, value) -> float:
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{owner}.{name} must be a number, got {value!r}") from None
+    if not math.isfinite(value):
+        raise ValueError(f"{owner}.{name} must be finite, got {value!r}")
+    return value
+
+
+def _check_sine(owner: str, amplitude: float, frequency: float) -> None:
+    if not 0.0 <= amplitude < 1.0:
+        # at amplitude >= 1 the factor reaches zero or below and the coefficients flip sign
+        raise ValueError(f"{owner}.amplitude must be in [0, 1), got {amplitude}")
+    if frequency < 0.0:
+        raise ValueError(f"{owner}.frequency must be >= 0 rad/s, got {frequency}")
 
 
 @dataclass(frozen=True)
 class Uncertainty:
-    """The eq. 60 schedule; ``frequency`` in rad/s (0.1*pi: sin(0.1 pi t), a 20 s period)."""
+    """The schedule; ``frequency`` in rad/s (0.1*pi: sin(0.1 pi t), a 20 s period), ``phase`` in rad,
+    ``ramp`` in s; ``overrides``: (name, amplitude, frequency, phase) per independently drawn coefficient."""
 
     start: float = 50.0
     amplitude: float = 0.4
     frequency: float = 0.1 * math.pi
     coefficients: frozenset = field(default_factory=lambda: frozenset(UNCERTAIN_COEFFICIENTS))
     enabled: bool = True
+    phase: float = 0.0
+    ramp: float = 0.0
+    overrides: tuple = ()
 
     def __post_init__(self):
-        for name in ("start", "amplitude", "frequency"):
-            value = getattr(self, name)
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ValueError(f"Uncertainty.{name} must be a number, got {value!r}") from None
-            if not math.isfinite(value):
-                raise ValueError(f"Uncertainty.{name} must be finite, got {value!r}")
-            object.__setattr__(self, name, value)
-        if not 0.0 <= self.amplitude < 1.0:
-            # at amplitude >= 1 the factor reaches zero or below and the coefficients flip sign
-            raise ValueError(f"Uncertainty.amplitude must be in [0, 1), got {self.amplitude}")
-        if self.frequency < 0.0:
-            raise ValueError(f"Uncertainty.frequency must be >= 0 rad/s, got {self.frequency}")
+        for name in ("start", "amplitude", "frequency", "phase", "ramp"):
+            object.__setattr__(self, name, _number("Uncertainty", name, getattr(self, name)))
+        _check_sine("Uncertainty", self.amplitude, self.frequency)
+        if self.ramp < 0.0:
+            raise ValueError(f"Uncertainty.ramp must be >= 0 s, got {self.ramp}")
         if isinstance(self.coefficients, str):
             raise ValueError("Uncertainty.coefficients must be a collection of names, not one string")
         names = frozenset(self.coefficients)
@@ -51,6 +102,23 @@ class Uncertainty:
         object.__setattr__(self, "coefficients", names)
         if not isinstance(self.enabled, bool):
             raise ValueError(f"Uncertainty.enabled must be a bool, got {self.enabled!r}")
+        overrides = []
+        for item in self.overrides:
+            try:
+                name, a, w, p = item
+            except (TypeError, ValueError):
+                raise ValueError(f"Uncertainty.overrides: each item is (name, amplitude, frequency, phase), "
+                                 f"got {item!r}") from None
+            if name not in _INDEX:
+                raise ValueError(f"Uncertainty.overrides: unknown coefficient {name!r}; "
+                                 f"known: {', '.join(UNCERTAIN_COEFFICIENTS)}")
+            owner = f"Uncertainty.overrides[{name}]"
+            a, w, p = (_number(owner, k, v) for k, v in (("amplitude", a), ("frequency", w), ("phase", p)))
+            _check_sine(owner, a, w)
+            overrides.append((name, a, w, p))
+        if len({o[0] for o in overrides}) != len(overrides):
+            raise ValueError("Uncertainty.overrides names a coefficient twice")
+        object.__setattr__(self, "overrides", tuple(sorted(overrides, key=lambda o: _INDEX[o[0]])))
 
     @classmethod
     def off(cls) -> "Uncertainty":
@@ -60,14 +128,37 @@ class Uncertainty:
     @property
     def active(self) -> bool:
         """True when the schedule can change any coefficient."""
-        return self.enabled and self.amplitude != 0.0 and bool(self.coefficients)
+        if not (self.enabled and self.coefficients):
+            return False
+        return any(a != 0.0 for _, a, _, _ in self.sines())
+
+    def sines(self) -> tuple:
+        """(name, amplitude, frequency, phase) of every perturbed coefficient, UNCERTAIN_COEFFICIENTS order."""
+        own = {o[0]: o for o in self.overrides}
+        return tuple(own.get(n, (n, self.amplitude, self.frequency, self.phase))
+                     for n in UNCERTAIN_COEFFICIENTS if n in self.coefficients)
 
     def factor(self, t: float) -> float:
-        """The common multiplier 1 + amplitude sin(frequency t) for t > start, 1 otherwise."""
+        """The common factor: f(t) without overrides, else the mean f_i(t) of the perturbed coefficients."""
         if not self.enabled or t <= self.start:
             return 1.0
-        return 1.0 + self.amplitude * math.sin(self.frequency * t)
+        if not self.overrides:
+            return sine_factor(t, self.start, self.amplitude, self.frequency, self.phase, self.ramp)
+        f = [sine_factor(t, self.start, a, w, p, self.ramp) for _, a, w, p in self.sines()]
+        return math.fsum(f) / len(f) if f else 1.0
+
+    def factors(self, t: float) -> tuple:
+        """f_i(t), one per coefficient of UNCERTAIN_COEFFICIENTS (1.0 for those not perturbed)."""
+        if not self.enabled or t <= self.start:
+            return (1.0,) * len(UNCERTAIN_COEFFICIENTS)
+        if not self.overrides:
+            f = self.factor(t)
+            return tuple(f if n in self.coefficients else 1.0 for n in UNCERTAIN_COEFFICIENTS)
+        out = [1.0] * len(UNCERTAIN_COEFFICIENTS)
+        for name, a, w, p in self.sines():
+            out[_INDEX[name]] = sine_factor(t, self.start, a, w, p, self.ramp)
+        return tuple(out)
 
     def coefficients_at(self, p: ModelParams, t: float) -> tuple:
         """Coefficient vector (UNCERTAIN_COEFFICIENTS order) in force at time ``t``."""
-        return perturbed_coefficients(p, self.factor(t), self.coefficients)
+        return tuple(p.coefficients[n] * f for n, f in zip(UNCERTAIN_COEFFICIENTS, self.factors(t)))

@@ -1,0 +1,343 @@
+"""A campaign spec: the space of runs, checked in full before anything runs, expanded to runs.
+
+A spec (YAML) names a scenario and lists law pairs; every pair is flown on every plant
+(flexible, rigid), every point of the grid and every seeded sample, so the same sample seed
+is flown by each pair (paired comparisons). Parameters are dotted paths:
+
+  gains.<channel>.<law>.<gain>          any gain of a law (checked against the law's GAINS)
+  initial.velocity | initial.altitude | initial.flight_path_deg     the trim condition
+  reference.<channel>.steps.<i>.<start|change|duration>             the command steps
+  uncertainty.<start|amplitude|frequency|phase|ramp>                the schedule's numbers
+
+each a number (fixed), ``{uniform: [lo, hi]}`` (drawn per sample), ``{grid: [v, ...]}``,
+``{linspace: [lo, hi, n]}`` or ``{logspace: [lo, hi, n]}`` (grid axes). ``uncertainty_mode:
+independent`` draws the uncertainty's amplitude, frequency and phase once per coefficient
+(hfv_plant.uncertainty overrides) instead of once per run: the run holds them as lists,
+uncertainty.<amplitude|frequency|phase>_i, in UNCERTAIN_COEFFICIENTS order. A law pair may carry a ``vary``
+of its own (its own gains' grid: a stability map per law).
+
+A run is a plain dict (JSON): run_id, sample, seed, laws, plant and the value of every
+varied parameter; it rebuilds from the spec and its seed alone (``expand``).
+"""
+from __future__ import annotations
+
+import copy
+import itertools
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from hfv_control.laws.base import CHANNELS, available_laws, law_class
+from hfv_control.scenario import DEFAULT_SCENARIO, UNCERTAINTY_KEYS, parse_scenario
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS
+
+STUDIES_DIR = Path(__file__).with_name("studies")
+PLANTS = ("flexible", "rigid")
+MODES = ("common", "independent")
+KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws", "plants", "vary",
+        "uncertainty_mode", "figures")
+FORMS = ("uniform", "grid", "linspace", "logspace")
+SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
+PER_COEFFICIENT = ("amplitude", "frequency", "phase")
+FIGURES = ("robustness", "stability", "none")
+
+
+class SpecError(ValueError):
+    """A spec that cannot run: one line naming the key and what is allowed."""
+
+
+def studies() -> tuple:
+    """Names of the built-in studies (studies/*.yaml)."""
+    return tuple(sorted(p.stem for p in STUDIES_DIR.glob("*.yaml")))
+
+
+@dataclass(frozen=True)
+class Param:
+    """One varied parameter: ``kind`` fixed | uniform | grid, ``values`` (grid), ``low``/``high``."""
+
+    path: str
+    kind: str
+    values: tuple = ()
+    low: float = math.nan
+    high: float = math.nan
+
+
+def _number(v, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise SpecError(f"{where}: must be a finite number, got {v!r}")
+    return float(v)
+
+
+def _parse_param(path: str, value, where: str) -> Param:
+    if not isinstance(value, dict):
+        return Param(path, "fixed", (_number(value, where),))
+    if len(value) != 1 or next(iter(value)) not in FORMS:
+        raise SpecError(f"{where}: a number or one of {{{', '.join(f'{f}: ...' for f in FORMS)}}}, got {value!r}")
+    form, args = next(iter(value.items()))
+    if not isinstance(args, list) or not args:
+        raise SpecError(f"{where}.{form}: must be a non-empty list")
+    if form == "grid":
+        return Param(path, "grid", tuple(_number(v, f"{where}.grid") for v in args))
+    want = 2 if form == "uniform" else 3
+    if len(args) != want:
+        raise SpecError(f"{where}.{form}: needs [low, high{', n' if want == 3 else ''}], got {args!r}")
+    lo, hi = _number(args[0], f"{where}.{form}[0]"), _number(args[1], f"{where}.{form}[1]")
+    if lo > hi:
+        raise SpecError(f"{where}.{form}: min {lo:g} > max {hi:g}")
+    if form == "uniform":
+        return Param(path, "uniform", (), lo, hi)
+    n = args[2]
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise SpecError(f"{where}.{form}[2]: the number of points must be an integer >= 1, got {n!r}")
+    if form == "logspace" and lo <= 0:
+        raise SpecError(f"{where}.logspace: low must be > 0, got {lo:g}")
+    pts = np.geomspace(lo, hi, n) if form == "logspace" else np.linspace(lo, hi, n)
+    return Param(path, "grid", tuple(float(v) for v in pts), lo, hi)
+
+
+def _check_path(path: str, laws: dict, where: str) -> None:
+    """A dotted path the scenario knows; gains of a law flown under this pair only."""
+    parts = path.split(".")
+    head = parts[0]
+    allowed = ("gains.<channel>.<law>.<gain>, initial.<velocity|altitude|flight_path_deg>, "
+               "reference.<channel>.steps.<i>.<start|change|duration>, "
+               f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>")
+    if head == "gains" and len(parts) == 4:
+        _, ch, law, gain = parts
+        if ch not in CHANNELS:
+            raise SpecError(f"{where}: unknown channel '{ch}'; allowed: {', '.join(CHANNELS)}")
+        if laws and laws.get(ch) != law:
+            raise SpecError(f"{where}: the {ch} law of this pair is '{laws.get(ch)}', not '{law}'")
+        try:
+            cls = law_class(ch, law)
+        except ValueError:
+            raise SpecError(f"{where}: unknown {ch} law '{law}'; allowed: {', '.join(available_laws(ch))}") from None
+        if gain not in cls.GAINS or cls.GAINS[gain].check == "bool":
+            raise SpecError(f"{where}: {ch} law '{law}' has no numeric gain '{gain}'; allowed: "
+                            f"{', '.join(sorted(k for k, g in cls.GAINS.items() if g.check != 'bool'))}")
+    elif head == "initial" and len(parts) == 2:
+        if parts[1] not in ("velocity", "altitude", "flight_path_deg"):
+            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: velocity, altitude, flight_path_deg")
+    elif head == "reference" and len(parts) == 5 and parts[2] == "steps":
+        if parts[1] not in CHANNELS or not parts[3].isdigit() or parts[4] not in ("start", "change", "duration"):
+            raise SpecError(f"{where}: allowed: reference.<{'|'.join(CHANNELS)}>.steps.<i>.<start|change|duration>")
+    elif head == "uncertainty" and len(parts) == 2:
+        if parts[1] not in SCALAR_UNCERTAINTY:
+            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: {', '.join(SCALAR_UNCERTAINTY)}")
+    else:
+        raise SpecError(f"{where}: unknown parameter '{path}'; allowed: {allowed}")
+
+
+def _parse_vary(raw, laws: dict, where: str) -> tuple:
+    if raw is None:
+        return ()
+    if not isinstance(raw, dict):
+        raise SpecError(f"{where}: must map parameter paths to values")
+    out = []
+    for path, value in raw.items():
+        w = f"{where}.{path}"
+        _check_path(str(path), laws, w)
+        out.append(_parse_param(str(path), value, w))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Pair:
+    velocity: str
+    altitude: str
+    vary: tuple = ()
+
+    @property
+    def label(self) -> str:
+        return self.velocity if self.velocity == self.altitude else f"{self.velocity}/{self.altitude}"
+
+
+@dataclass(frozen=True)
+class Spec:
+    name: str
+    description: str
+    scenario: str
+    duration: float | None
+    seed: int
+    samples: int
+    pairs: tuple
+    plants: tuple
+    vary: tuple
+    mode: str
+    figures: str
+    raw: dict
+
+    def axes(self, pair: Pair) -> tuple:
+        """The grid axes (Params) of a pair's runs."""
+        return tuple(p for p in (*self.vary, *pair.vary) if p.kind == "grid")
+
+
+def parse_spec(data, source: str = "<spec>") -> Spec:
+    """Check every key of the spec (SpecError, one line) and build it."""
+    if not isinstance(data, dict):
+        raise SpecError(f"{source}: a spec is a mapping of {', '.join(KEYS)}")
+    unknown = sorted(set(map(str, data)) - set(KEYS))
+    if unknown:
+        raise SpecError(f"{source}: unknown key '{unknown[0]}'; allowed: {', '.join(KEYS)}")
+    scenario = str(data.get("scenario", "paper"))
+    scen_path = DEFAULT_SCENARIO if scenario == "paper" else Path(scenario)
+    if not scen_path.is_file():
+        raise SpecError(f"{source}: scenario '{scenario}' is neither 'paper' nor a readable file")
+    duration = data.get("duration")
+    if duration is not None:
+        duration = _number(duration, f"{source}: duration")
+        if duration <= 0:
+            raise SpecError(f"{source}: duration must be > 0 s, got {duration:g}")
+    seed = data.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise SpecError(f"{source}: seed must be an integer >= 0, got {seed!r}")
+    samples = data.get("samples", 1)
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
+        raise SpecError(f"{source}: samples must be an integer >= 1, got {samples!r}")
+    mode = data.get("uncertainty_mode", "common")
+    if mode not in MODES:
+        raise SpecError(f"{source}: uncertainty_mode '{mode}' unknown; allowed: {', '.join(MODES)}")
+    figures = data.get("figures", "none")
+    if figures not in FIGURES:
+        raise SpecError(f"{source}: figures '{figures}' unknown; allowed: {', '.join(FIGURES)}")
+    plants = data.get("plants", ["flexible"])
+    if not isinstance(plants, list) or not plants or any(p not in PLANTS for p in plants):
+        raise SpecError(f"{source}: plants must be a non-empty list of {', '.join(PLANTS)}, got {plants!r}")
+    raw_pairs = data.get("laws", [{"velocity": "hb", "altitude": "hb"}])
+    if not isinstance(raw_pairs, list) or not raw_pairs:
+        raise SpecError(f"{source}: laws must be a non-empty list of {{velocity: LAW, altitude: LAW[, vary: ...]}}")
+    pairs = []
+    for i, p in enumerate(raw_pairs):
+        w = f"{source}: laws[{i}]"
+        if not isinstance(p, dict) or set(p) - {"velocity", "altitude", "vary"} or not {"velocity", "altitude"} <= set(p):
+            raise SpecError(f"{w}: must be a mapping with velocity, altitude and optionally vary")
+        for ch in CHANNELS:
+            if p[ch] not in available_laws(ch):
+                raise SpecError(f"{w}.{ch}: unknown law '{p[ch]}'; allowed: {', '.join(available_laws(ch))}")
+        pairs.append(Pair(p["velocity"], p["altitude"], _parse_vary(p.get("vary"), {c: p[c] for c in CHANNELS},
+                                                                    f"{w}.vary")))
+    vary = _parse_vary(data.get("vary"), {}, f"{source}: vary")
+    for p in (*vary, *(q for pair in pairs for q in pair.vary)):
+        if p.path.startswith("gains.") and not any(
+                getattr(pair, p.path.split(".")[1]) == p.path.split(".")[2] for pair in pairs):
+            raise SpecError(f"{source}: vary.{p.path}: no law pair flies {p.path.split('.')[2]}")
+    spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", "")), str(scen_path),
+                duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data))
+    first = next(expand(spec), None)   # the scenario with the first run's values must parse
+    if first is not None:
+        try:
+            scenario_of(spec, first)
+        except ValueError as exc:
+            raise SpecError(f"{source}: the first run's scenario does not parse: {exc}") from None
+    return spec
+
+
+def load_spec(name_or_path: str) -> Spec:
+    """A built-in study by name, or a YAML file."""
+    path = Path(name_or_path)
+    if not path.suffix and not path.exists():
+        if name_or_path not in studies():
+            raise SpecError(f"unknown study '{name_or_path}'; allowed: {', '.join(studies())} or a YAML file")
+        path = STUDIES_DIR / f"{name_or_path}.yaml"
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise SpecError(f"cannot read spec {path}: {exc.strerror or exc}") from None
+    except yaml.YAMLError as exc:
+        raise SpecError(f"spec {path} is not valid YAML: {str(exc).splitlines()[0]}") from None
+    return parse_spec(data, str(path))
+
+
+def rescaled(spec: Spec, runs: int) -> Spec:
+    """``--runs N``: N samples of a sampled study, N points per axis of a grid study."""
+    if not any(spec.axes(p) for p in spec.pairs):
+        return parse_spec({**spec.raw, "samples": runs}, spec.name)
+
+    def scale(vary):
+        out = {}
+        for path, value in (vary or {}).items():
+            if isinstance(value, dict) and next(iter(value)) in ("linspace", "logspace"):
+                form, (lo, hi, _) = next(iter(value.items()))
+                value = {form: [lo, hi, runs]}
+            out[path] = value
+        return out
+    raw = dict(spec.raw)
+    raw["vary"] = scale(raw.get("vary"))
+    raw["laws"] = [{**p, "vary": scale(p.get("vary"))} if isinstance(p, dict) else p for p in raw.get("laws", [])]
+    return parse_spec(raw, spec.name)
+
+
+def sample_seed(spec_seed: int, sample: int) -> int:
+    """The seed of one sample: every pair, plant and grid point of the sample draws from it."""
+    return int(np.random.SeedSequence([spec_seed, sample]).generate_state(1)[0])
+
+
+def _draws(spec: Spec, params: tuple, seed: int) -> dict:
+    """The values of one run: fixed and grid values are given; uniform ones drawn in path order."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for p in sorted((p for p in params if p.kind == "uniform"), key=lambda p: p.path):
+        out[p.path] = float(rng.uniform(p.low, p.high))
+    if spec.mode == "independent":
+        base = {p.path.split(".")[1]: p for p in params if p.path.startswith("uncertainty.")}
+        for what in PER_COEFFICIENT:
+            p = base.get(what)
+            if p is not None and p.kind == "uniform":
+                out[f"uncertainty.{what}"] = None   # drawn per coefficient instead
+                out[f"uncertainty.{what}_i"] = [float(v) for v in rng.uniform(p.low, p.high, len(UNCERTAIN_COEFFICIENTS))]
+        out = {k: v for k, v in out.items() if v is not None}
+    return out
+
+
+def expand(spec: Spec):
+    """Every run of the spec, in run_id order: sample, then pair, plant, grid point."""
+    run_id = 0
+    for sample in range(spec.samples):
+        seed = sample_seed(spec.seed, sample)
+        for pair in spec.pairs:
+            params = (*spec.vary, *pair.vary)
+            fixed = {p.path: p.values[0] for p in params if p.kind == "fixed"}
+            drawn = _draws(spec, params, seed)
+            axes = spec.axes(pair)
+            for plant in spec.plants:
+                for point in itertools.product(*(a.values for a in axes)):
+                    yield {"run_id": run_id, "sample": sample, "seed": seed, "velocity_law": pair.velocity,
+                           "altitude_law": pair.altitude, "plant": plant,
+                           "params": {**fixed, **drawn, **{a.path: v for a, v in zip(axes, point)}}}
+                    run_id += 1
+
+
+def _set(d: dict, parts: list, value) -> None:
+    for key in parts[:-1]:
+        key = int(key) if isinstance(d, list) else key
+        d = d[key] if isinstance(d, list) else d.setdefault(key, {})
+    last = int(parts[-1]) if isinstance(d, list) else parts[-1]
+    d[last] = value
+
+
+def scenario_of(spec: Spec, run: dict):
+    """The Scenario of one run: the spec's scenario file with the run's values written in."""
+    data = yaml.safe_load(Path(spec.scenario).read_text())
+    if spec.duration is not None:
+        data["duration"] = spec.duration
+    per = {}
+    for path, value in run["params"].items():
+        parts = path.split(".")
+        if parts[0] == "uncertainty" and parts[1].endswith("_i"):
+            for name, v in zip(UNCERTAIN_COEFFICIENTS, value):
+                per.setdefault(name, {})[parts[1][:-2]] = v
+            continue
+        if parts[0] == "reference":
+            steps = data["reference"][parts[1]]["steps"]
+            if int(parts[3]) >= len(steps):
+                raise SpecError(f"{path}: the scenario's {parts[1]} reference has {len(steps)} step(s)")
+        if parts[0] == "initial" and parts[1] == "flight_path_deg":
+            data.setdefault("initial", {})
+        _set(data, parts, value)
+    if per:
+        data.setdefault("uncertainty", {})["per_coefficient"] = per
+    data["laws"] = {"velocity": run["velocity_law"], "altitude": run["altitude_law"]}
+    return parse_scenario(data, f"{spec.name}#run{run['run_id']}")

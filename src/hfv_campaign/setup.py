@@ -1,0 +1,20 @@
+from setuptools import find_packages, setup
+
+package_name = "hfv_campaign"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    package_data={package_name: ["studies/*.yaml"]},
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=False,
+    maintainer="hfv-ros maintainers",
+    maintainer_email="maintainers@hfv-ros.org",
+    description="Campaigns: Monte Carlo robustness and stability-region studies of the offline closed loop.",
+    license="Apache-2.0",
+)
