@@ -5,6 +5,7 @@ import pytest
 import yaml
 
 from hfv_control.scenario import DEFAULT_SCENARIO, ScenarioError, load_scenario, parse_scenario
+from hfv_plant.uncertainty import Uncertainty
 
 
 def base():
@@ -75,3 +76,17 @@ def test_gains_and_swaps_are_read(tmp_path):
     law = law_factory(sc, "altitude", 0.01)("tbc")
     assert law.gains["k1"] == 0.8 and law.gains["k2"] == law.GAINS["k2"].default
     assert law_factory(sc, "altitude", 0.01)("hb").gains["K_h"] == 3.0
+
+
+def test_uncertainty_keys_of_the_generalisation():
+    data = yaml.safe_load(DEFAULT_SCENARIO.read_text())
+    data["uncertainty"].update(phase=1.0, ramp=2.0, coefficients=["CL_0", "CD_0"],
+                               per_coefficient={"CD_0": {"amplitude": 0.2, "phase": 0.5}})
+    unc = parse_scenario(data).uncertainty.make()
+    assert unc.coefficients == {"CL_0", "CD_0"}
+    assert unc.sines() == (("CL_0", 0.4, 0.1 * math.pi, 1.0), ("CD_0", 0.2, 0.1 * math.pi, 0.5))
+    assert unc.ramp == 2.0
+    data["uncertainty"]["wobble"] = 1
+    with pytest.raises(ScenarioError, match="uncertainty: unknown key.s. wobble; known: enabled, start"):
+        parse_scenario(data)
+    assert parse_scenario(yaml.safe_load(DEFAULT_SCENARIO.read_text())).uncertainty.make() == Uncertainty()

@@ -98,3 +98,75 @@ def test_frozen_and_normalized():
 def test_bad_parameters(kwargs, msg):
     with pytest.raises(ValueError, match=msg):
         Uncertainty(**kwargs)
+
+
+# --- the generalisation: phase, onset ramp, a factor per coefficient ----------------------
+from hfv_plant.plant import Plant, _Coefficients  # noqa: E402
+from hfv_plant.uncertainty import sine_factor  # noqa: E402
+
+
+def test_default_factors_are_eq60_bit_for_bit():
+    unc = Uncertainty()
+    for t in np.arange(0.0, 100.0, 0.0137):
+        want = 1.0 if t <= 50.0 else 1.0 + 0.4 * math.sin(0.1 * math.pi * t)   # the printed formula
+        assert unc.factor(float(t)) == want
+        assert unc.factors(float(t)) == (want,) * len(UNCERTAIN_COEFFICIENTS)
+
+
+def test_the_ramp_makes_any_phase_continuous_at_the_onset():
+    unc = Uncertainty(start=50.0, amplitude=0.4, frequency=0.7, phase=2.0, ramp=2.0)
+    for eps in (1e-1, 1e-2, 1e-3):
+        # s = 3x^2 - 2x^3 <= 3 (eps/ramp)^2, so |f - 1| <= 0.4 * 3 (eps/2)^2
+        assert abs(unc.factor(50.0 + eps) - 1.0) <= 0.4 * 3 * (eps / 2.0) ** 2
+    assert unc.factor(53.0) == 1.0 + 0.4 * math.sin(0.7 * 53.0 + 2.0)
+    assert Uncertainty(phase=2.0).factor(50.0 + 1e-9) == pytest.approx(1 + 0.4 * math.sin(5 * math.pi + 2.0))
+
+
+def test_the_formula_is_array_generic():
+    rng = np.random.default_rng(3)
+    t = rng.uniform(40, 100, 64)
+    a, w, p, r = rng.uniform(0, 0.4, 64), rng.uniform(0.1, 1, 64), rng.uniform(0, 6, 64), rng.uniform(0, 5, 64)
+    batch = sine_factor(t, 50.0, a, w, p, r)
+    assert batch.shape == (64,)
+    one = [sine_factor(float(t[i]), 50.0, float(a[i]), float(w[i]), float(p[i]), float(r[i])) for i in range(64)]
+    np.testing.assert_allclose(batch, one, rtol=1e-15, atol=0)
+
+
+def test_per_coefficient_factors_and_their_mean():
+    p = load_params()
+    names = UNCERTAIN_COEFFICIENTS
+    own = [(n, 0.01 * i, 0.1 + 0.02 * i, 0.3 * i) for i, n in enumerate(names)]
+    unc = Uncertainty(overrides=own, ramp=1.0)
+    t = 61.3
+    f = [1 + a * math.sin(w * t + ph) for _, a, w, ph in own]
+    assert unc.factors(t) == pytest.approx(f, rel=1e-15)
+    assert unc.factor(t) == pytest.approx(sum(f) / len(f), rel=1e-15)
+    assert unc.coefficients_at(p, t) == pytest.approx([p.coefficients[n] * fi for n, fi in zip(names, f)], rel=1e-15)
+    c = _Coefficients(p, unc)
+    assert c.at(t) == pytest.approx(unc.coefficients_at(p, t), rel=1e-15)
+    assert c.at(40.0) == p.coefficient_vector()
+
+
+def test_overrides_equal_to_the_common_values_fly_the_same_bits():
+    p = load_params()
+    common = Uncertainty(start=1.0)
+    same = Uncertainty(start=1.0, overrides=[(n, 0.4, 0.1 * math.pi, 0.0) for n in UNCERTAIN_COEFFICIENTS])
+    from hfv_plant.trim import trim
+    tr = trim(7846.4, 85000.0, p)
+    runs = []
+    for unc in (common, same):
+        plant = Plant(p, uncertainty=unc)
+        plant.reset(tr.x)
+        for _ in range(300):
+            r = plant.step(tr.Phi, tr.delta_e)
+        runs.append(r.x)
+    assert runs[0] == runs[1]
+
+
+def test_bad_overrides_are_refused():
+    with pytest.raises(ValueError, match="unknown coefficient 'CX'"):
+        Uncertainty(overrides=[("CX", 0.1, 0.1, 0.0)])
+    with pytest.raises(ValueError, match=r"overrides\[CL_0\].amplitude must be in \[0, 1\)"):
+        Uncertainty(overrides=[("CL_0", 1.5, 0.1, 0.0)])
+    with pytest.raises(ValueError, match="ramp must be >= 0"):
+        Uncertainty(ramp=-1.0)

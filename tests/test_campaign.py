@@ -1,0 +1,207 @@
+"""Campaigns (hfv_campaign): specs refused in one line, rows that reproduce from their seed,
+resume after SIGKILL, and the Dask path on a real scheduler equal to the local one.
+Tiny studies (1-2 s runs) keep this fast; processes are waited on through files, never sleeps."""
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+import yaml
+
+from hfv_campaign import cli
+from hfv_campaign.runner import RESULTS
+from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS
+from hfv_tools.score import score_bag
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPTS = ROOT / "scripts"
+TINY = {"name": "tiny", "scenario": "paper", "duration": 1.0, "seed": 7, "samples": 2,
+        "uncertainty_mode": "independent",
+        "laws": [{"velocity": "hb", "altitude": "hb"}, {"velocity": "tbc", "altitude": "tbc"}],
+        "vary": {"uncertainty.start": 0.4, "uncertainty.amplitude": {"uniform": [0.0, 0.4]},
+                 "uncertainty.frequency": {"uniform": [0.1, 1.0]},
+                 "uncertainty.phase": {"uniform": [0.0, 6.28]}, "uncertainty.ramp": 0.2}}
+
+
+def _spec_file(tmp_path, **changes) -> Path:
+    path = tmp_path / "spec.yaml"
+    path.write_text(yaml.safe_dump({**TINY, **changes}))
+    return path
+
+
+def _wait(predicate, timeout=240.0, what=""):
+    end = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > end:
+            pytest.fail(f"timed out waiting for {what}")
+        time.sleep(0.05)
+
+
+def _rows(path) -> list:
+    """The table's rows without the wall time, NaN spelt 'nan' so that equal rows compare equal."""
+    return [{k: "nan" if isinstance(v, float) and math.isnan(v) else v for k, v in r.items() if k != "wall_time"}
+            for r in pq.read_table(path).to_pylist()]
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"wobble": 1}, "unknown key 'wobble'; allowed: name, description"),
+    ({"vary": {"gains.velocity.hb.K_X": 1.0}}, "velocity law 'hb' has no numeric gain 'K_X'; allowed: K_V1, K_V2"),
+    ({"vary": {"uncertainty.amplitude": {"uniform": [0.3, 0.1]}}}, "uniform: min 0.3 > max 0.1"),
+    ({"vary": {"initial.mach": 6.0}}, "unknown key 'mach'; allowed: velocity, altitude, flight_path_deg"),
+    ({"plants": ["wooden"]}, "plants must be a non-empty list of flexible, rigid"),
+    ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: hb, tbc"),
+])
+def test_a_bad_spec_is_one_line_and_exit_2(tmp_path, capsys, change, message):
+    out = tmp_path / "out"
+    assert cli.main([str(_spec_file(tmp_path, **change)), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err, err
+    assert not out.exists()   # nothing ran, nothing was written
+
+
+def test_an_unknown_study_through_the_script(tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPTS / "campaign.py"), "robustnes", "--out", str(tmp_path / "o")],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    last = proc.stderr.strip().splitlines()[-1]
+    assert last == ("campaign.py: error: unknown study 'robustnes'; allowed: " + ", ".join(studies())
+                    + " or a YAML file")
+
+
+def test_built_in_studies_parse_and_scale():
+    assert set(studies()) >= {"robustness", "stability_velocity", "stability_altitude"}
+    rob = load_spec("robustness")
+    runs = list(expand(rob))
+    assert rob.samples >= 200 and len(runs) == 2 * rob.samples
+    a = np.array([r["params"]["uncertainty.amplitude_i"] for r in runs])
+    assert a.shape == (len(runs), len(UNCERTAIN_COEFFICIENTS)) and 0 <= a.min() and a.max() <= 0.4
+    assert runs[0]["params"] == runs[1]["params"] and runs[0]["seed"] == runs[1]["seed"]   # paired
+    assert runs[0]["velocity_law"] == "hb" and runs[1]["velocity_law"] == "tbc"
+    vel = load_spec("stability_velocity")
+    grid = [r for r in expand(vel) if r["velocity_law"] == "hb" and r["plant"] == "rigid"]
+    k1 = sorted({r["params"]["gains.velocity.hb.K_V1"] for r in grid})
+    assert len(grid) == len(k1) ** 2 and k1[0] < 0.5 < 0.8 < k1[-1]   # small to past the paper's
+
+
+def test_runs_rebuild_from_the_seed_and_reach_the_plant():
+    spec = parse_spec(TINY)
+    first, again = list(expand(spec)), list(expand(parse_spec(TINY)))
+    assert first == again
+    assert first[0]["params"] != first[2]["params"]   # another sample, other draws
+    unc = scenario_of(spec, first[0]).uncertainty.make()
+    p = first[0]["params"]
+    t = 0.9
+    want = [1 + a * math.sin(w * t + ph) for a, w, ph in
+            zip(p["uncertainty.amplitude_i"], p["uncertainty.frequency_i"], p["uncertainty.phase_i"])]
+    assert unc.factors(t) == pytest.approx(want, rel=1e-14)
+
+
+def _campaign(spec, out, *extra):
+    """The campaign through its script (worker processes need a __main__ that is not pytest's)."""
+    proc = subprocess.run(_campaign_cmd(spec, out, *extra), capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    return pq.read_table(out / RESULTS)
+
+
+def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
+    out = tmp_path / "out"
+    table = _campaign(_spec_file(tmp_path), out, "--workers", "1")
+    assert table.column("run_id").to_pylist() == [0, 1, 2, 3]
+    row = _rows(out / RESULTS)[3]
+    bag = tmp_path / "bag"
+    assert cli.main(["--rerun", str(out), "3", "--bag", str(bag)]) == 0
+    assert "rerun equals the row" in capsys.readouterr().out
+    score = score_bag(bag)   # the bag's own score, read independently of the row
+    assert score["altitude"]["rms_error"]["uncertain"] == row["altitude_rms_uncertain"]
+    assert score["velocity"]["max_abs_error"]["nominal"] == row["velocity_max_nominal"]
+    assert json.loads(json.dumps(score["metadata"]))["seed"] == row["seed"]
+
+
+def test_a_run_that_raises_is_a_row_with_its_reason(tmp_path):
+    # a climb so large the trim fails at this altitude: every run raises, none is lost
+    table = _campaign(_spec_file(tmp_path, samples=1, vary={"initial.altitude": 1.0e6}), tmp_path / "out",
+                      "--workers", "1")
+    rows = table.to_pylist()
+    assert len(rows) == 2 and not any(r["bounded"] for r in rows)
+    assert all(r["reason"].startswith("error: ") for r in rows)
+
+
+def _campaign_cmd(spec, out, *extra):
+    return [sys.executable, str(SCRIPTS / "campaign.py"), str(spec), "--out", str(out), "--no-progress", *extra]
+
+
+def test_resume_after_sigkill_redoes_nothing_and_loses_nothing(tmp_path):
+    spec = _spec_file(tmp_path, samples=10)      # 20 runs, one per part
+    out = tmp_path / "out"
+    proc = subprocess.Popen(_campaign_cmd(spec, out, "--workers", "1", "--chunk", "1"),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    parts = out / "parts"
+    try:
+        _wait(lambda: len(list(parts.glob("chunk-*.parquet"))) >= 3, what="three finished parts")
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    before = {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in parts.glob("chunk-*.parquet")}
+    assert 3 <= len(before) < 20
+    for p in parts.glob("chunk-*.parquet"):
+        pq.read_table(p)                           # every part on disk is whole
+    done = subprocess.run(_campaign_cmd(spec, out, "--workers", "1"), capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    after = {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in parts.glob("chunk-*.parquet")}
+    assert {k: after[k] for k in before} == before      # finished chunks were not flown again
+    rows = _rows(out / RESULTS)
+    assert [r["run_id"] for r in rows] == list(range(20))
+    assert not list(parts.glob(".*tmp"))
+
+
+@pytest.fixture
+def dask_cluster(tmp_path):
+    """A scheduler and two worker processes from scripts/, as a user starts them."""
+    info = tmp_path / "scheduler.json"
+    procs = [subprocess.Popen([sys.executable, str(SCRIPTS / "dask_scheduler.py"), "--port", "0",
+                               "--no-dashboard", "--scheduler-file", str(info)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)]
+    try:
+        _wait(lambda: info.exists() and info.stat().st_size > 0, what="the scheduler file")
+        address = json.loads(info.read_text())["address"]
+        procs.append(subprocess.Popen([sys.executable, str(SCRIPTS / "dask_worker.py"), address, "--nworkers", "2",
+                                       "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                      start_new_session=True))
+        yield address
+    finally:
+        for p in reversed(procs):
+            os.killpg(p.pid, signal.SIGTERM)
+        for p in reversed(procs):
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+
+
+def test_the_dask_path_gives_the_local_table(tmp_path, dask_cluster):
+    spec = _spec_file(tmp_path)
+    local = subprocess.run(_campaign_cmd(spec, tmp_path / "local", "--workers", "2"), capture_output=True,
+                           text=True, timeout=600)
+    assert local.returncode == 0, local.stderr
+    remote = subprocess.run(_campaign_cmd(spec, tmp_path / "remote", "--scheduler", dask_cluster),
+                            capture_output=True, text=True, timeout=600)
+    assert remote.returncode == 0, remote.stderr
+    assert _rows(tmp_path / "remote" / RESULTS) == _rows(tmp_path / "local" / RESULTS)
+
+
+def test_another_campaign_in_the_same_out_is_refused(tmp_path, capsys):
+    out = tmp_path / "out"
+    _campaign(_spec_file(tmp_path, samples=1), out, "--workers", "1")
+    assert cli.main([str(_spec_file(tmp_path, samples=1, seed=8)), "--out", str(out)]) == 2
+    assert "holds another campaign" in capsys.readouterr().err
+    with pytest.raises(SpecError):
+        parse_spec({**TINY, "seed": -1})
