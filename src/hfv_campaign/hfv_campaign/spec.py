@@ -334,8 +334,6 @@ def scenario_of(spec: Spec, run: dict):
             steps = data["reference"][parts[1]]["steps"]
             if int(parts[3]) >= len(steps):
                 raise SpecError(f"{path}: the scenario's {parts[1]} reference has {len(steps)} step(s)")
-        if parts[0] == "initial" and parts[1] == "flight_path_deg":
-            data.setdefault("initial", {})
         _set(data, parts, value)
     if per:
         data.setdefault("uncertainty", {})["per_coefficient"] = per
