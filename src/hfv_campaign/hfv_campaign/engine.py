@@ -2,23 +2,21 @@
 
 ``run_rows`` is the interface the runner calls on a worker; today it flies each run with the
 scalar simulator (hfv_control.simulator.simulate). A batched engine plugs in here with the
-same signature. The row's score is the one score_bag computes on the run's bag (the run's
-bag is written to a temporary folder and scored), so ``--rerun`` with ``--bag`` reproduces
-the row from the bag it writes. A run that raises is a row with its reason, never an
-exception out of here.
+same signature. The row's score is hfv_tools.score.score_result, the numbers score_bag gives
+on the run's bag, so ``--rerun`` with ``--bag`` checks the row against the bag it writes.
+A run that raises is a row with its reason, never an exception out of here.
 """
 from __future__ import annotations
 
 import math
 import re
-import tempfile
 import time
 import traceback
 from pathlib import Path
 
 from hfv_control.simulator import simulate
 from hfv_plant.params import load_params
-from hfv_tools.score import score_bag
+from hfv_tools.score import score_result
 
 from .spec import Spec, scenario_of
 
@@ -67,8 +65,8 @@ def failed_row(run: dict, reason: str) -> dict:
     return row
 
 
-def fly(spec: Spec, run: dict, bag: str):
-    """Simulate one run and write its bag at ``bag``; returns the SimResult."""
+def fly(spec: Spec, run: dict, bag: str | None = None):
+    """Simulate one run (and write its bag at ``bag``); returns the SimResult."""
     scenario = scenario_of(spec, run)
     params = load_params().rigid() if run["plant"] == "rigid" else None
     return simulate(scenario, plant_params=params, bag=bag,
@@ -79,11 +77,8 @@ def run_row(spec: Spec, run: dict) -> dict:
     """One run spec -> one row (never raises)."""
     t0 = time.perf_counter()
     try:
-        with tempfile.TemporaryDirectory(prefix="hfv-campaign-") as tmp:
-            bag = str(Path(tmp) / "run")
-            res = fly(spec, run, bag)
-            score = score_bag(bag)
-        return row_from_score(run, score, res.diverged, float(res.t[-1]), time.perf_counter() - t0)
+        res = fly(spec, run)
+        return row_from_score(run, score_result(res), res.diverged, float(res.t[-1]), time.perf_counter() - t0)
     except Exception as exc:  # a run that raises is a row with its reason
         where = traceback.extract_tb(exc.__traceback__)[-1]
         return failed_row(run, f"error: {type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})")

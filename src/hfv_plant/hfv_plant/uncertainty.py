@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .backend import SCALAR
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
 
 _INDEX = {name: i for i, name in enumerate(UNCERTAIN_COEFFICIENTS)}
@@ -53,6 +54,12 @@ def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0):
     return 1.0 + np.asarray(amplitude) * np.sin(np.asarray(frequency) * t + phase) * s
 
 
+def eq60_factor(t, start, amplitude, frequency, enabled, xp=SCALAR):
+    """Eq. 60's common factor (``sine_factor`` with phase 0 and no ramp) where ``enabled``, else 1:
+    what the batched engine (hfv_control.batch) evaluates on (B,) arrays of per-run parameters."""
+    return xp.where(enabled, sine_factor(t, start, amplitude, frequency), 1.0)
+
+
 def _number(owner: str, name: str, value) -> float:
     try:
         value = float(value)
@@ -69,6 +76,11 @@ def _check_sine(owner: str, amplitude: float, frequency: float) -> None:
         raise ValueError(f"{owner}.amplitude must be in [0, 1), got {amplitude}")
     if frequency < 0.0:
         raise ValueError(f"{owner}.frequency must be >= 0 rad/s, got {frequency}")
+
+
+def eq60_factor(t, start, amplitude, frequency, enabled, xp=SCALAR):
+    """1 + amplitude sin(frequency t) where enabled and t > start, else 1 (floats or arrays)."""
+    return xp.where(enabled & (t > start), 1.0 + amplitude * xp.sin(frequency * t), 1.0)
 
 
 @dataclass(frozen=True)
