@@ -100,7 +100,8 @@ def stability(table, spec: Spec, out: Path) -> list:
         metric = metric.replace("uncertain", "nominal")
     panels = [(pair, plant) for pair in spec.pairs for plant in spec.plants]
     fig, axes = plt.subplots(len(spec.plants), len(spec.pairs), figsize=(5.5 * len(spec.pairs),
-                                                                        4.5 * len(spec.plants)), squeeze=False)
+                                                                        4.5 * len(spec.plants)),
+                             squeeze=False, constrained_layout=True)
     vals = c[metric].astype(float)
     good = c["bounded"] & np.isfinite(vals)
     lo, hi = (np.nanmin(vals[good]), np.nanmax(vals[good])) if good.any() else (1e-3, 1.0)
@@ -112,20 +113,28 @@ def stability(table, spec: Spec, out: Path) -> list:
         x, y = c[xa.path][sel].astype(float), c[ya.path][sel].astype(float)
         ok, v = c["bounded"][sel], vals[sel]
         sc = ax.scatter(x[ok], y[ok], c=v[ok], norm=norm, cmap="viridis", s=140, marker="s")
-        ax.scatter(x[~ok], y[~ok], marker="x", color="red", s=80, label="diverged / left the envelope")
+        ax.scatter(x[~ok], y[~ok], marker="x", color="red", s=80)
+        ax.scatter(*(_default(a.path) for a in (xa, ya)), marker="*", facecolor="none", edgecolor="k", s=260)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(xa.path.split(".")[-1])
         ax.set_ylabel(ya.path.split(".")[-1])
         ax.set_title(f"{pair.label}, {plant} plant: {int(ok.sum())}/{ok.size} bounded", fontsize=10)
-        if (~ok).any():
-            ax.legend(fontsize=7, loc="upper left")
     fig.colorbar(sc, ax=axes.ravel().tolist(), label=metric.replace("_", " ") + " (bounded runs)")
-    fig.suptitle(spec.name, fontsize=11)
+    fig.suptitle(f"{spec.name}: red x = diverged or left the envelope, star = the law's default gains",
+                 fontsize=10)
     path = out / f"{spec.name}_map.png"
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return [path]
+
+
+def _default(path: str) -> float:
+    """The default of gains.<channel>.<law>.<gain>."""
+    from hfv_control.laws.base import law_class
+
+    _, ch, law, gain = path.split(".")
+    return float(law_class(ch, law).GAINS[gain].default)
 
 
 def draw(table, spec: Spec, out: Path) -> list:
