@@ -39,20 +39,29 @@ def robustness(table, spec: Spec, out: Path) -> list:
     for col, (metric, title) in enumerate(METRICS):
         for row, phase in enumerate(("nominal", "uncertain")):
             ax = axes[row, col]
+            same = []
             for law in laws:
                 sel = labels == law
                 x = np.sort(c[f"{metric}_{phase}"][sel & c["bounded"]].astype(float))
                 frac = np.mean(c["bounded"][sel])
-                if x.size:
+                if x.size and x[-1] - x[0] <= 1e-9 * abs(x[-1]):   # no spread: the same in every run
+                    same.append(f"{law}: {x[0]:.4g} in every bounded run")
+                elif x.size:
                     ax.step(x, np.arange(1, x.size + 1) / sel.sum(), where="post",
                             label=f"{law} ({100 * frac:.0f} % bounded)")
-            ax.set_xscale("log")
+            if same:
+                ax.text(0.05, 0.5, "\n".join(same), transform=ax.transAxes, fontsize=8)
+            if not same:
+                ax.set_xscale("log")
             ax.set_ylim(0, 1)
             ax.set_title(f"{phase}: {title}", fontsize=9)
             ax.grid(alpha=0.3)
             if col == 0:
                 ax.set_ylabel("fraction of realisations")
-    axes[0, 0].legend(fontsize=8, loc="lower right")
+    for ax in axes.ravel():
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8, loc="lower right")
+            break
     fig.suptitle(f"{spec.name}: ECDF over {len(set(c['sample']))} seeded realisations (bounded runs; "
                  f"a curve ending below 1 = the unbounded fraction)", fontsize=10)
     fig.tight_layout()
@@ -77,7 +86,10 @@ def _paired(c: dict, labels, laws, spec: Spec, out: Path) -> Path:
                 vals[law] = dict(zip(zip(c["sample"][sel], c["plant"][sel]), c[key][sel].astype(float)))
             common = sorted(set(vals[laws[0]]) & set(vals[laws[1]]))
             d = np.array([vals[laws[0]][k] - vals[laws[1]][k] for k in common])
-            if d.size:
+            if d.size and np.ptp(d) <= 1e-9 * np.max(np.abs(d)):
+                ax.text(0.02, 0.9, f"{phase}: {d[0]:+.3g} in every realisation", transform=ax.transAxes,
+                        fontsize=7, color=colour)
+            elif d.size:
                 ax.hist(d, bins=30, alpha=0.6, color=colour,
                         label=f"{phase}: {laws[0]} better in {100 * np.mean(d < 0):.0f} % (n={d.size})")
         ax.axvline(0, color="k", lw=0.8)
