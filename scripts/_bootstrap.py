@@ -152,7 +152,7 @@ def _ensure_venv(system: bool) -> Path:
 
 def _missing_requirements(py: Path) -> list:
     """Requirements of common.txt whose module the system-site venv cannot import yet."""
-    modules = {"pyyaml": "yaml", "mcap-ros2-support": "mcap_ros2"}
+    modules = {"pyyaml": "yaml", "mcap-ros2-support": "mcap_ros2", "foxglove-sdk": "foxglove"}
     missing = []
     for line in COMMON_FILE.read_text().splitlines():
         line = line.split("#")[0].strip()

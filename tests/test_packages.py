@@ -17,7 +17,7 @@ ORDER = ("hfv_msgs", "hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
 ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
           "matplotlib": "python3-matplotlib"}
 ROS = {"rclpy", "rcl_interfaces", "rosgraph_msgs", "ament_index_python", "builtin_interfaces", "std_msgs"}
-PIP_ONLY = {"rosbags", "mcap"}
+PIP_ONLY = {"rosbags", "mcap", "foxglove"}
 
 
 def imports_of(pkg: str) -> set:

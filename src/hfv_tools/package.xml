@@ -8,7 +8,8 @@
   <license>Apache-2.0</license>
 
   <!-- Also imported, but with no rosdep key (installed by pip, pinned in requirements/):
-       rosbags (bag_io: writing and reading bags) and mcap (recover: reading cut MCAP files).
+       rosbags (bag_io: writing and reading bags), mcap (recover: reading cut MCAP files) and
+       foxglove (the foxglove-sdk package: foxglove_bridge_node's WebSocket server).
        Imports no hfv_plant or hfv_control: those depend on this package. -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>

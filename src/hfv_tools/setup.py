@@ -20,6 +20,7 @@ setup(
     entry_points={
         "console_scripts": [
             "recorder = hfv_tools.recorder_node:main",
+            "foxglove_bridge = hfv_tools.foxglove_bridge_node:main",
             "score_bag = hfv_tools.score:main",
             "plot_bag = hfv_tools.plot:main",
             "recover_bag = hfv_tools.recover:main",

@@ -34,6 +34,8 @@ import threading
 import time
 from pathlib import Path
 
+from . import foxglove_live
+
 CHANNELS = ("velocity", "altitude")
 NODES = {  # name -> module run with python -m (process mode)
     "recorder": "hfv_tools.recorder_node",
@@ -149,6 +151,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-record", action="store_true",
                    help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
                         "your own)")
+    p.add_argument("--foxglove", nargs="?", type=int, const=foxglove_live.DEFAULT_PORT, metavar="PORT",
+                   help=f"serve the run live to Foxglove over its WebSocket protocol on 127.0.0.1:PORT (default "
+                        f"{foxglove_live.DEFAULT_PORT}; 0: any free port; the address is printed): every topic with "
+                        "its ROS 2 schema, plus derived signals (docs/foxglove/README.md)")
+    p.add_argument("--foxglove-wait", action="store_true",
+                   help="with --foxglove: start flying only once a Foxglove client has subscribed to /hfv/state "
+                        "(a lockstep run is over in seconds)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -223,6 +232,15 @@ class RunConfig:
         #: bookkeeping after each publish (p99 2.1-2.8 ms pinned, 1.5-1.8 ms not; 30 s, 3 runs each)
         self.cpu_pinning = not args.no_cpu_pinning and not self.composed and not self.realtime
         self.record = not args.no_record
+        self.foxglove = args.foxglove
+        self.foxglove_wait = bool(args.foxglove_wait)
+        if self.foxglove_wait and self.foxglove is None:
+            raise GraphError("--foxglove-wait needs --foxglove")
+        if self.foxglove is not None:
+            try:
+                foxglove_live.check_port(self.foxglove)
+            except ValueError as exc:
+                raise GraphError(str(exc)) from None
         #: Every node started reports HFV_READY once its endpoints have matched their peers.
         self.nodes = [name for name in NODES if self.record or name != "recorder"]
         stamp = time.strftime("%Y%m%d-%H%M%S")
@@ -278,6 +296,8 @@ class RunConfig:
             params["recorder"] = {"bag_path": str(self.bag), "storage": "mcap",
                                   "metadata_json": json.dumps(self.metadata(), sort_keys=True),
                                   "expect_publishers": [f"{topic}={n}" for topic, n in RECORDER_EXPECTS.items()]}
+        if self.foxglove is not None:
+            params[foxglove_live.NODE] = foxglove_live.parameters(self.foxglove, RECORDER_EXPECTS, self.foxglove_wait)
         for ch in CHANNELS:
             p = dict(common_control, law=self.laws[ch], scenario_swaps=False)
             if self.swaps[ch]:
@@ -378,7 +398,7 @@ _PR_SET_PDEATHSIG = 1
 #: once it lags, catching up is slow (its reliable readers' histories fill and the writers
 #: resend at the heartbeat pace); niced 10 it did not speed the flight up either (lockstep,
 #: /clock 20 Hz: median 9.2x niced, 9.6x not, 3 runs each).
-NICE = {"reference": 10}
+NICE = {"reference": 10, foxglove_live.NODE: foxglove_live.NICE}
 #: In realtime mode the nodes of the plant -> controllers -> plant round trip run
 #: SCHED_FIFO (threads inherit it, so Fast DDS's receive threads too) where the system
 #: permits it. Measured here (2 shared cores), 100 Hz: latency p50 2.2 -> 0.8 ms, p99
@@ -658,6 +678,8 @@ class Graph:
             self.done = json.loads(payload)
         elif kind == "HFV_PROGRESS" and name == "plant":
             self.progress = json.loads(payload)
+        elif kind == "HFV_FOXGLOVE":
+            foxglove_live.announce(payload, "run_graph")
         else:
             return
         self.wake.set()
@@ -672,6 +694,9 @@ class Graph:
         else:
             for name in self.config.nodes:
                 self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
+        if self.config.foxglove is not None:
+            self.children.append(Child(foxglove_live.NODE, [sys.executable, "-m", foxglove_live.MODULE] + ros_args,
+                                       env, self._on_line))
 
     def set_priorities(self):
         """Once every child is ready: the round trip SCHED_FIFO and pinned to CPUs, the
@@ -720,10 +745,21 @@ class Graph:
                 raise GraphError(f"peers not matched after {timeout:.0f} s: {', '.join(missing)} not ready")
             self.wake.wait(0.05)
             self.wake.clear()
+        if self.config.foxglove is not None and not self._start_foxglove(deadline - time.monotonic()):
+            return False
         for c in self.children:
             c.remember_shm()
         self.set_priorities()
         return True
+
+    def _start_foxglove(self, timeout: float) -> bool:
+        bridge = next(c for c in self.children if c.name == foxglove_live.NODE)
+        try:
+            return foxglove_live.start_and_wait(bridge, lambda: foxglove_live.NODE in self.ready,
+                                                lambda: self.interrupted, self.wake, self.config.foxglove_wait,
+                                                max(timeout, 1.0))
+        except RuntimeError as exc:
+            raise GraphError(str(exc)) from None
 
     def fly(self, on_progress) -> None:
         """Tell the plant to start; wait until it is done, a node fails or a signal arrives."""
@@ -774,9 +810,10 @@ class Graph:
         completed = self.done is not None and not self.interrupted
         grace = END_GRACE if completed else STOP_GRACE["SIGINT"]
         if self.config.composed:
-            self.stop([["composed"]], grace)
+            self.stop([["composed"], [foxglove_live.NODE]], grace)
         else:
-            self.stop([["plant"], ["reference", "velocity_controller", "altitude_controller"], ["recorder"]], grace)
+            self.stop([["plant"], ["reference", "velocity_controller", "altitude_controller"], ["recorder"],
+                       [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         return remove_shm_of(killed)
