@@ -43,7 +43,7 @@ from .recorder_node import message_class, parse_expectations
 
 DEFAULT_PORT = 8765
 #: Deep enough for a burst of a lockstep graph at 20x real time (0.5 s of states).
-LOSSY_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT,
+LOSSY_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.VOLATILE)
 RELIABLE_TOPICS = {rt.TOPIC_REFERENCE: rt.REFERENCE_QOS, rt.TOPIC_EVENTS: rt.DATA_QOS}
 #: Messages each client's queue holds before the oldest is dropped (the SDK's default is 1024).
@@ -133,7 +133,7 @@ class FoxgloveBridge(Node):
         if topic == rt.TOPIC_STATE:
             return lambda data, t_ns: self._log_derived(TOPIC_TRACKING_ERROR, derived.state(data, t_ns), t_ns)
         if topic == rt.TOPIC_REFERENCE:
-            return lambda data, t_ns: derived.reference(data)
+            return lambda data, t_ns: self._log_derived(TOPIC_TRACKING_ERROR, derived.reference(data), t_ns)
         if topic in rt.TOPIC_COMMAND.values():
             return lambda data, t_ns: self._log_derived(TOPIC_ADAPTIVE_ESTIMATE, derived.command(topic, data, t_ns),
                                                         t_ns)

@@ -47,8 +47,9 @@ DERIVED = {
 
 #: Command topic -> channel name, from the contract.
 COMMAND_CHANNELS = {topic: topic.split("/")[2] for topic in TOPICS if topic.endswith("/command")}
-#: Steps a command waits for the other channel's command of its step (realtime: it may be late).
+#: Steps the first message of a pair (state and reference, two commands) waits for the other.
 PAIR_WINDOW = 1000
+PRUNE_PERIOD = 256
 
 
 @functools.lru_cache(maxsize=None)
@@ -69,8 +70,9 @@ def _root(value: float) -> float:
 class DerivedSignals:
     """Derived messages from the CDR bytes of the contract's topics, fed in arrival order.
 
-    References arrive ahead of the states (buffered by step until their state comes); the
-    two commands of a step arrive in either order (held until both are there).
+    A state and its reference, and the two commands of a step, may arrive in either order
+    (references are published ahead; a late subscriber gets the first ones after the flight
+    has begun): the first of a pair is held, by step, until the other comes.
     """
 
     def __init__(self):
@@ -79,20 +81,32 @@ class DerivedSignals:
         self._commands = {topic: FieldReader(TOPICS[topic], ("step", "adaptive_estimate")).read
                           for topic in COMMAND_CHANNELS}
         self._references = {}
+        self._states = {}
         self._estimates = {}
 
-    def reference(self, data) -> None:
+    def reference(self, data) -> dict | None:
+        """The tracking error of the state of this step if it came first, else None."""
         step, v_ref, h_ref = self._step_vh["/hfv/reference"](data)
-        self._references[step] = (v_ref, h_ref)
+        state = self._states.pop(step, None)
+        if state is None:
+            self._references[step] = (v_ref, h_ref)
+            return None
+        return self._error(step, state, (v_ref, h_ref))
 
     def state(self, data, t_ns: int) -> dict | None:
-        """The tracking error of this state, or None if its reference has not arrived."""
+        """The tracking error of this state, or None until its reference arrives."""
         step, v, h = self._step_vh["/hfv/state"](data)
         ref = self._references.pop(step, None)
-        for old in [k for k in self._references if k < step]:  # references of states never seen
-            del self._references[old]
         if ref is None:
+            self._states[step] = (t_ns, v, h)
+            _prune(self._states, step - PAIR_WINDOW)
             return None
+        _prune(self._references, step)  # references of states never seen (lost on the way)
+        return self._error(step, (t_ns, v, h), ref)
+
+    @staticmethod
+    def _error(step: int, state: tuple, ref: tuple) -> dict:
+        t_ns, v, h = state
         return {"header": _header(t_ns), "step": step, "velocity_error": v - ref[0], "altitude_error": h - ref[1]}
 
     def command(self, topic: str, data, t_ns: int) -> dict | None:
@@ -102,13 +116,20 @@ class DerivedSignals:
         other = self._estimates.pop(step, None)
         if other is None or other[0] == channel:
             self._estimates[step] = (channel, phi_hat)
-            for old in [k for k in self._estimates if k < step - PAIR_WINDOW]:  # its pair never came
-                del self._estimates[old]
+            _prune(self._estimates, step - PAIR_WINDOW)  # commands whose pair never came
             return None
         phi = {channel: phi_hat, other[0]: other[1]}
         return {"header": _header(t_ns), "step": step,
                 "phi_hat_velocity": phi["velocity"], "phi_hat_altitude": phi["altitude"],
                 "weight_norm_velocity": _root(phi["velocity"]), "weight_norm_altitude": _root(phi["altitude"])}
+
+
+def _prune(held: dict, below: int) -> None:
+    """Drop the held messages of steps below ``below`` (every PRUNE_PERIOD steps: a scan of
+    the ~1000 references held ahead costs more than the rest of a message's handling)."""
+    if below % PRUNE_PERIOD == 0:
+        for step in [k for k in held if k < below]:
+            del held[step]
 
 
 def encode(message: dict) -> bytes:
