@@ -21,6 +21,7 @@ setup(
             "run_graph = hfv_bringup.graph:main",
             "swap_controller = hfv_bringup.swap:main",
             "replay = hfv_bringup.replay:main",
+            "echo = hfv_bringup.echo:main",
         ],
     },
 )

@@ -71,3 +71,52 @@ def start_and_wait(child, is_ready, interrupted, wake, wait_for_client: bool, ti
         wake.wait(0.05)
         wake.clear()
     return True
+
+
+class Bridge:
+    """The bridge as the child of a tool other than run_graph (replay): started, told to
+    subscribe once the tool's publishers exist, stopped (SIGINT) when the tool is done."""
+
+    def __init__(self, port: int, expect_publishers: dict, wait_for_client: bool, prog: str):
+        import os
+        import threading
+
+        from .graph import Child
+
+        check_port(port)
+        self.prog = prog
+        self.ready = threading.Event()
+        self.wake = threading.Event()
+        params = parameters(port, expect_publishers, wait_for_client)
+        args = [item for name, value in params.items()
+                for item in ("-p", f"{name}:={json.dumps(value) if isinstance(value, list) else value}")]
+        cmd = [sys.executable, "-m", MODULE, "--ros-args", "--log-level", "warn", *args]
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        self.wait_for_client = wait_for_client
+        self.child = Child(NODE, cmd, env, self._on_line)
+
+    def _on_line(self, child, line: str) -> None:
+        kind, _, rest = line.partition(" ")
+        if kind == "HFV_FOXGLOVE":
+            announce(rest.partition(" ")[2], self.prog)
+        elif kind == "HFV_READY":
+            self.ready.set()
+        self.wake.set()
+
+    def start(self, interrupted, timeout: float = 30.0) -> bool:
+        """Subscribe and wait until ready (False if ``interrupted()`` first)."""
+        return start_and_wait(self.child, self.ready.is_set, interrupted, self.wake, self.wait_for_client, timeout)
+
+    def stop(self, timeout: float = 10.0) -> int:
+        """SIGINT, SIGKILL if it does not go; its exit status."""
+        import signal
+        import subprocess
+
+        self.child.signal(signal.SIGINT)
+        try:
+            return self.child.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.child.signal(signal.SIGKILL)
+            return self.child.proc.wait()
+        finally:
+            self.child.wait_threads()

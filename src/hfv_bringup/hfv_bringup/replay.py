@@ -17,6 +17,8 @@ from pathlib import Path
 
 from hfv_tools.bag_io import TOPICS, BagError, open_bag
 
+from . import foxglove_live
+
 STATE_FIELDS = ("step", "velocity", "altitude", "flight_path_angle", "pitch", "pitch_rate", "eta1", "eta1_dot",
                 "eta2", "eta2_dot", "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
                 "throttle_applied", "elevator_applied")
@@ -51,8 +53,12 @@ def clock_cdr(t_ns: int) -> bytes:
     return serialize("/clock", t_ns, {})
 
 
-def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: float = 10.0, ros_args=None) -> dict:
-    """Publish the bag; returns {topic: messages published}. Stops early on SIGINT/SIGTERM."""
+def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: float = 10.0, ros_args=None,
+            foxglove: int | None = None, foxglove_wait: bool = False) -> dict:
+    """Publish the bag; returns {topic: messages published}. Stops early on SIGINT/SIGTERM.
+
+    ``foxglove``: a port to serve the replay on (hfv_bringup.foxglove_live), the bridge
+    subscribed before the first message (``foxglove_wait``: and a client too)."""
     import rclpy
     from rclpy.duration import Duration
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -63,6 +69,7 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
     stop = []
     previous = {s: signal.signal(s, lambda signum, frame: stop.append(signum)) for s in (signal.SIGINT, signal.SIGTERM)}
     counts = {topic: 0 for topic in TOPICS}
+    bridge = None
     with open_bag(path) as bag:
         rclpy.init(args=ros_args, signal_handler_options=SignalHandlerOptions.NO)
         try:
@@ -74,6 +81,10 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
             topics = [t for t in TOPICS if bag.counts.get(t, 0) or t == "/clock"]
             pubs = {t: node.create_publisher(message_class(TOPICS[t]), t, clock_qos if t == "/clock" else reliable)
                     for t in topics}
+            if foxglove is not None:
+                bridge = foxglove_live.Bridge(foxglove, {t: 1 for t in topics}, foxglove_wait, "replay")
+                if not bridge.start(lambda: bool(stop), wait_timeout):
+                    stop.append(signal.SIGINT)
             deadline = time.monotonic() + wait_timeout
             while wait_subscribers and not stop and any(p.get_subscription_count() < wait_subscribers
                                                         for p in pubs.values()):
@@ -95,6 +106,8 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
                     pub.wait_for_all_acked(Duration(seconds=5))
             node.destroy_node()
         finally:
+            if bridge is not None:
+                bridge.stop()
             rclpy.try_shutdown()
             for signum, handler in previous.items():
                 signal.signal(signum, handler)
@@ -240,6 +253,11 @@ def main(argv=None) -> int:
     parser.add_argument("--wait-subscribers", type=int, default=0, metavar="N",
                         help="wait until every topic has N subscribers before publishing")
     parser.add_argument("--wait-timeout", type=float, default=10.0, metavar="S", help="for --wait-subscribers")
+    parser.add_argument("--foxglove", nargs="?", type=int, const=foxglove_live.DEFAULT_PORT, metavar="PORT",
+                        help="serve the replay to Foxglove on 127.0.0.1:PORT (default "
+                             f"{foxglove_live.DEFAULT_PORT}), as run_graph --foxglove does (docs/foxglove/README.md)")
+    parser.add_argument("--foxglove-wait", action="store_true",
+                        help="with --foxglove: start replaying once a Foxglove client has subscribed to /hfv/state")
     parser.add_argument("--rerun", metavar="CHANNEL=LAW", help="offline regression check of a law (no ROS)")
     parser.add_argument("--tolerance", type=float, default=DEFAULT_TOLERANCE,
                         help="--rerun: largest accepted |command difference| (command units)")
@@ -259,9 +277,18 @@ def main(argv=None) -> int:
                 return 2
             print(format_rerun(result))
             return 1 if result["passed"] is False else 0
-        counts = publish(args.bag, args.rate, args.wait_subscribers, args.wait_timeout, ros_args)
+        if args.foxglove_wait and args.foxglove is None:
+            parser.error("--foxglove-wait needs --foxglove")
+        counts = publish(args.bag, args.rate, args.wait_subscribers, args.wait_timeout, ros_args,
+                         args.foxglove, args.foxglove_wait)
     except BagError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    except ValueError as err:  # --foxglove: the port is taken
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    except RuntimeError as err:  # --foxglove: the bridge failed
+        print(f"error: {' '.join(str(err).split())}", file=sys.stderr)
+        return 1
     print("replayed " + ", ".join(f"{t} {n}" for t, n in counts.items() if n))
     return 0

@@ -7,11 +7,12 @@ phi_hat) go on JSON channels of their own. The server is the foxglove-sdk's (thr
 own; per client a bounded queue that drops the oldest message when the client does not
 read), so a client that connects, leaves or stalls never holds up this node, and:
 
-* the high-rate topics (state, commands, /clock) are subscribed BEST_EFFORT: this node never
-  back-pressures the graph's reliable writers nor delays their end (a reliable reader must
-  acknowledge everything before its writer may leave); /hfv/reference (published ahead,
-  TRANSIENT_LOCAL: the first window went out before this node subscribed) and the rare
-  /hfv/events are reliable, from writers that keep the last 10000 samples and never wait;
+* its subscriptions are RELIABLE, KEEP_LAST 1000: the graph's writers keep their last 10000
+  samples and never wait for a reader, and a reader that lags more than 1000 samples drops
+  the oldest rather than holding anyone up. Measured here, BEST_EFFORT lost 0-60 % of a
+  lockstep run's states on the way to this (niced) process; reliable lost none.
+  /hfv/reference keeps its TRANSIENT_LOCAL durability: its first window went out before
+  this node subscribed;
 * with ``autostart`` false (run_graph) it subscribes only on the line ``start`` on its stdin,
   sent once every other node is ready: its subscriptions would otherwise count as the peers
   the other nodes wait for before they report ready;
@@ -42,10 +43,11 @@ from .foxglove_view import (DERIVED, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPIC_AD
 from .recorder_node import message_class, parse_expectations
 
 DEFAULT_PORT = 8765
-#: Deep enough for a burst of a lockstep graph at 20x real time (0.5 s of states).
-LOSSY_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.VOLATILE)
-RELIABLE_TOPICS = {rt.TOPIC_REFERENCE: rt.REFERENCE_QOS, rt.TOPIC_EVENTS: rt.DATA_QOS}
+#: 1000 samples: half a second of states of a lockstep graph at 20x real time.
+BRIDGE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.VOLATILE)
+REFERENCE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 #: Messages each client's queue holds before the oldest is dropped (the SDK's default is 1024).
 CLIENT_BACKLOG = 4096
 READY_PERIOD = 0.005
@@ -101,7 +103,8 @@ class FoxgloveBridge(Node):
     def _subscribe(self) -> None:
         for topic, msgtype in TOPICS.items():
             self._subs[topic] = self.create_subscription(
-                message_class(msgtype), topic, self._callback(topic), RELIABLE_TOPICS.get(topic, LOSSY_QOS), raw=True)
+                message_class(msgtype), topic, self._callback(topic),
+                REFERENCE_QOS if topic == rt.TOPIC_REFERENCE else BRIDGE_QOS, raw=True)
         for topic, n in self.expected.items():
             self.readiness.expect(self._subs[topic], n)
 
