@@ -13,6 +13,10 @@ read), so a client that connects, leaves or stalls never holds up this node, and
   lockstep run's states on the way to this (niced) process; reliable lost none.
   /hfv/reference keeps its TRANSIENT_LOCAL durability: its first window went out before
   this node subscribed;
+* it subscribes to a topic only while a client watches a channel that needs it (as
+  foxglove_bridge does), but for /hfv/reference and /clock, always subscribed (rare, and
+  the derived errors need the reference's first window): with no client watching, the
+  graph's writers have no extra reader to serve;
 * with ``autostart`` false (run_graph) it subscribes only on the line ``start`` on its stdin,
   sent once every other node is ready: its subscriptions would otherwise count as the peers
   the other nodes wait for before they report ready;
@@ -53,15 +57,45 @@ CLIENT_BACKLOG = 4096
 READY_PERIOD = 0.005
 
 
+#: What each derived channel is computed from.
+DERIVED_FROM = {TOPIC_TRACKING_ERROR: (rt.TOPIC_STATE, rt.TOPIC_REFERENCE),
+                TOPIC_ADAPTIVE_ESTIMATE: tuple(rt.TOPIC_COMMAND.values())}
+#: Subscribed from the start, whoever watches: the reference (published ahead, TRANSIENT_LOCAL:
+#: the derived errors need its first window) and /clock (the server's time; 20 Hz of sim time).
+ALWAYS = (rt.TOPIC_REFERENCE, rt.TOPIC_CLOCK)
+SYNC_PERIOD = 0.02
+
+
 class _Listener:
-    """Server callbacks (on the SDK's threads): notes a client's subscription to /hfv/state."""
+    """Server callbacks (on the SDK's threads): which channels clients are subscribed to."""
 
     def __init__(self):
+        self._lock = threading.Lock()
+        self._clients = {}  # topic -> number of client subscriptions
         self.state_subscribed = threading.Event()
 
     def on_subscribe(self, client, channel) -> None:
+        with self._lock:
+            self._clients[channel.topic] = self._clients.get(channel.topic, 0) + 1
         if channel.topic == rt.TOPIC_STATE:
             self.state_subscribed.set()
+
+    def on_unsubscribe(self, client, channel) -> None:
+        with self._lock:
+            self._clients[channel.topic] = self._clients.get(channel.topic, 1) - 1
+
+    def watched(self) -> set:
+        with self._lock:
+            return {topic for topic, n in self._clients.items() if n > 0}
+
+
+def ros_topics_for(channels: set) -> set:
+    """The contract's topics to subscribe to for the channels clients watch."""
+    wanted = set(ALWAYS) | (channels & set(TOPICS))
+    for derived, sources in DERIVED_FROM.items():
+        if derived in channels:
+            wanted |= set(sources)
+    return wanted
 
 
 class FoxgloveBridge(Node):
@@ -100,23 +134,29 @@ class FoxgloveBridge(Node):
         self._ready_timer = self.create_timer(READY_PERIOD, self._poll,
                                               clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    def _subscribe(self) -> None:
-        for topic, msgtype in TOPICS.items():
-            self._subs[topic] = self.create_subscription(
-                message_class(msgtype), topic, self._callback(topic),
+    def _sync(self, drop: bool = True) -> None:
+        """Subscribe to the topics the watched channels need (those no client watches any
+        more are dropped: no reader, no cost to their writers)."""
+        wanted = ros_topics_for(self.listener.watched())
+        for topic in sorted(wanted - set(self._subs)):
+            self._subs[topic] = sub = self.create_subscription(
+                message_class(TOPICS[topic]), topic, self._callback(topic),
                 REFERENCE_QOS if topic == rt.TOPIC_REFERENCE else BRIDGE_QOS, raw=True)
-        for topic, n in self.expected.items():
-            self.readiness.expect(self._subs[topic], n)
+            if not self.readiness.ready and topic in self.expected:
+                self.readiness.expect(sub, self.expected[topic])
+        for topic in sorted(set(self._subs) - wanted) if drop else ():
+            self.destroy_subscription(self._subs.pop(topic))
 
     def _poll(self) -> None:
-        if not self._subs:
-            if self._start is not None and not self._start.is_set():
-                return
-            self._subscribe()
+        """Before HFV_READY: once started, subscribe; ready once matched (and watched)."""
+        if self._start is not None and not self._start.is_set():
+            return
+        self._sync(drop=False)
         if self.wait_for_client and not self.listener.state_subscribed.is_set():
             return
         if self.readiness.check():
             self.destroy_timer(self._ready_timer)
+            self._sync_timer = self.create_timer(SYNC_PERIOD, self._sync, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _callback(self, topic: str):
         """Forward the bytes with their stamp as log time; then what else the topic feeds."""
