@@ -126,3 +126,31 @@ def test_a_port_in_use_is_refused_before_anything_starts(tmp_path):
 def test_foxglove_wait_needs_foxglove(tmp_path):
     res = run_script("run_graph.py", "--foxglove-wait", "--bag", str(tmp_path / "b"), timeout=30)
     assert res.returncode == 2 and "--foxglove-wait needs --foxglove" in res.stderr
+
+
+def test_replay_serves_a_recorded_bag_with_the_derived_signals(tmp_path):
+    require_ros()
+    from hfv_control.scenario import load_scenario
+    from hfv_control.simulator import simulate
+    from ros.foxglove_client import FoxgloveClient
+    from ros.support import ros_env
+
+    simulate(load_scenario(), duration=1.0, bag=str(tmp_path / "sim"))
+    proc = start_script("replay_bag.py", str(tmp_path / "sim"), "--rate", "4", "--foxglove", "0", "--foxglove-wait",
+                        env=ros_env())
+    try:
+        url = next(URL.search(line).group(1) for line in proc.stdout if URL.search(line))
+        with FoxgloveClient(url) as client:
+            got = _receive(client, "/hfv/derived/tracking_error")
+        res = wait_script(proc, timeout=60)
+    finally:
+        kill_group(proc)
+    assert res.returncode == 0, res.stderr
+    assert "replayed /hfv/state 101" in res.stdout
+    bag = _bag(tmp_path / "sim")
+    states, refs = bag["/hfv/state"], bag["/hfv/reference"]
+    assert [m.step for _, m in got["/hfv/state"]] == list(range(101))  # reliable: every one, in order
+    for _, msg in got["/hfv/state"]:
+        assert _fields(msg) == {n: getattr(states[msg.step], n) for n in _fields(msg)}
+    assert [(e["step"], e["velocity_error"], e["altitude_error"]) for _, e in got["/hfv/derived/tracking_error"]] == [
+        (k, states[k].velocity - refs[k].velocity, states[k].altitude - refs[k].altitude) for k in range(101)]

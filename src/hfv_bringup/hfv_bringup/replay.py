@@ -79,8 +79,12 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
             clock_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
                                    reliability=ReliabilityPolicy.RELIABLE)
             topics = [t for t in TOPICS if bag.counts.get(t, 0) or t == "/clock"]
-            pubs = {t: node.create_publisher(message_class(TOPICS[t]), t, clock_qos if t == "/clock" else reliable)
-                    for t in topics}
+            # /hfv/reference TRANSIENT_LOCAL as the contract offers it: readers that ask for it
+            # (the controllers, the Foxglove bridge) match no VOLATILE writer
+            latched = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
+                                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
+            qos = {"/clock": clock_qos, "/hfv/reference": latched}
+            pubs = {t: node.create_publisher(message_class(TOPICS[t]), t, qos.get(t, reliable)) for t in topics}
             if foxglove is not None:
                 bridge = foxglove_live.Bridge(foxglove, {t: 1 for t in topics}, foxglove_wait, "replay")
                 if not bridge.start(lambda: bool(stop), wait_timeout):
