@@ -154,3 +154,13 @@ def test_replay_serves_a_recorded_bag_with_the_derived_signals(tmp_path):
         assert _fields(msg) == {n: getattr(states[msg.step], n) for n in _fields(msg)}
     assert [(e["step"], e["velocity_error"], e["altitude_error"]) for _, e in got["/hfv/derived/tracking_error"]] == [
         (k, states[k].velocity - refs[k].velocity, states[k].altitude - refs[k].altitude) for k in range(101)]
+
+
+def test_the_bridge_subscribes_only_to_what_the_watched_channels_need():
+    require_ros()
+    from hfv_tools.foxglove_bridge_node import ros_topics_for
+
+    assert ros_topics_for(set()) == set()  # no client: no reader added to the graph
+    assert ros_topics_for({"/hfv/derived/tracking_error"}) == {"/hfv/state", "/hfv/reference", "/clock"}
+    assert ros_topics_for({"/hfv/derived/adaptive_estimate", "/hfv/events"}) == {
+        "/hfv/velocity/command", "/hfv/altitude/command", "/hfv/events", "/hfv/reference", "/clock"}

@@ -14,9 +14,8 @@ read), so a client that connects, leaves or stalls never holds up this node, and
   /hfv/reference keeps its TRANSIENT_LOCAL durability: its first window went out before
   this node subscribed;
 * it subscribes to a topic only while a client watches a channel that needs it (as
-  foxglove_bridge does), but for /hfv/reference and /clock, always subscribed (rare, and
-  the derived errors need the reference's first window): with no client watching, the
-  graph's writers have no extra reader to serve;
+  foxglove_bridge does; /hfv/reference and /clock while any client watches anything): with
+  no client, the graph's writers have no extra reader to serve;
 * with ``autostart`` false (run_graph) it subscribes only on the line ``start`` on its stdin,
   sent once every other node is ready: its subscriptions would otherwise count as the peers
   the other nodes wait for before they report ready;
@@ -60,9 +59,10 @@ READY_PERIOD = 0.005
 #: What each derived channel is computed from.
 DERIVED_FROM = {TOPIC_TRACKING_ERROR: (rt.TOPIC_STATE, rt.TOPIC_REFERENCE),
                 TOPIC_ADAPTIVE_ESTIMATE: tuple(rt.TOPIC_COMMAND.values())}
-#: Subscribed from the start, whoever watches: the reference (published ahead, TRANSIENT_LOCAL:
-#: the derived errors need its first window) and /clock (the server's time; 20 Hz of sim time).
-ALWAYS = (rt.TOPIC_REFERENCE, rt.TOPIC_CLOCK)
+#: Subscribed while any client watches anything: /clock (the server's time, 20 Hz of sim
+#: time) and the reference (TRANSIENT_LOCAL, its writer keeps 10000 samples: subscribed
+#: late, it still delivers the window published ahead, which the derived errors need).
+WHILE_WATCHED = (rt.TOPIC_REFERENCE, rt.TOPIC_CLOCK)
 SYNC_PERIOD = 0.02
 
 
@@ -91,7 +91,9 @@ class _Listener:
 
 def ros_topics_for(channels: set) -> set:
     """The contract's topics to subscribe to for the channels clients watch."""
-    wanted = set(ALWAYS) | (channels & set(TOPICS))
+    if not channels:
+        return set()
+    wanted = set(WHILE_WATCHED) | (channels & set(TOPICS))
     for derived, sources in DERIVED_FROM.items():
         if derived in channels:
             wanted |= set(sources)
