@@ -21,6 +21,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT / "tests") not in sys.path:  # the protocol client of the tests (tests/ros/foxglove_client.py)
+    sys.path.insert(0, str(ROOT / "tests"))
 REPS = 3
 URL = re.compile(r"Foxglove: open connection (ws://\S+)")
 
@@ -107,7 +109,6 @@ def run(quick: bool = False) -> dict:
 
 if __name__ == "__main__":
     sys.path.insert(0, str(ROOT / "scripts"))
-    sys.path.insert(0, str(ROOT / "tests"))
     import _bootstrap
 
     _bootstrap.ensure()

@@ -21,7 +21,7 @@ import platform  # noqa: E402
 import time  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = ("plant_step", "control_step", "bag_tools", "graph")
+MODULES = ("plant_step", "control_step", "bag_tools", "graph", "foxglove")
 
 
 def machine() -> dict:
