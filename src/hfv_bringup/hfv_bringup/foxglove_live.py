@@ -1,7 +1,10 @@
 """Serving a run to Foxglove: what run_graph and replay add for ``--foxglove [PORT]``.
 
 The server is its own node process (hfv_tools.foxglove_bridge_node), started beside the
-others and stopped last. It does not count among the peers the other nodes wait for: it
+others and stopped last, at normal priority. Measured with a client watching every channel
+(lockstep, 4 pairs of 30 s runs each, docs/foxglove/README.md): niced 10, the bridge lagged
+and the flight ran at 0.65-0.82 of its speed without; SCHED_FIFO 3 (below the recorder), it
+took 42 % of a core and 0.55; at normal priority 0.85-0.91. It does not count among the peers the other nodes wait for: it
 subscribes only once they are all ready (the line ``start`` on its stdin), and the flight
 starts once its subscriptions have matched (a few ms: the participants know each other by
 then), so a client that connects before the start sees the whole run.
@@ -17,8 +20,6 @@ NODE = "foxglove_bridge"
 MODULE = "hfv_tools.foxglove_bridge_node"
 DEFAULT_PORT = 8765  # hfv_tools.foxglove_bridge_node.DEFAULT_PORT (not imported: rclpy)
 HOST = "127.0.0.1"
-#: Niced like the reference: below everything on the round trip's path.
-NICE = 10
 LAYOUT = "docs/foxglove/hfv-layout.json"
 
 

@@ -398,7 +398,7 @@ _PR_SET_PDEATHSIG = 1
 #: once it lags, catching up is slow (its reliable readers' histories fill and the writers
 #: resend at the heartbeat pace); niced 10 it did not speed the flight up either (lockstep,
 #: /clock 20 Hz: median 9.2x niced, 9.6x not, 3 runs each).
-NICE = {"reference": 10, foxglove_live.NODE: foxglove_live.NICE}
+NICE = {"reference": 10}
 #: In realtime mode the nodes of the plant -> controllers -> plant round trip run
 #: SCHED_FIFO (threads inherit it, so Fast DDS's receive threads too) where the system
 #: permits it. Measured here (2 shared cores), 100 Hz: latency p50 2.2 -> 0.8 ms, p99
