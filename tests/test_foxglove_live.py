@@ -78,16 +78,18 @@ def test_a_client_decodes_the_states_the_bag_recorded_with_the_advertised_schema
     states, refs = bag["/hfv/state"], bag["/hfv/reference"]
     assert len(states) == 301
     received = got["/hfv/state"]
-    # best effort to the bridge: a loaded machine may drop some, but most arrive, each equal
-    # to the bag's state of its step in every field, logged at its sim time
-    assert len(received) >= 150, len(received)
+    # reliable to the bridge: every state from the first one its subscription got (the
+    # plant's writer may match it a few steps after the bridge saw the writer), in order,
+    # each equal to the bag's state of its step in every field, logged at its sim time
+    steps = [m.step for _, m in received]
+    assert steps == list(range(steps[0], 301)) and steps[0] <= 30, steps[:40]
     for log_time, msg in received:
         want = states[msg.step]
         assert _fields(msg) == {n: getattr(want, n) for n in _fields(msg)}, msg.step
         assert log_time == msg.step * 10_000_000 == msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
     assert set(_fields(received[0][1])) == {n for n, _ in fields_of("hfv_msgs/msg/State")} - {"header"}
     errors = got[derived]
-    assert len(errors) >= 150, len(errors)
+    assert sorted(e["step"] for _, e in errors) == steps
     for _, e in errors:  # state minus reference at the same step, from the bag
         k = e["step"]
         assert e["velocity_error"] == states[k].velocity - refs[k].velocity

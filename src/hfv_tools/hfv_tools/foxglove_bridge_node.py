@@ -10,7 +10,7 @@ read), so a client that connects, leaves or stalls never holds up this node, and
 * its subscriptions are RELIABLE, KEEP_LAST 1000: the graph's writers keep their last 10000
   samples and never wait for a reader, and a reader that lags more than 1000 samples drops
   the oldest rather than holding anyone up. Measured here, BEST_EFFORT lost 0-60 % of a
-  lockstep run's states on the way to this (niced) process; reliable lost none.
+  lockstep run's states on the way to this process; reliable lost none.
   /hfv/reference keeps its TRANSIENT_LOCAL durability: its first window went out before
   this node subscribed;
 * it subscribes to a topic only while a client watches a channel that needs it (as
