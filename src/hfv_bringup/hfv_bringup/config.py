@@ -10,6 +10,7 @@ from pathlib import Path
 
 from hfv_tools.contract import CHANNELS, TOPIC_EVENTS, TOPICS
 
+from . import foxglove_live
 from .errors import GraphError
 
 NODES = {  # name -> module run with python -m (process mode)
@@ -70,6 +71,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-record", action="store_true",
                    help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
                         "your own)")
+    p.add_argument("--foxglove", nargs="?", type=int, const=foxglove_live.DEFAULT_PORT, metavar="PORT",
+                   help=f"serve the run live to Foxglove over its WebSocket protocol on 127.0.0.1:PORT (default "
+                        f"{foxglove_live.DEFAULT_PORT}; 0: any free port; the address is printed): every topic with "
+                        "its ROS 2 schema, plus derived signals (docs/foxglove/README.md)")
+    p.add_argument("--foxglove-wait", action="store_true",
+                   help="with --foxglove: start flying only once a Foxglove client has subscribed to /hfv/state "
+                        "(a lockstep run is over in seconds)")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -141,6 +149,15 @@ class RunConfig:
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
         self.cpu_pinning = not args.no_cpu_pinning and not self.composed and not self.realtime
         self.record = not args.no_record
+        self.foxglove = args.foxglove
+        self.foxglove_wait = bool(args.foxglove_wait)
+        if self.foxglove_wait and self.foxglove is None:
+            raise GraphError("--foxglove-wait needs --foxglove")
+        if self.foxglove is not None:
+            try:
+                foxglove_live.check_port(self.foxglove)
+            except ValueError as exc:
+                raise GraphError(str(exc)) from None
         #: Every node started reports HFV_READY once its endpoints have matched their peers.
         self.nodes = [name for name in NODES if self.record or name != "recorder"]
         stamp = time.strftime("%Y%m%d-%H%M%S")
@@ -190,6 +207,8 @@ class RunConfig:
             params["recorder"] = {"bag_path": str(self.bag), "storage": "mcap",
                                   "metadata_json": json.dumps(self.metadata(), sort_keys=True),
                                   "expect_publishers": [f"{topic}={n}" for topic, n in RECORDER_EXPECTS.items()]}
+        if self.foxglove is not None:
+            params[foxglove_live.NODE] = foxglove_live.parameters(self.foxglove, RECORDER_EXPECTS, self.foxglove_wait)
         for ch in CHANNELS:
             p = dict(common_control, law=self.laws[ch], scenario_swaps=False)
             if self.swaps[ch]:

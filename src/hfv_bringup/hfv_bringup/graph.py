@@ -29,9 +29,9 @@ import threading
 import time
 from pathlib import Path
 
-from hfv_tools.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, PROGRESS, READY, START_WORD
+from hfv_tools.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
 
-from . import scheduling
+from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file
 from .domains import RunFile
 from .errors import GraphError
@@ -81,6 +81,8 @@ class Graph:
             self.done = json.loads(payload)
         elif kind == PROGRESS and name == "plant":
             self.progress = json.loads(payload)
+        elif kind == FOXGLOVE_URL:
+            foxglove_live.announce(payload, "run_graph")
         else:
             return
         self.wake.set()
@@ -95,6 +97,9 @@ class Graph:
         else:
             for name in self.config.nodes:
                 self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
+        if self.config.foxglove is not None:
+            self.children.append(Child(foxglove_live.NODE, [sys.executable, "-m", foxglove_live.MODULE] + ros_args,
+                                       env, self._on_line))
 
     def set_priorities(self):
         """Once every child is ready (see hfv_bringup.scheduling)."""
@@ -128,10 +133,21 @@ class Graph:
                 raise GraphError(f"peers not matched after {timeout:.0f} s: {', '.join(missing)} not ready")
             self.wake.wait(0.05)
             self.wake.clear()
+        if self.config.foxglove is not None and not self._start_foxglove(deadline - time.monotonic()):
+            return False
         for c in self.children:
             c.remember_shm()
         self.set_priorities()
         return True
+
+    def _start_foxglove(self, timeout: float) -> bool:
+        bridge = next(c for c in self.children if c.name == foxglove_live.NODE)
+        try:
+            return foxglove_live.start_and_wait(bridge, lambda: foxglove_live.NODE in self.ready,
+                                                lambda: self.interrupted, self.wake, self.config.foxglove_wait,
+                                                max(timeout, 1.0))
+        except RuntimeError as exc:
+            raise GraphError(str(exc)) from None
 
     def fly(self, on_progress) -> None:
         """Tell the plant to start; wait until it is done, a node fails or a signal arrives."""
@@ -159,10 +175,10 @@ class Graph:
         completed = self.done is not None and not self.interrupted
         grace = END_GRACE if completed else STOP_GRACE_SIGINT
         if self.config.composed:
-            stop_groups(self.children, [["composed"]], grace)
+            stop_groups(self.children, [["composed"], [foxglove_live.NODE]], grace)
         else:
             stop_groups(self.children, [["plant"], ["reference", "velocity_controller", "altitude_controller"],
-                                        ["recorder"]], grace)
+                                        ["recorder"], [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         return remove_shm_of(killed)

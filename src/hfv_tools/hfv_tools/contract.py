@@ -44,6 +44,8 @@ QOS[TOPIC_REFERENCE]["durability"] = "transient_local"
 
 #: Lines a node prints on stdout for a supervisor (hfv_tools.node_runtime.report)
 READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"
+#: The Foxglove bridge's line with the address it serves, and its default port
+FOXGLOVE_URL, FOXGLOVE_PORT = "HFV_FOXGLOVE", 8765
 #: What the plant waits for on stdin before its first step when autostart is off
 START_WORD = "start"
 

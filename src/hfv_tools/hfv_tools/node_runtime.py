@@ -31,7 +31,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from .contract import (DONE, FINISHED, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
+from .contract import (DONE, FINISHED, FOXGLOVE_PORT, FOXGLOVE_URL, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
                        TOPIC_REFERENCE, TOPIC_STATE)
 
 _POLICY = {"history": HistoryPolicy, "reliability": ReliabilityPolicy, "durability": DurabilityPolicy}
