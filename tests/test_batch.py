@@ -1,20 +1,26 @@
 """The batched engine: every run of a batch equals the scalar simulator's run of the same row.
 
 Compared per run: the whole score (score_result of the scalar run: RMS and max errors per
-phase, command statistics, total variation, saturation, flexible peaks, the bounded
-verdict), the number of states (where the run stopped), the departure verdict and the
-last state. Floats to 1e-12 relative: numpy's exp and arcsin differ from libm's in the
+phase, command statistics and counts, total variation, saturation, flexible peaks, the
+bounded verdict), the number of states (where the run stopped), the departure verdict's
+text, the number of faults (refused non-finite commands) and the last state. The laws
+that misbehave on purpose (NaN, a diverging kick) are tests/ros/faulty_laws.py's, the
+ones the graph tests fly. Floats to 1e-12 relative: numpy's exp and arcsin differ from libm's in the
 last bit (hfv_plant.backend), everything else is the same code.
 """
 import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
 
+from ros import faulty_laws  # noqa: F401  (registers nan_tbc and kick_tbc)
+
 from hfv_control.batch import RunSpec, run_batch
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
 from hfv_control.simulator import simulate
+from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import load_params
 from hfv_plant.uncertainty import Uncertainty, eq60_factor
@@ -44,12 +50,22 @@ def _check(row, res):
     assert row["states"] == len(res.t)
     scale = np.maximum(np.abs(res.x).max(axis=0), 1e-3)
     assert np.all(np.abs(np.array(row["final_state"]) - res.x[-1]) <= 1e-10 * scale), (row["final_state"], res.x[-1])
+    assert row["events"].get("fault", 0) == res.faults
     if res.diverged:
         assert row["departure"] is not None and row["departure"]["step"] == len(res.t) - 1
-        if row["departure"]["kind"] == "envelope":
-            assert row["departure"]["reason"] == res.diverged
+        _same_text(row["departure"]["reason"], res.diverged)
     else:
         assert row["departure"] is None
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?|nan|inf")
+
+
+def _same_text(a, b):
+    """The same words, and the same numbers to 1e-12 relative (a verdict quotes states)."""
+    assert _NUMBER.split(a) == _NUMBER.split(b), (a, b)
+    for x, y in zip(_NUMBER.findall(a), _NUMBER.findall(b)):
+        assert float(x) == pytest.approx(float(y), rel=REL, abs=1e-14), (a, b)
 
 
 def _scenario(start=2.0, amplitude=0.4, frequency=0.1 * math.pi, V=None, h=None):
@@ -72,6 +88,10 @@ def test_mixed_batch_equals_scalar_runs():
         (RunSpec(_scenario(amplitude=0.2, V=8000.0, h=86000.0), "tbc", "tbc", duration=T), {}),
         (RunSpec(_scenario(), "tbc", "tbc", duration=T, gains={"altitude": {"tbc": {"k1": 1.3, "omega_Q": 15.0}}}), {}),
         (RunSpec(_scenario(), "hb", "tbc", duration=T, uncertainty=False), {"uncertainty": False}),
+        # NaN at a chosen step (two steps in one batched law group): held, counted, flown on
+        (RunSpec(_scenario(), "nan_tbc", "tbc", duration=T, gains={"velocity": {"nan_tbc": {"nan_step": 120}}}), {}),
+        (RunSpec(_scenario(), "nan_tbc", "hb", duration=T,
+                 gains={"velocity": {"nan_tbc": {"nan_step": 0, "k_P": 1.2}}}), {}),
     ]
     out = run_batch([spec for spec, _ in rows])
     diverged = 0
@@ -79,7 +99,31 @@ def test_mixed_batch_equals_scalar_runs():
         res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains, **extra)
         diverged += bool(res.diverged)
         _check(row, res)
-    assert diverged == 1 and out[2]["departure"]["t"] < T
+    assert diverged == 1 and out[2]["departure"]["kind"] == "envelope" and out[2]["departure"]["t"] < T
+    assert out[2]["departure"]["reason"].startswith("the vehicle left the model's envelope at t = ")
+    n = round(T * SC.rate) + 1
+    for row in out[-2:]:   # the NaN runs fly to the end; the NaN is in the score's command, not in the state
+        assert row["events"] == {"switch": 0, "fault": 1} and row["departure"] is None and row["states"] == n
+        assert row["throttle"]["count"] == n - 1 and np.all(np.isfinite(row["final_state"]))
+    assert all("fault" not in row["events"] for row in out[:-2]) and out[2]["events"]["departure"] == 1
+
+
+def test_a_run_that_diverges_ends_at_its_last_finite_state_while_the_others_fly_on():
+    """Under unlimited limits a -1e12 throttle command overflows the plant in one step: the
+    run's last state is x_k, its command u_k counts (simulate keeps it), its verdict is
+    Plant.step's; its batch-mates (same law group, kick never due; TBC) fly to the end."""
+    T = 1.0
+    sc = dataclasses.replace(_scenario(start=0.5), limits=ActuatorLimits.unlimited())
+    rows = [RunSpec(sc, "kick_tbc", "tbc", duration=T, gains={"velocity": {"kick_tbc": {"kick_step": 40}}}),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains={"velocity": {"kick_tbc": {"kick_step": 1e6}}}),
+            RunSpec(sc, "tbc", "hb", duration=T)]
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        _check(row, simulate(sc, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
+    d = out[0]["departure"]
+    assert d["kind"] == "diverged" and d["step"] == 40 and out[0]["states"] == 41 and out[0]["throttle"]["count"] == 41
+    assert d["reason"].startswith("the vehicle diverged between t = 0.4 s and 0.41 s (step 40 -> 41)")
+    assert [row["departure"] for row in out[1:]] == [None, None] and [row["states"] for row in out[1:]] == [101, 101]
 
 
 def test_rigid_plant_and_uncertainty_objects():
@@ -151,34 +195,3 @@ def test_backends_agree_entry_by_entry():
     tau = np.array([0.0, 0.5, 2.0])
     assert _lowpass_gain(0.01, tau, NUMPY).tolist() == [_lowpass_gain(0.01, float(v)) for v in tau]
     assert _lowpass_gain(0.01, 0.0) == 1.0 and _lowpass_gain(0.01, 0.5) == 1.0 - math.exp(-0.02)
-
-
-def test_batch_rules_are_the_scalar_rules_elementwise():
-    """Clip and clip flags (ActuatorLimits.apply), refused commands (CommandError),
-    divergence (Plant.step's test) and the envelope (simulator._outside_envelope)."""
-    from types import SimpleNamespace
-
-    from hfv_control import batch_rules
-    from hfv_control.simulator import _outside_envelope
-    from hfv_plant.actuators import ActuatorLimits, CommandError
-
-    lim = ActuatorLimits()
-    rng = np.random.default_rng(5)
-    Phi = np.concatenate([rng.uniform(-1, 2, 50), [np.nan, np.inf, 0.05, 1.5]])
-    de = np.concatenate([rng.uniform(-0.6, 0.6, 50), [0.0, 0.0, -np.inf, lim.delta_e_max]])
-    Pa, da, Pc, dc = batch_rules.clip_commands(Phi, de, lim)
-    refused = batch_rules.command_refused(Phi, de)
-    for j in range(len(Phi)):
-        try:
-            want = lim.apply(float(Phi[j]), float(de[j]))
-        except CommandError:
-            assert refused[j]
-            continue
-        assert not refused[j] and (float(Pa[j]), float(da[j]), bool(Pc[j]), bool(dc[j])) == want
-    x = [np.array([8000.0, 8000.0, -1.0, 8000.0, np.inf]), *(np.array([1.0, np.nan, 1.0, 1.0, 1.0]),) * 8]
-    assert batch_rules.diverged(x).tolist() == [False, True, True, False, True]
-    ang = np.radians(rng.uniform(-50, 50, (3, 200)))
-    got = batch_rules.outside_envelope(ang[0], ang[1], ang[2])
-    for j in range(200):
-        state = SimpleNamespace(alpha=float(ang[0, j]), x=(0.0, 0.0, float(ang[1, j]), float(ang[2, j])))
-        assert bool(got[j]) is bool(_outside_envelope(state))

@@ -7,7 +7,7 @@ import pytest
 
 from hfv_plant.loop import PlantLoop, departure_verdict, is_last
 from hfv_plant.plant import Plant
-from hfv_plant.rules import ENVELOPE_DEG, clip, envelope_breach, is_finite, outside_envelope
+from hfv_plant.rules import ENVELOPE_DEG, clip, diverged, envelope_breach, hold, is_finite, outside_envelope
 from hfv_plant.trim import trim
 
 DEG = math.pi / 180.0
@@ -26,6 +26,31 @@ def test_finite_and_clip_agree_with_math_and_numpy_on_floats_and_arrays():
     applied, clipped = clip(np.array(finite), -0.5, 1.5)
     assert applied.tolist() == np.clip(finite, -0.5, 1.5).tolist()
     assert clipped.tolist() == [not -0.5 <= v <= 1.5 for v in finite]
+
+
+def test_hold_diverged_and_the_actuator_clip_agree_on_floats_and_arrays():
+    """The rules the batched engine applies run by run (hfv_control.batch) give, entry by
+    entry, what the scalar loop's give: hold (PlantLoop), diverged (Plant.step), the clip
+    of ActuatorLimits.apply (its checks aside)."""
+    from hfv_plant.actuators import ActuatorLimits
+
+    held = [hold(v, 0.25) for v in VALUES]
+    assert held == [(v, False) if math.isfinite(v) else (0.25, True) for v in VALUES]
+    applied, refused = hold(np.array(VALUES), np.full(len(VALUES), 0.25))
+    assert applied.tolist() == [a for a, _ in held] and refused.tolist() == [r for _, r in held]
+    states = [(8000.0,) + (1.0,) * 8, (8000.0,) + (1.0,) * 7 + (math.nan,), (-1.0,) + (1.0,) * 8,
+              (0.0,) + (1.0,) * 8, (math.inf,) + (1.0,) * 8, (8000.0, 1e308, 1e308) + (1.0,) * 6,
+              (8000.0, math.inf, -math.inf) + (1.0,) * 6]
+    want = [False, True, True, True, True, True, True]   # 1e308 + 1e308 overflows the sum: out of the model too
+    assert [diverged(x) for x in states] == want
+    assert diverged(tuple(np.array(c) for c in zip(*states))).tolist() == want
+    lim = ActuatorLimits()
+    rng = np.random.default_rng(5)
+    Phi, de = rng.uniform(-1, 2, 64), rng.uniform(-0.6, 0.6, 64)
+    Phi[:2], de[:2] = (lim.Phi_min, lim.Phi_max), (lim.delta_e_min, lim.delta_e_max)
+    got = lim.limit(Phi, de)
+    for j in range(64):
+        assert tuple(v[j].item() for v in got) == lim.apply(float(Phi[j]), float(de[j]))
 
 
 def test_envelope_test_and_its_verdict_at_the_limits():

@@ -3,7 +3,9 @@
 Same equations, not a copy: the plant is hfv_plant.model.ARRAY (eqs. 1-7 and the RK4 period
 built from the one array-generic source, hfv_plant.backend), the laws are the registered
 law classes built with ``ControlLaw.batched`` (their gains and states become (B,) arrays),
-the loop's rules are hfv_control.batch_rules (the scalar definitions applied elementwise),
+the loop's rules are the loop core's own, on arrays (hfv_plant.rules: hold, diverged,
+outside_envelope; ActuatorLimits.limit; the verdict texts of hfv_plant.loop.departure_verdict
+and hfv_plant.plant.divergence_verdict),
 the uncertainty is uncertainty.eq60_factor on per-run parameters, and the score is
 hfv_tools.score's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
@@ -22,10 +24,11 @@ plant's uncertainty (an ``Uncertainty``, or a bool for the scenario's schedule o
 None for the scenario's), the plant's model data (None: the shipped data; the laws always
 use the nominal model of the shipped data) and the duration. Each result dict is
 ``hfv_tools.score.summarize``'s score of the run (the dict score_bag gives for the run's
-bag, without bag/metadata/label) plus ``label``, ``laws``, ``departure`` (None, or step, t,
-kind in {"envelope", "diverged", "command"} and the simulator's reason), ``final_state``
-(the last recorded state, STATE_NAMES order) and ``wall_time`` (the batch's wall time
-divided by its runs). Results come back in the order of ``rows``.
+bag, without bag/metadata/label; its ``events`` count the loop's 'fault' and 'departure'
+Events as the bag's) plus ``label``, ``laws``, ``departure`` (None, or step (the run's
+last state), t, kind in {"envelope", "diverged"} and the simulator's verdict),
+``final_state`` (the last recorded state, STATE_NAMES order) and ``wall_time`` (the
+batch's wall time divided by its runs). Results come back in the order of ``rows``.
 
 Rows are grouped by what the plant must share: plant data, rate, sub-steps, number of
 steps, limits and the uncertainty onset (the score's phase split); each group is stepped
@@ -33,33 +36,37 @@ in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a
 each channel's runs are grouped by law (name and structural choices: boolean gains,
 tau_cross = 0), one batched law per group, on its runs' entries. Trims are computed once
 per distinct initial condition, references once per distinct profile. Not supported:
-scheduled swaps (use ``simulate``). A run that leaves the envelope, diverges or commands a
-non-finite value is frozen at the step where the scalar simulator stops, with the same
-verdict; the others fly on (the frozen run's arrays keep being computed, masked out of
-the score).
+scheduled swaps (use ``simulate``). The loop's rules are simulate()'s (hfv_plant.loop):
+a non-finite command is not integrated, that channel's last good command is held (the
+trim input before the first) and counted as a fault, and the run flies on; a run that
+leaves the envelope at step k + 1 ends there (that state is its last, it gets no
+command), one whose integration k -> k + 1 diverges ends at x_k with u_k kept; a run that
+ends is frozen with the simulator's verdict while the others fly on (its arrays keep
+being computed, masked out of the score).
 """
 from __future__ import annotations
 
 import math
 import time
 from dataclasses import dataclass
-from types import SimpleNamespace
 
 import numpy as np
 
+from hfv_plant.loop import departure_verdict
 from hfv_plant.model import ARRAY
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams
+from hfv_plant.plant import DivergenceError, Plant, StepResult, divergence_verdict
+from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty, eq60_factor
 from hfv_plant.backend import NUMPY
 from hfv_tools.bag_io import run_label
 from hfv_tools.score import new_signals, stamp_time, summarize
 
-from . import batch_rules
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
 from .scenario import Scenario
-from .simulator import _outside_envelope, default_params, initial_inputs, initial_state
+from .simulator import default_params, initial_inputs, initial_state
 
 #: steps buffered before they are folded into the score's running sums
 BLOCK = 256
@@ -290,6 +297,21 @@ def _commands(groups: list, s: PlantState, r: ReferenceSample, B: int, gathered:
     return value, sat, err
 
 
+def _plant_verdict(run: _Run, k: int, x_k: tuple, u: tuple) -> str:
+    """Plant.step's own verdict for run ``run``'s step k -> k + 1 from x_k under the held
+    commands u, which the batch found diverging ('' if the scalar step, from the batch's x_k
+    equal to rounding, does not diverge): numpy gives inf where math raises OverflowError,
+    and the verdict says which happened as the simulator's does."""
+    sc = run.spec.scenario
+    plant = Plant(run.params, uncertainty=run.uncertainty, limits=sc.limits, rate=sc.rate, substeps=sc.substeps)
+    plant.reset(x_k, k)
+    try:
+        plant.step(*u)
+    except DivergenceError as exc:
+        return str(exc)
+    return ""
+
+
 def _run_group(runs: list) -> list:
     first = runs[0]
     sc = first.spec.scenario
@@ -308,47 +330,51 @@ def _run_group(runs: list) -> list:
     score = _Score(float(sc.uncertainty.start), B, dt)
     last_x = np.full((9, B), np.nan)    # each run's last recorded state
     alive = np.ones(B, dtype=bool)       # records its state at this step
-    leaving = np.zeros(B, dtype=bool)    # left the envelope: this state is its last
     departure = [None] * B
+    faults = np.zeros(B, dtype=int)
+    good = (Pa, da)                      # each channel's last good command (PlantLoop.reset)
     eqs, substeps = ARRAY, sc.substeps
+
+    def ends_outside(k: int, x, alpha, mask) -> np.ndarray:
+        """Runs whose state x_k is outside the envelope: their last state, with the verdict."""
+        leaving = outside_envelope(alpha, x[2], x[3]) & mask
+        for j in np.flatnonzero(leaving):
+            xj = tuple(float(v[j]) for v in x)
+            last_x[:, j] = xj
+            r = StepResult(k, k * dt, xj, math.nan, math.nan, math.nan, False, False, math.nan, float(alpha[j]))
+            departure[j] = {"step": k, "t": k * dt, "kind": "envelope", "reason": departure_verdict(r)}
+        return leaving
+
     with np.errstate(all="ignore"):      # frozen runs may overflow; they are masked out
+        alpha = x[3] - x[2]
+        leaving = ends_outside(0, x, alpha, alive)
         for k in range(n + 1):
             t = k * dt
-            alpha = x[3] - x[2]
             R = shared[k] if shared is not None else tables[which, k].T
             score.state(k, x, alpha, R[0], R[3], alive)
-            alive &= ~leaving
+            alive &= ~leaving            # the last state gets no command
             if k == n or not alive.any():
                 break
             s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da)
             r = ReferenceSample(k, t, *R)
             gathered: dict = {}
             cmds = {ch: _commands(laws[ch], s, r, B, gathered) for ch in CHANNELS}
-            cv, ca = cmds["velocity"][0], cmds["altitude"][0]
-            refused = batch_rules.command_refused(cv, ca) & alive
-            Pa, da, _, _ = batch_rules.clip_commands(cv, ca, limits)
-            x_k, x = x, eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
-            bad = batch_rules.diverged(x) & alive & ~refused
-            for j in np.flatnonzero(refused | bad):
-                last_x[:, j] = [float(v[j]) for v in x_k]
-                if refused[j]:
-                    names = runs[j].names
-                    reason = (f"non-finite command at t = {t:.6g} s (step {k}): velocity {names['velocity']} "
-                              f"{float(cv[j])!r}, altitude {names['altitude']} {float(ca[j])!r}; the plant refused it")
-                    departure[j] = {"step": k, "t": t, "kind": "command", "reason": reason}
-                else:
-                    departure[j] = {"step": k, "t": t, "kind": "diverged",
-                                    "reason": f"the vehicle diverged at t = {(k + 1) * dt:.6g} s (step {k + 1}): "
-                                              f"state {tuple(float(v[j]) for v in x)}"}
-            alive &= ~(refused | bad)
             score.command(k, cmds, alive)
-            leaving = batch_rules.outside_envelope(x[3] - x[2], x[2], x[3]) & alive
-            for j in np.flatnonzero(leaving):
-                last_x[:, j] = [float(v[j]) for v in x]
-                state = SimpleNamespace(alpha=float(x[3][j] - x[2][j]), x=tuple(float(v[j]) for v in x))
-                departure[j] = {"step": k + 1, "t": (k + 1) * dt, "kind": "envelope",
-                                "reason": f"the vehicle left the model's envelope at t = {(k + 1) * dt:.6g} s "
-                                          f"(step {k + 1}): {_outside_envelope(state)}"}
+            held = [hold(cmds[ch][0], g) for ch, g in zip(CHANNELS, good)]
+            good = tuple(u for u, _ in held)
+            faults += sum(refused & alive for _, refused in held)
+            Pa, da, _, _ = limits.limit(*good)
+            x_k, x = x, eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
+            bad = diverged(x) & alive
+            for j in np.flatnonzero(bad):   # x_k is its last state; u_k was sent (simulate keeps it)
+                last = tuple(float(v[j]) for v in x_k)
+                last_x[:, j] = last
+                reason = _plant_verdict(runs[j], k, last, (float(good[0][j]), float(good[1][j])))
+                departure[j] = {"step": k, "t": t, "kind": "diverged", "reason": reason or divergence_verdict(
+                    k, t, dt, tuple(float(v[j]) for v in x), last)}
+            alive &= ~bad
+            alpha = x[3] - x[2]
+            leaving = ends_outside(k + 1, x, alpha, alive)
             if score.rows == BLOCK:
                 score.flush()
         score.flush()
@@ -357,7 +383,9 @@ def _run_group(runs: list) -> list:
     out = []
     for j, run in enumerate(runs):
         laws_j = dict(run.names)
-        row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, {"switch": 0}, j=j)
+        events = {"switch": 0, "fault": int(faults[j]), "departure": int(departure[j] is not None)}
+        events = {kind: count for kind, count in events.items() if count or kind == "switch"}  # as score_bag counts
+        row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, events, j=j)
         row.update(label=run_label({"laws": laws_j}), laws=laws_j, departure=departure[j],
                    final_state=tuple(float(v) for v in last_x[:, j]), wall_time=wall)
         out.append(row)

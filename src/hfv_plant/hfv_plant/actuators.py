@@ -79,6 +79,11 @@ class ActuatorLimits:
             raise CommandError(f"non-finite command Phi={Phi!r}: refused, not integrated")
         if not math.isfinite(delta_e):
             raise CommandError(f"non-finite command delta_e={delta_e!r} rad: refused, not integrated")
+        return self.limit(Phi, delta_e)
+
+    def limit(self, Phi, delta_e) -> tuple:
+        """(Phi_applied, delta_e_applied, Phi_clipped, delta_e_clipped) of finite commands,
+        floats or arrays (``apply`` without its checks: the batched engine's clip)."""
         Pa, Pc = clip(Phi, self.Phi_min, self.Phi_max)
         da, dc = clip(delta_e, self.delta_e_min, self.delta_e_max)
         return Pa, da, Pc, dc

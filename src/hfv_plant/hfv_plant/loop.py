@@ -23,7 +23,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from .plant import DivergenceError, Plant, StepResult
-from .rules import envelope_breach, is_finite, outside_envelope
+from .rules import envelope_breach, hold, outside_envelope
 
 CHANNELS = ("velocity", "altitude")
 
@@ -72,15 +72,14 @@ class PlantLoop:
     def _command(self, channel: str, value, law: str, step: int, events: list) -> float:
         if value is None:
             return self.last_good[channel]
-        if is_finite(value):
-            self.last_good[channel] = value
-            return value
-        self.faults += 1
-        held = self.last_good[channel]
-        events.append(LoopEvent(step, "fault", channel,
-                                f"non-finite {channel} command {value!r} from law '{law}' for step {step}: "
-                                f"not integrated, holding the last good command {held!r}"))
-        return held
+        applied, refused = hold(value, self.last_good[channel])
+        if refused:
+            self.faults += 1
+            events.append(LoopEvent(step, "fault", channel,
+                                    f"non-finite {channel} command {value!r} from law '{law}' for step {step}: "
+                                    f"not integrated, holding the last good command {applied!r}"))
+        self.last_good[channel] = applied
+        return applied
 
     def advance(self, Phi, delta_e, laws=("", "")) -> tuple:
         """Step k -> k+1 under the commands of step k (None: missing); (StepResult or None, events).

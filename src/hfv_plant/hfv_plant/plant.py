@@ -28,6 +28,7 @@ import numpy as np
 from .actuators import ActuatorLimits, CommandError
 from .model import N_STATES, derivatives, dynamic_pressure, rk4_period
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams, load_params
+from .rules import diverged
 from .uncertainty import Uncertainty
 
 __all__ = ["Plant", "StepResult", "DivergenceError", "CommandError", "update"]
@@ -35,6 +36,14 @@ __all__ = ["Plant", "StepResult", "DivergenceError", "CommandError", "update"]
 
 class DivergenceError(RuntimeError):
     """The integrated state left the model's domain (non-finite, V <= 0, overflow)."""
+
+
+def divergence_verdict(k: int, t0: float, dt: float, x, last) -> str:
+    """The verdict of a step k -> k + 1 from t0 whose state ``x`` left the model's domain
+    (hfv_plant.rules.diverged); ``last``: x_k, the last finite state. Also the batched
+    engine's text, run by run."""
+    return (f"the vehicle diverged at t = {t0 + dt:.6g} s (step {k + 1}): state {x}; "
+            f"last finite state at t = {t0:.6g} s: {last}")
 
 
 class StepResult(NamedTuple):
@@ -165,11 +174,8 @@ class Plant:
             raise DivergenceError(
                 f"the vehicle diverged between t = {t0:.6g} s and {t0 + self.dt:.6g} s "
                 f"(step {self.k} -> {self.k + 1}): {exc}; last finite state {self.x}") from exc
-        s = sum(x)
-        if s - s != 0.0 or x[0] <= 0.0:  # NaN or inf anywhere, or V <= 0
-            raise DivergenceError(
-                f"the vehicle diverged at t = {t0 + self.dt:.6g} s (step {self.k + 1}): state {x}; "
-                f"last finite state at t = {t0:.6g} s: {self.x}")
+        if diverged(x):
+            raise DivergenceError(divergence_verdict(self.k, t0, self.dt, x, self.x))
         self.x = x
         self.k += 1
         return self._result(Pa, da, Pc, dc)

@@ -41,6 +41,27 @@ def clip(value, low, high):
     return applied, applied != value
 
 
+def hold(value, last_good):
+    """(the command to integrate, whether ``value`` was refused): a non-finite command is
+    not integrated, the channel's last good command ``last_good`` is held instead
+    (hfv_plant.loop.PlantLoop; arrays: run by run)."""
+    if isinstance(value, np.ndarray):
+        ok = np.isfinite(value)
+        return np.where(ok, value, last_good), ~ok
+    return (value, False) if is_finite(value) else (last_good, True)
+
+
+def diverged(x):
+    """True where an integrated state x (its components: floats or arrays) left the model's
+    domain: NaN or inf anywhere, or V <= 0. One sum tests every component (it is not finite
+    if one is not, nor if finite ones overflow it: states of ~1e308, far outside the model).
+    Plant.step raises DivergenceError on it."""
+    s = sum(x)
+    if isinstance(s, float):
+        return s - s != 0.0 or not x[0] > 0.0
+    return ~np.isfinite(s) | ~(x[0] > 0.0)
+
+
 def outside_envelope(alpha, gamma, theta):
     """True where any of |alpha|, |gamma|, |theta| (rad) exceeds ENVELOPE_DEG (floats: the
     same comparisons, short-circuited: the scalar loop asks it three times a step)."""

@@ -321,6 +321,8 @@ def score_result(res, metadata: dict | None = None) -> dict:
                                        "tracking_error": col(res.diagnostics[channel]["tracking_error"])})
         laws[channel] = res.law_name[channel][0] if nc else ""
     events = {"switch": len(res.events)}
+    for e in res.plant_events:      # the loop's 'fault' and 'departure' Events, as a bag holds them
+        events[e.kind] = events.get(e.kind, 0) + 1
     result = {"bag": None, "metadata": meta}
     result.update(summarize(t_u, states, errors, commands, laws, events))
     result["label"] = run_label(meta, fallback=laws)
