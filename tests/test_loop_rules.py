@@ -43,7 +43,8 @@ def test_hold_diverged_and_the_actuator_clip_agree_on_floats_and_arrays():
               (8000.0, math.inf, -math.inf) + (1.0,) * 6]
     want = [False, True, True, True, True, True, True]   # 1e308 + 1e308 overflows the sum: out of the model too
     assert [diverged(x) for x in states] == want
-    assert diverged(tuple(np.array(c) for c in zip(*states))).tolist() == want
+    with np.errstate(over="ignore", invalid="ignore"):
+        assert diverged(tuple(np.array(c) for c in zip(*states))).tolist() == want
     lim = ActuatorLimits()
     rng = np.random.default_rng(5)
     Phi, de = rng.uniform(-1, 2, 64), rng.uniform(-0.6, 0.6, 64)
