@@ -15,8 +15,6 @@ import re
 import numpy as np
 import pytest
 
-from ros import faulty_laws  # noqa: F401  (registers nan_tbc and kick_tbc)
-
 from hfv_control.batch import RunSpec, run_batch
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
 from hfv_control.simulator import simulate
@@ -68,6 +66,17 @@ def _same_text(a, b):
         assert float(x) == pytest.approx(float(y), rel=REL, abs=1e-14), (a, b)
 
 
+@pytest.fixture
+def faulty_laws(monkeypatch):
+    """tests/ros/faulty_laws.py's laws, registered for this test only: the registry is global
+    and other tests list the laws it holds."""
+    from hfv_control.laws import base
+    monkeypatch.setattr(base, "_REGISTRY", {ch: dict(laws) for ch, laws in base._REGISTRY.items()})
+    from ros import faulty_laws as laws
+    for cls in (laws.NaNAtStepVelocity, laws.KickAtStepVelocity):
+        base.register_law(cls)
+
+
 def _scenario(start=2.0, amplitude=0.4, frequency=0.1 * math.pi, V=None, h=None):
     sc = dataclasses.replace(SC, uncertainty=UncertaintySettings(True, start, amplitude, frequency))
     if V is not None:
@@ -75,7 +84,7 @@ def _scenario(start=2.0, amplitude=0.4, frequency=0.1 * math.pi, V=None, h=None)
     return sc
 
 
-def test_mixed_batch_equals_scalar_runs():
+def test_mixed_batch_equals_scalar_runs(faulty_laws):
     """HB and TBC (and a mix across channels), different gains, uncertainty realisations and
     initial trims in one call; one run of the paper's printed altitude gains diverges
     mid-batch while the others fly on."""
@@ -108,7 +117,7 @@ def test_mixed_batch_equals_scalar_runs():
     assert all("fault" not in row["events"] for row in out[:-2]) and out[2]["events"]["departure"] == 1
 
 
-def test_a_run_that_diverges_ends_at_its_last_finite_state_while_the_others_fly_on():
+def test_a_run_that_diverges_ends_at_its_last_finite_state_while_the_others_fly_on(faulty_laws):
     """Under unlimited limits a -1e12 throttle command overflows the plant in one step: the
     run's last state is x_k, its command u_k counts (simulate keeps it), its verdict is
     Plant.step's; its batch-mates (same law group, kick never due; TBC) fly to the end."""
