@@ -644,6 +644,10 @@ class Graph:
         self.cpu_flight = {}
         self.ready_time = None
         self.scheduling = {}
+        self.commands = {}
+        self.env = None
+        #: recorders that died while flying and were restarted (hfv_tools.bag_continuation)
+        self.replaced = []
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -654,6 +658,8 @@ class Graph:
         if kind == "HFV_READY":
             with self.lock:
                 self.ready.add(name)
+            if child in self.children and self.replaced and name == "recorder" and self.scheduling:
+                self._prioritize(child)  # a restarted recorder, once its endpoints match
         elif kind == "HFV_DONE" and name == "plant":
             self.done = json.loads(payload)
         elif kind == "HFV_PROGRESS" and name == "plant":
@@ -663,7 +669,7 @@ class Graph:
         self.wake.set()
 
     def start(self):
-        env = child_env(self.domain, self.workdir)
+        env = self.env = child_env(self.domain, self.workdir)
         params = write_params_file(self.config.node_parameters(), self.workdir)
         ros_args = ["--ros-args", "--params-file", str(params), "--log-level", "warn"]
         if self.config.composed:
@@ -671,20 +677,31 @@ class Graph:
             self.children.append(Child("composed", cmd + ros_args, env, self._on_line))
         else:
             for name in self.config.nodes:
-                self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
+                self.commands[name] = [sys.executable, "-m", NODES[name]] + ros_args
+                self.children.append(Child(name, self.commands[name], env, self._on_line))
+
+    def restart_dead_recorder(self, sim_time: float) -> None:
+        """A recorder that died while flying is started again, continuing the same bag: it
+        recovers the dead one's file into the bag and is resent what it missed (recorder_node)."""
+        rec = next((c for c in self.children if c.name == "recorder"), None)
+        if rec is None or rec.alive() or rec.signalled is not None:
+            return
+        rc = rec.proc.returncode
+        how = f"killed by {signal.Signals(-rc).name}" if rc < 0 else f"exit {rc}"
+        print(f"run_graph: fault: node recorder died ({how}) at t = {sim_time:.2f} s; restarting it into a "
+              f"continuation of {self.config.bag}", file=sys.stderr, flush=True)
+        rec.wait_threads()
+        self.children.remove(rec)
+        self.replaced.append((rec, how, sim_time))
+        self.children.append(Child("recorder", self.commands["recorder"] + ["-p", "continue_bag:=true"], self.env,
+                                   self._on_line))
 
     def set_priorities(self):
         """Once every child is ready: the round trip SCHED_FIFO and pinned to CPUs, the
         recorder SCHED_FIFO below it, the reference niced."""
-        prio = RT_PRIORITY if self.config.rt_priority and (self.config.realtime or not self.config.composed) else 0
         refused = False
         for c in self.children:
-            if c.name in RT_NODES and prio:
-                refused |= not c.set_priority(rt_priority=prio)
-            elif c.name == "recorder" and prio:
-                c.set_priority(rt_priority=RECORDER_PRIORITY)
-            elif NICE.get(c.name):
-                c.set_priority(nice=NICE[c.name])
+            refused |= not self._prioritize(c)
         if self.config.cpu_pinning:
             pins = cpu_assignment(os.sched_getaffinity(0))
             for c in self.children:
@@ -696,6 +713,17 @@ class Graph:
                   f"least {RT_PRIORITY}); plant and controllers run at normal priority: a slower lockstep flight, or "
                   "in realtime more latency and maybe late commands (counted and reported); --no-rt-priority "
                   "skips the attempt", file=sys.stderr)
+
+    def _prioritize(self, c: Child) -> bool:
+        """One child's priority (see set_priorities); False if SCHED_FIFO was refused."""
+        prio = RT_PRIORITY if self.config.rt_priority and (self.config.realtime or not self.config.composed) else 0
+        if c.name in RT_NODES and prio:
+            return c.set_priority(rt_priority=prio)
+        if c.name == "recorder" and prio:
+            c.set_priority(rt_priority=RECORDER_PRIORITY)
+        elif NICE.get(c.name):
+            c.set_priority(nice=NICE[c.name])
+        return True
 
     def child(self, name: str) -> Child:
         if self.config.composed:
@@ -730,6 +758,8 @@ class Graph:
         self.cpu_start = {c.name: c.cpu_seconds() for c in self.children}
         self.child("plant").send_and_close("start")
         while self.done is None and not self.interrupted:
+            if self.config.record and not self.config.composed:
+                self.restart_dead_recorder((self.progress or {}).get("sim_time", 0.0))
             if self.failed_children() or not self.child("plant").alive():
                 return
             self.wake.wait(0.2)
@@ -779,6 +809,7 @@ class Graph:
             self.stop([["plant"], ["reference", "velocity_controller", "altitude_controller"], ["recorder"]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
+        killed += [c for c, _, _ in self.replaced]
         return remove_shm_of(killed)
 
 
@@ -877,6 +908,9 @@ def run(args: argparse.Namespace) -> int:
                   file=sys.stderr)
     if failure:
         print(f"run_graph: {failure}", file=sys.stderr)
+    for c, how, t in graph.replaced:
+        print(f"run_graph: recovered: node recorder {how} at t = {t:.2f} s was restarted; the bag was continued",
+              file=sys.stderr)
     wall = time.perf_counter() - t_start
     bag_ok = config.record and (config.bag / "metadata.yaml").exists()
     if graph.interrupted:

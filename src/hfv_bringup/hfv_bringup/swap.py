@@ -79,7 +79,7 @@ def swap(channels, law: str, domain: int, timeout: float, say=print) -> dict:
                                              "step": e.step, "from_law": e.from_law, "to_law": e.to_law,
                                              "command_before": e.command_before,
                                              "command_after": e.command_after})
-        events = node.create_subscription(Event, rt.TOPIC_EVENTS, on_event, rt.DATA_QOS)
+        events = node.create_subscription(Event, rt.TOPIC_EVENTS, on_event, rt.LIVE_QOS)
         clients = {ch: (node.create_client(SetParameters, f"{name}/set_parameters"),
                         node.create_client(GetParameters, f"{name}/get_parameters")) for ch, name in targets.items()}
         for ch, (set_client, get_client) in clients.items():

@@ -126,7 +126,7 @@ class ControllerNode(Node):
 
         self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.DATA_QOS)
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
-        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state, rt.DATA_QOS)
+        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state, rt.LIVE_QOS)
         self.sub_ref = self.create_subscription(Reference, rt.TOPIC_REFERENCE, self._on_reference,
                                                 rt.REFERENCE_QOS)
         self.add_on_set_parameters_callback(self._on_set_parameters)

@@ -109,9 +109,9 @@ class PlantNode(Node):
         self.latest = {"velocity": None, "altitude": None}
         self.subs = [
             self.create_subscription(VelocityCommand, rt.TOPIC_COMMAND["velocity"],
-                                     lambda m: self._on_command("velocity", m), rt.DATA_QOS),
+                                     lambda m: self._on_command("velocity", m), rt.LIVE_QOS),
             self.create_subscription(AltitudeCommand, rt.TOPIC_COMMAND["altitude"],
-                                     lambda m: self._on_command("altitude", m), rt.DATA_QOS),
+                                     lambda m: self._on_command("altitude", m), rt.LIVE_QOS),
         ]
         rec = 1 if p["expect_recorder"] else 0
         self.readiness = rt.Readiness(self)

@@ -8,6 +8,7 @@ the bag and turns every failure into a one-line :class:`BagError`.
 from __future__ import annotations
 
 import functools
+import heapq
 import json
 import struct
 import subprocess
@@ -548,18 +549,22 @@ class BagReader:
         return TOPICS[topic]
 
     def raw(self, topics: Iterable[str] | None = None) -> Iterator[tuple[str, int, memoryview]]:
-        """(topic, bag time ns, CDR bytes) of the chosen topics, in time order."""
+        """(topic, bag time ns, CDR bytes) of the chosen topics, in time order (also across the
+        files of a continued bag, hfv_tools.bag_continuation: rosbags reads them one after the other)."""
         wanted = list(self.connections) if topics is None else [t for t in topics if t in self.connections]
         if not wanted:
             return
         conns = [self.connections[t] for t in wanted]
         try:
             chunks = self._plain_mcap_chunks()
-            if chunks is None:
+            files = getattr(self._reader.storage, "storages", [])
+            if chunks is not None:
+                yield from self._scan_chunks(*chunks, set(wanted))
+            elif len(files) > 1 and not self._reader.compression_mode:
+                yield from heapq.merge(*(_file_messages(f, set(wanted)) for f in files), key=itemgetter(1))
+            else:
                 for conn, t_ns, data in self._reader.messages(connections=conns):
                     yield conn.topic, t_ns, data
-            else:
-                yield from self._scan_chunks(*chunks, set(wanted))
         except BagError:
             raise
         except Exception as err:
@@ -629,6 +634,13 @@ class BagReader:
     def field_reader(self, topic: str, names: Iterable[str]) -> FieldReader:
         """A FieldReader for this bag's layout of `topic`'s type."""
         return FieldReader(TOPICS[topic], names, self.store)
+
+
+def _file_messages(storage, wanted: set):
+    """(topic, t_ns, data) of one file of a multi-file bag (rosbags storage reader)."""
+    conns = [c for c in storage.connections if c.topic in wanted]
+    for conn, t_ns, data in storage.messages(conns, None, None):
+        yield conn.topic, t_ns, data
 
 
 def _describe(err: BaseException) -> str:

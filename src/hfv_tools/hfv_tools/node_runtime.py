@@ -36,7 +36,13 @@ from rclpy.signals import SignalHandlerOptions
 #: overwritten before it was acknowledged.
 DEPTH = 10000
 
+#: Offered by every data publisher. TRANSIENT_LOCAL: a recorder restarted after a crash
+#: (TRANSIENT_LOCAL reader, recorder_node continue_bag) is resent the history it missed.
 DATA_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DEPTH, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: Readers that want live data only (the controllers, the plant, tools): VOLATILE, compatible
+#: with DATA_QOS, and a late joiner gets no history (a restarted controller must not answer old states).
+LIVE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DEPTH, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
 #: /hfv/reference is published ahead of need and kept for late joiners (a controller that
 #: matched after a window was sent still gets it).

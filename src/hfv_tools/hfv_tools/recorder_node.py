@@ -16,6 +16,14 @@ then everything it sent has been written. If publishers are still matched (a gra
 is still flying) it stops ``drain_timeout`` seconds after the request; a second signal
 stops it at once. An exception in a callback closes the bag at once (exit status 1). A
 timer flushes the bag every ``flush_period`` seconds, which bounds what SIGKILL can lose.
+
+With ``continue_bag:=true`` and an existing ``bag_path`` (run_graph restarting a recorder
+that died) it continues that bag (hfv_tools.bag_continuation): the dead recorder's file is
+recovered into the bag first, the new messages go to a file of their own that is listed in
+metadata.yaml at close, and its readers are TRANSIENT_LOCAL, so the publishers resend their
+history (what the recorder missed while it was down); what is on disk already is dropped.
+Two events say so in the bag: a ``fault`` (the recorder died; what its file kept) and a
+``recovery`` (the continuation started).
 """
 from __future__ import annotations
 
@@ -23,6 +31,7 @@ import importlib
 import json
 import sys
 import time
+from pathlib import Path
 
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
@@ -32,11 +41,16 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 
 from . import node_runtime as rt
+from .bag_continuation import Continuation, disk_index, message_key
 from .bag_io import TOPICS, BagWriter, cdr_stamp_ns
 
 # Lossless for the graph's topics: RELIABLE with unbounded history.
 RECORD_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.VOLATILE)
+#: A continuing recorder: the publishers' TRANSIENT_LOCAL history (node_runtime.DATA_QOS) is
+#: resent to it on matching, /clock's too (offered RELIABLE).
+CONTINUE_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # /clock as rclpy's TimeSource subscribes it (best effort), with a deeper queue.
 CLOCK_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT,
                        durability=DurabilityPolicy.VOLATILE)
@@ -82,13 +96,26 @@ class Recorder(Node):
             "expect_publishers", [""], ParameterDescriptor(
                 type=ParameterType.PARAMETER_STRING_ARRAY,
                 description="'TOPIC=N': report HFV_READY once TOPIC has N matched publishers")).value)
+        continuing = bool(self.declare_parameter("continue_bag", False).value) and Path(bag_path).exists()
         classes = {topic: message_class(msgtype) for topic, msgtype in TOPICS.items()}
-        self.writer = BagWriter(bag_path, metadata, storage=storage).open()
+        self.continuation = Continuation(bag_path) if continuing else None
+        self.on_disk = None
+        self.duplicates = 0
+        if continuing:
+            if storage != "mcap":
+                raise ValueError("recorder: continue_bag needs the mcap storage")
+            part = self.continuation.prepare()
+            self.on_disk, last_stamps = disk_index(bag_path)
+            self.writer = BagWriter(part, metadata, storage=storage).open()
+            self._continuation_events(metadata, last_stamps.get("/hfv/state", 0))
+        else:
+            self.writer = BagWriter(bag_path, metadata, storage=storage).open()
         self.received = 0
         self.drained = None
         self._subs = {
-            topic: self.create_subscription(cls, topic, self._callback(topic),
-                                            CLOCK_QOS if topic == "/clock" else RECORD_QOS, raw=True)
+            topic: self.create_subscription(
+                cls, topic, self._callback(topic),
+                CONTINUE_QOS if continuing else CLOCK_QOS if topic == "/clock" else RECORD_QOS, raw=True)
             for topic, cls in classes.items()
         }
         self._flush_timer = self.create_timer(flush_period, self.writer.flush)
@@ -103,14 +130,36 @@ class Recorder(Node):
         if self.readiness.check():
             self.destroy_timer(self._ready_timer)
 
+    def _continuation_events(self, metadata: dict, last: int) -> None:
+        """The fault and the recovery, stamped at the last state (ns) the dead recorder kept."""
+        step = round(last * float(metadata.get("rate", 100.0)) / 1e9)
+        kept = sum(self.on_disk.values())
+        how = f"its file recovered ({', '.join(self.continuation.recovered)})" if self.continuation.recovered \
+            else "its bag was closed"
+        for kind, detail in (
+                ("fault", f"recorder died; {kept} messages up to t = {last / 1e9:.6g} s kept, {how}"),
+                ("recovery", "recorder restarted: continuing the bag, the publishers' history fills the gap")):
+            self.writer.write("/hfv/events", last, {"step": step, "source": "recorder", "kind": kind,
+                                                    "detail": detail})
+        self.get_logger().warning(f"continuing {self.continuation.bag}: {kept} messages on disk")
+
     def _callback(self, topic: str):
         write = self.writer.write_raw
+        on_disk = self.on_disk
 
         def on_message(data: bytes):
             write(topic, cdr_stamp_ns(data), data)
             self.received += 1
 
-        return on_message
+        def on_message_continuing(data: bytes):
+            key = message_key(topic, data)
+            if on_disk[key]:  # resent from a publisher's history, already in the bag
+                on_disk[key] -= 1
+                self.duplicates += 1
+                return
+            on_message(data)
+
+        return on_message if on_disk is None else on_message_continuing
 
     def publishers_left(self) -> int:
         return sum(sub.get_publisher_count() for sub in self._subs.values())
@@ -132,8 +181,14 @@ class Recorder(Node):
     def close(self) -> str:
         """Close the bag; a one-line report of what was written."""
         self.writer.close()
+        if self.continuation is not None:
+            self.continuation.merge()
         counts = ", ".join(f"{topic} {n}" for topic, n in self.writer.counts.items())
-        line = f"recorder: {self.writer.message_count} messages in {self.writer.path} ({counts})"
+        if self.continuation is None:
+            line = f"recorder: {self.writer.message_count} messages in {self.writer.path} ({counts})"
+        else:
+            line = (f"recorder: continued {self.continuation.bag} with {self.writer.message_count} messages "
+                    f"({counts}), {self.duplicates} resent ones already on disk dropped")
         if self.drained is not None:
             n, seconds, left = self.drained
             line += f"; {n} taken after the stop request, in {seconds:.2f} s"
