@@ -7,14 +7,14 @@ the test instead of hanging the suite. The pieces:
 
 * ``Graph(tmp, *args)``: starts ``scripts/run_graph.py --bag tmp/bag *args``; its stdout and
   stderr are read by threads, ``wait_line`` blocks until a line matches.
-* ``node_pid(name)``: the pid of a child, found by its domain (ROS_DOMAIN_ID in its
+* ``wait_node_pid(name)``: the pid of a child, found by its domain (ROS_DOMAIN_ID in its
   environment) and its module on the command line (hfv_bringup.graph.NODES).
-* ``signal_at(name, sim_time, sig)``: tests/faults/clock_watch.py joins the domain and sends
-  the signal from its /clock callback once sim time reaches ``sim_time``; returns the sim
-  time and the CLOCK_MONOTONIC time of the signal.
+* ``signal_at(name, sim_time, sig)``: tests/faults/clock_watch.py joins the domain while the
+  nodes start and sends the signal from its /clock callback once sim time reaches
+  ``sim_time``; ``.wait()`` gives the sim time and the CLOCK_MONOTONIC time of the signal.
 * ``finish()``: waits for run_graph's exit; then ``orphans()`` (processes left in the
-  domain) and ``shm_leftovers()`` (Fast DDS files of the run's processes, or of its
-  domain's ports, still in /dev/shm).
+  domain) and ``shm_leftovers()`` (Fast DDS files of the run's processes still in
+  /dev/shm with no process using them).
 """
 from __future__ import annotations
 
@@ -88,12 +88,6 @@ class Graph:
         """pid -> command line of every live process of this graph's domain."""
         return {int(entry.split(" ", 1)[0]): entry.split(" ", 1)[1] for entry in processes_in_domain(self.domain)}
 
-    def node_pid(self, name: str) -> int:
-        module = NODES[name]
-        found = [pid for pid, cmd in self.pids().items() if f"-m {module} " in cmd + " "]
-        assert len(found) == 1, f"{name}: expected one process running {module}, found {found}"
-        return found[0]
-
     def note_shm(self) -> None:
         """Remember the Fast DDS files the run's processes have mapped now."""
         for pid in self.pids():
@@ -103,24 +97,26 @@ class Graph:
                 continue
             self.shm_seen |= set(re.findall(r"/dev/shm/(?:sem\.)?fastrtps_\S+", maps))
 
-    def signal_at(self, name: str, sim_time: float, sig: str) -> tuple[float, float]:
-        """Send ``sig`` to node ``name`` once sim time reaches ``sim_time``: (sim time, monotonic time)."""
-        self.wait_line(r"all nodes matched their peers")
-        pid = self.node_pid(name)
-        self.note_shm()
-        env = dict(os.environ, ROS_DOMAIN_ID=str(self.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-                   PYTHONUNBUFFERED="1")
-        env.pop("ROS_LOCALHOST_ONLY", None)
-        watch = subprocess.Popen([sys.executable, str(HERE / "clock_watch.py"), repr(sim_time), str(pid), sig],
-                                 env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                 start_new_session=True)
-        try:
-            out, err = watch.communicate(timeout=WAIT)
-        finally:
-            kill_group(watch)
-        m = re.search(r"SENT (\S+) (\S+)", out)
-        assert watch.returncode == 0 and m, f"clock_watch failed (exit {watch.returncode}):\n{out}\n{err}"
-        return float(m.group(1)), float(m.group(2))
+    def wait_node_pid(self, name: str, timeout: float = WAIT) -> int:
+        """The pid of node ``name`` once run_graph has started it (polled: a process appearing
+        sends no event; bounded)."""
+        deadline = time.monotonic() + timeout
+        while True:
+            found = self._node_pids(name)
+            if found:
+                return found[0]
+            assert time.monotonic() < deadline, f"no process of {name} after {timeout:.0f} s:\n{self.text()}"
+            assert self.proc.poll() is None, f"run_graph ended before {name} started:\n{self.text()}"
+            time.sleep(0.02)
+
+    def _node_pids(self, name: str) -> list:
+        module = NODES[name]
+        return [pid for pid, cmd in self.pids().items() if f"-m {module} " in cmd + " "]
+
+    def signal_at(self, name: str, sim_time: float, sig: str) -> "Watch":
+        """Send ``sig`` to node ``name`` once sim time reaches ``sim_time`` (started at once,
+        so that its watcher has matched /clock before the flight; ``Watch.wait()`` for the result)."""
+        return Watch(self, self.wait_node_pid(name), sim_time, sig)
 
     def finish(self, timeout: float = WAIT) -> int:
         """run_graph's exit status once it has exited (its output read to the end)."""
@@ -137,13 +133,41 @@ class Graph:
         return processes_in_domain(self.domain)
 
     def shm_leftovers(self) -> list:
-        """Fast DDS files seen mapped by the run, or port files of its domain, still in /dev/shm."""
-        left = [p for p in self.shm_seen if os.path.exists(p)]
-        for name in os.listdir("/dev/shm"):
-            m = re.fullmatch(r"(?:sem\.)?fastrtps_port(\d+)(?:_el|_mutex)?", name)
-            if m and (int(m.group(1)) - 7400) // 250 == self.domain:
-                left.append("/dev/shm/" + name)
-        return sorted(set(left))
+        """Fast DDS files the run's processes had mapped that are still in /dev/shm although no
+        live process maps them (files shared with other graphs on this machine are in use)."""
+        left = {p for p in self.shm_seen if os.path.exists(p)}
+        for proc in Path("/proc").iterdir():
+            if left and proc.name.isdigit():
+                try:
+                    maps = (proc / "maps").read_text()
+                except OSError:
+                    continue
+                left = {p for p in left if p not in maps}
+        return sorted(left)
+
+
+class Watch:
+    """tests/faults/clock_watch.py against one graph: a signal at a sim time."""
+
+    def __init__(self, graph: Graph, pid: int, sim_time: float, sig: str):
+        env = dict(os.environ, ROS_DOMAIN_ID=str(graph.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+                   PYTHONUNBUFFERED="1")
+        env.pop("ROS_LOCALHOST_ONLY", None)
+        self.graph = graph
+        self.pid = pid
+        self.proc = subprocess.Popen([sys.executable, str(HERE / "clock_watch.py"), repr(sim_time), str(pid), sig],
+                                     env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+
+    def wait(self) -> tuple[float, float]:
+        """(sim time, CLOCK_MONOTONIC time) of the signal, once it was sent."""
+        try:
+            out, err = self.proc.communicate(timeout=WAIT)
+        finally:
+            kill_group(self.proc)
+        m = re.search(r"SENT (\S+) (\S+)", out)
+        assert self.proc.returncode == 0 and m, f"clock_watch failed (exit {self.proc.returncode}):\n{out}\n{err}"
+        return float(m.group(1)), float(m.group(2))
 
 
 def bag_messages(bag: Path) -> dict:

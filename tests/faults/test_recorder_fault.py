@@ -15,7 +15,10 @@ def killed_recorder(tmp_path_factory):
     require_ros()
     tmp = tmp_path_factory.mktemp("recorder_fault")
     g = Graph(tmp, "--duration", f"{DURATION:g}")
-    kill_t, _ = g.signal_at("recorder", 20.0, "SIGKILL")
+    watch = g.signal_at("recorder", 20.0, "SIGKILL")
+    g.wait_line(r"all nodes matched their peers")
+    g.note_shm()
+    kill_t, _ = watch.wait()
     g.note_shm()
     rc = g.finish()
     return g, rc, kill_t
@@ -24,13 +27,13 @@ def killed_recorder(tmp_path_factory):
 def test_the_run_completes_with_exit_0_and_says_what_happened(killed_recorder):
     g, rc, kill_t = killed_recorder
     assert rc == 0, g.text()
-    assert 20.0 <= kill_t < DURATION
+    assert 20.0 <= kill_t < 21.0
     err = g.text("stderr")
     assert "fault: node recorder died (killed by SIGKILL)" in err
     assert "recovered: node recorder killed by SIGKILL" in err and "the bag was continued" in err
     assert f"run_graph: bag {g.bag}" in g.text("stdout")
     assert g.orphans() == []
-    assert g.shm_leftovers() == []
+    assert g.shm_leftovers() == [], g.domain
 
 
 def test_the_bag_holds_every_message_once_and_needs_no_recovery(killed_recorder):
