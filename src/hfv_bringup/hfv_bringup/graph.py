@@ -72,6 +72,10 @@ TAIL_LINES = 25
 #: apart) only met at the next 3 s announcement, so start-up took 1.3-4.3 s; 30
 #: announcements and a 1 s period made it 1.2-1.5 s. Writers' heartbeats every 50 ms
 #: (default 3 s) let a finished node's wait_for_all_acked return in milliseconds, not seconds.
+#: A lease of 2 s (default 20 s; announced every 0.5 s): the endpoints of a node that was
+#: killed are dropped by its peers within 2 s, so that their reliable writers stop waiting
+#: for its acknowledgements and the recorder for its publishers (a stop after a SIGKILLed
+#: controller took 33 s, tests/faults).
 FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -83,7 +87,8 @@ FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
               <count>30</count>
               <period><sec>0</sec><nanosec>100000000</nanosec></period>
             </initialAnnouncements>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>
@@ -686,8 +691,7 @@ class Graph:
         rec = next((c for c in self.children if c.name == "recorder"), None)
         if rec is None or rec.alive() or rec.signalled is not None:
             return
-        rc = rec.proc.returncode
-        how = f"killed by {signal.Signals(-rc).name}" if rc < 0 else f"exit {rc}"
+        how = _how(rec)
         print(f"run_graph: fault: node recorder died ({how}) at t = {sim_time:.2f} s; restarting it into a "
               f"continuation of {self.config.bag}", file=sys.stderr, flush=True)
         rec.wait_threads()
@@ -897,10 +901,7 @@ def run(args: argparse.Namespace) -> int:
         failure = failure or stats["failure"]
     if failed:
         for c in failed:
-            rc = c.proc.returncode
-            how = (f"had to be stopped with {c.signalled}" if c.signalled is not None
-                   else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
-            print(f"run_graph: node {c.name} failed ({how}); the end of its stderr:\n{c.tail()}", file=sys.stderr)
+            print(f"run_graph: node {c.name} failed ({_how(c)}); the end of its stderr:\n{c.tail()}", file=sys.stderr)
     for c in graph.children:
         if c.teardown_timed_out():
             print(f"run_graph: note: node {c.name} hung in its ROS teardown after its data was acknowledged and "
@@ -937,11 +938,21 @@ def run(args: argparse.Namespace) -> int:
         _print_score(config.bag)
     elif config.record:
         print(f"run_graph: no complete bag at {config.bag}", file=sys.stderr)
+    if failed:
+        t = (graph.progress or {}).get("sim_time", 0.0)
+        print("run_graph: stopped on a fault: " + "; ".join(
+            f"node {c.name} {_how(c)}" for c in failed) + f" (t = {t:.2f} s)", file=sys.stderr)
     if failed or failure:
         return 1
     if graph.interrupted:
         return 130 if graph.interrupted == "SIGINT" else 143
     return 0
+
+
+def _how(c: Child) -> str:
+    rc = c.proc.returncode
+    return (f"had to be stopped with {c.signalled}" if c.signalled is not None
+            else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
 
 
 def _load_scorer() -> None:
