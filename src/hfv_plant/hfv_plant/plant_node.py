@@ -114,6 +114,9 @@ class PlantNode(Node):
                                      lambda m: self._on_command("altitude", m), rt.LIVE_QOS),
         ]
         rec = 1 if p["expect_recorder"] else 0
+        #: readers each publisher must have again before the run ends (a restarted recorder)
+        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec), (self.pub_events, rec),
+                               (self.pub_clock, rec)]
         self.readiness = rt.Readiness(self)
         self.readiness.expect(self.pub_state, int(p["state_subscribers"]) + rec)
         self.readiness.expect(self.subs[0], 1)
@@ -291,10 +294,34 @@ class PlantNode(Node):
         if self.mode == "realtime" or self.faults:
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.faults} faults", step=self.plant.k)
-        rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+        self._wait_for_readers()
         rt.report("HFV_DONE", self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
             self.run_stop.set("done")
+
+    def _wait_for_readers(self) -> None:
+        """Until every publisher has its readers and they have acknowledged everything
+        (bounded by rt.ACK_TIMEOUT, or a stop).
+
+        Why: a recorder restarted by run_graph after a crash is resent the history it missed
+        (TRANSIENT_LOCAL) only while the publishers live; the plant must not end the run
+        before it has matched. The dead recorder's readers count until their lease ends
+        (graph.FASTDDS_PROFILE), so the counts are checked again after the acknowledgements.
+        Polled: no DDS event says that a reader matched."""
+        deadline = time.monotonic() + rt.ACK_TIMEOUT.nanoseconds * 1e-9
+        stop = getattr(self, "run_stop", None)
+        pubs = [self.pub_state, self.pub_clock, self.pub_events]
+        while True:
+            while not self._readers_there():
+                if time.monotonic() > deadline or (stop is not None and stop.requested):
+                    return
+                time.sleep(0.01)
+            rt.wait_acked(pubs)
+            if self._readers_there():
+                return
+
+    def _readers_there(self) -> bool:
+        return all(pub.get_subscription_count() >= n for pub, n in self.readers_at_end)
 
     def stats(self) -> dict:
         wall = (self.wall_end or time.perf_counter()) - (self.wall_start or time.perf_counter())
