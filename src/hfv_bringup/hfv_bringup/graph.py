@@ -800,7 +800,8 @@ class Graph:
                 c.wait_threads()
 
     def stop_all(self):
-        """Plant first, recorder last: each group exits before the next is told to.
+        """Plant first, recorder last: each group exits before the next is told to (after a
+        fault or a signal, plant, reference and controllers together, then the recorder).
 
         The reference and the controllers leave once the recorder has acknowledged their
         data; the recorder then drains until no publisher is left and its queue is empty.
@@ -809,8 +810,10 @@ class Graph:
         grace = END_GRACE if completed else STOP_GRACE["SIGINT"]
         if self.config.composed:
             self.stop([["composed"]], grace)
-        else:
+        elif completed:
             self.stop([["plant"], ["reference", "velocity_controller", "altitude_controller"], ["recorder"]], grace)
+        else:  # nothing more to fly: the data nodes together (one stage less within the 5 s of a fault stop)
+            self.stop([["plant", "reference", "velocity_controller", "altitude_controller"], ["recorder"]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         killed += [c for c, _, _ in self.replaced]
