@@ -132,10 +132,17 @@ class Graph:
     def orphans(self) -> list:
         return processes_in_domain(self.domain)
 
+    def _ours(self, path: str) -> bool:
+        """A participant's own segment (fastrtps_<16 hex>), or a port file of this domain's
+        ports (7400 + 250 * domain + offset): port files of other ports are shared with the
+        other graphs and tests on this machine, which may come and go meanwhile."""
+        m = re.search(r"fastrtps_port(\d+)", path)
+        return m is None or (int(m.group(1)) - 7400) // 250 == self.domain
+
     def shm_leftovers(self) -> list:
-        """Fast DDS files the run's processes had mapped that are still in /dev/shm although no
-        live process maps them (files shared with other graphs on this machine are in use)."""
-        left = {p for p in self.shm_seen if os.path.exists(p)}
+        """Fast DDS files of this run that are still in /dev/shm although no live process maps
+        them."""
+        left = {p for p in self.shm_seen if os.path.exists(p) and self._ours(p)}
         for proc in Path("/proc").iterdir():
             if left and proc.name.isdigit():
                 try:

@@ -104,6 +104,11 @@ FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
 PROFILE_VARS = ("FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE")
 
 
+#: --on-fault choices (what a controller's death does)
+ON_FAULT = ("stop", "restart")
+CONTROLLERS = tuple(f"{ch}_controller" for ch in CHANNELS)
+
+
 class GraphError(RuntimeError):
     """A run that cannot start or did not complete, with the reason."""
 
@@ -154,6 +159,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-record", action="store_true",
                    help="fly without the recorder: no bag and no score (speed measurements, or a recorder of "
                         "your own)")
+    p.add_argument("--on-fault", choices=ON_FAULT, default="stop",
+                   help="when a controller dies while flying: 'stop' the run (within seconds, complete bag, exit 1, "
+                        "the last line names the node), or 'restart' it (lockstep only): it rejoins at the step the "
+                        "plant waits for, bumplessly from the current state and the last applied command, and the "
+                        "run flies on. A dead recorder is always restarted into a continuation of the bag. Default: stop")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -223,6 +233,10 @@ class RunConfig:
             raise GraphError(f"--clock-rate must be between 1 Hz and the plant rate ({self.rate:g} Hz), "
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
+        self.on_fault = args.on_fault
+        if self.on_fault == "restart" and (self.realtime or self.composed):
+            raise GraphError("--on-fault restart needs lockstep process mode (in realtime the plant would have to "
+                             "fly a fallback meanwhile: not built yet; --composed has one process)")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
         #: bookkeeping after each publish (p99 2.1-2.8 ms pinned, 1.5-1.8 ms not; 30 s, 3 runs each)
@@ -651,6 +665,7 @@ class Graph:
         self.scheduling = {}
         self.commands = {}
         self.env = None
+        self.pins = {}
         #: recorders that died while flying and were restarted (hfv_tools.bag_continuation)
         self.replaced = []
 
@@ -663,8 +678,10 @@ class Graph:
         if kind == "HFV_READY":
             with self.lock:
                 self.ready.add(name)
-            if child in self.children and self.replaced and name == "recorder" and self.scheduling:
-                self._prioritize(child)  # a restarted recorder, once its endpoints match
+            if child in self.children and self.scheduling and any(c.name == name for c, _, _ in self.replaced):
+                self._prioritize(child)  # a restarted node, once its endpoints match
+                if self.config.cpu_pinning and name in self.pins:
+                    child.pin(self.pins[name])
         elif kind == "HFV_DONE" and name == "plant":
             self.done = json.loads(payload)
         elif kind == "HFV_PROGRESS" and name == "plant":
@@ -685,20 +702,28 @@ class Graph:
                 self.commands[name] = [sys.executable, "-m", NODES[name]] + ros_args
                 self.children.append(Child(name, self.commands[name], env, self._on_line))
 
-    def restart_dead_recorder(self, sim_time: float) -> None:
-        """A recorder that died while flying is started again, continuing the same bag: it
-        recovers the dead one's file into the bag and is resent what it missed (recorder_node)."""
-        rec = next((c for c in self.children if c.name == "recorder"), None)
-        if rec is None or rec.alive() or rec.signalled is not None:
-            return
-        how = _how(rec)
-        print(f"run_graph: fault: node recorder died ({how}) at t = {sim_time:.2f} s; restarting it into a "
-              f"continuation of {self.config.bag}", file=sys.stderr, flush=True)
-        rec.wait_threads()
-        self.children.remove(rec)
-        self.replaced.append((rec, how, sim_time))
-        self.children.append(Child("recorder", self.commands["recorder"] + ["-p", "continue_bag:=true"], self.env,
-                                   self._on_line))
+    def restart_dead(self, sim_time: float) -> None:
+        """A node that died while flying and can be restarted is started again: the recorder
+        always (it continues the same bag: recorder_node continue_bag), a controller with
+        --on-fault restart (it rejoins at the step the plant waits for: controller_node rejoin)."""
+        for c in list(self.children):
+            if c.alive() or c.signalled is not None:
+                continue
+            if c.name == "recorder":
+                extra = ["-p", "continue_bag:=true"]
+            elif c.name in CONTROLLERS and self.config.on_fault == "restart":
+                extra = ["-p", "rejoin:=true", "-p", f"rejoin_detail:={c.name} {_how(c)}, restarted by run_graph"]
+            else:
+                continue
+            print(f"run_graph: fault: node {c.name} died ({_how(c)}) at t = {sim_time:.2f} s; restarting it",
+                  file=sys.stderr, flush=True)
+            c.wait_threads()
+            self.children.remove(c)
+            self.replaced.append((c, _how(c), sim_time))
+            with self.lock:
+                self.ready.discard(c.name)
+            self.children.append(Child(c.name, self.commands[c.name] + extra, self.env,
+                                       self._on_line))
 
     def set_priorities(self):
         """Once every child is ready: the round trip SCHED_FIFO and pinned to CPUs, the
@@ -707,7 +732,7 @@ class Graph:
         for c in self.children:
             refused |= not self._prioritize(c)
         if self.config.cpu_pinning:
-            pins = cpu_assignment(os.sched_getaffinity(0))
+            self.pins = pins = cpu_assignment(os.sched_getaffinity(0))
             for c in self.children:
                 if c.name in pins:
                     c.pin(pins[c.name])
@@ -762,8 +787,8 @@ class Graph:
         self.cpu_start = {c.name: c.cpu_seconds() for c in self.children}
         self.child("plant").send_and_close("start")
         while self.done is None and not self.interrupted:
-            if self.config.record and not self.config.composed:
-                self.restart_dead_recorder((self.progress or {}).get("sim_time", 0.0))
+            if not self.config.composed:
+                self.restart_dead((self.progress or {}).get("sim_time", 0.0))
             if self.failed_children() or not self.child("plant").alive():
                 return
             self.wake.wait(0.2)
@@ -913,8 +938,8 @@ def run(args: argparse.Namespace) -> int:
     if failure:
         print(f"run_graph: {failure}", file=sys.stderr)
     for c, how, t in graph.replaced:
-        print(f"run_graph: recovered: node recorder {how} at t = {t:.2f} s was restarted; the bag was continued",
-              file=sys.stderr)
+        print(f"run_graph: recovered: node {c.name} {how} at t = {t:.2f} s was restarted"
+              + ("; the bag was continued" if c.name == "recorder" else " and rejoined"), file=sys.stderr)
     wall = time.perf_counter() - t_start
     bag_ok = config.record and (config.bag / "metadata.yaml").exists()
     if graph.interrupted:

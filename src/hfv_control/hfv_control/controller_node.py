@@ -26,6 +26,7 @@ import time
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityCommand
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
@@ -36,6 +37,14 @@ from hfv_tools import node_runtime as rt
 COMMAND_TYPE = {"velocity": VelocityCommand, "altitude": AltitudeCommand}
 COMMAND_FIELD = {"velocity": "throttle", "altitude": "elevator"}
 READY_PERIOD = 0.005
+
+
+#: A restarted controller (``rejoin:=true``) takes the state the plant waits for from the
+#: plant's TRANSIENT_LOCAL history: the newest one, once none has come for REJOIN_QUIET s
+#: (the plant waits for this controller's command, so nothing newer can come meanwhile).
+REJOIN_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
+REJOIN_QUIET = 0.5
 
 
 def parse_swaps(entries, channel: str) -> list:
@@ -107,6 +116,11 @@ class ControllerNode(Node):
                                                description="scheduled switches 'T=LAW' (t_k >= T)")).value
         scenario_swaps = self.declare_parameter("scenario_swaps", True).value
         rec = 1 if self.declare_parameter("expect_recorder", True).value else 0
+        #: restarted by run_graph after a crash: rejoin at the step the plant waits for
+        self.rejoin = bool(self.declare_parameter("rejoin", False).value)
+        self.rejoin_detail = str(self.declare_parameter("rejoin_detail", "").value)
+        self.newest = None
+        self.newest_at = 0.0
         if law_name not in available_laws(ch):
             raise ValueError(f"{self.get_name()}: unknown {ch} law '{law_name}'; "
                              f"available: {', '.join(available_laws(ch))}")
@@ -126,7 +140,8 @@ class ControllerNode(Node):
 
         self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.DATA_QOS)
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
-        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state, rt.LIVE_QOS)
+        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
+                                                  REJOIN_QOS if self.rejoin else rt.LIVE_QOS)
         self.sub_ref = self.create_subscription(Reference, rt.TOPIC_REFERENCE, self._on_reference,
                                                 rt.REFERENCE_QOS)
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -139,8 +154,33 @@ class ControllerNode(Node):
                                               clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _poll_ready(self):
-        if self.readiness.check():
+        if self.readiness.check() and not (self.rejoin and self._try_rejoin()):
             self.destroy_timer(self._ready_timer)
+
+    def _try_rejoin(self) -> bool:
+        """Rejoin once the newest state has settled: True while still waiting for it."""
+        m = self.newest
+        if m is None or time.monotonic() - self.newest_at < REJOIN_QUIET or m.step not in self.refs:
+            return True
+        k = m.step
+        law_name = self.law_name
+        while self.swaps and k * self.dt >= self.swaps[0][0]:  # the law in force at step k
+            law_name = self.swaps.pop(0)[1]
+        applied = m.throttle_applied if self.channel == "velocity" else m.elevator_applied
+        state = plant_state(m, self.dt, self.inputs_before)
+        self.law, self.law_name = self.law_factory(law_name), law_name
+        self.law.initialize(state, reference_sample(self.refs[k], self.dt), applied)
+        self.last_command = applied
+        self.rejoin = False
+        for kind, detail in (
+                ("fault", self.rejoin_detail or f"{self.get_name()} had died"),
+                ("recovery", f"{self.get_name()} rejoined at t = {k * self.dt:.6g} s (step {k}) with law "
+                             f"{law_name}, initialised from the current state and the last applied command "
+                             f"{applied!r}")):
+            self._event(m, kind, detail)
+        self.states[k] = m
+        self._compute()
+        return False
 
     # -- parameters ---------------------------------------------------------------------------
     def _on_set_parameters(self, params) -> SetParametersResult:
@@ -160,6 +200,10 @@ class ControllerNode(Node):
 
     # -- data -----------------------------------------------------------------------------------
     def _on_state(self, msg: State):
+        if self.rejoin:  # history first: keep the newest, answer it once it has settled
+            if self.newest is None or msg.step > self.newest.step:
+                self.newest, self.newest_at = msg, time.monotonic()
+            return
         self.states[msg.step] = msg
         self._compute()
 
@@ -217,19 +261,23 @@ class ControllerNode(Node):
             self._switch_event(m, before, target, cmd.value)
         self.last_command = cmd.value
 
-    def _switch_event(self, m: State, before: str, after: str, value: float):
+    def _event(self, m: State, kind: str, detail: str, **fields) -> None:
         e = Event()
         e.header.stamp = m.header.stamp
         e.step = m.step
         e.source = self.get_name()
-        e.kind = "switch"
+        e.kind = kind
         e.channel = self.channel
-        e.from_law, e.to_law = before, after
-        e.command_before = math.nan if self.last_command is None else self.last_command
-        e.command_after = value
-        e.detail = f"{self.channel} law {before} -> {after} at t = {m.step * self.dt:.6g} s (step {m.step})"
+        e.detail = detail
+        for name, value in fields.items():
+            setattr(e, name, value)
         self.pub_events.publish(e)
-        self.get_logger().info(e.detail)
+        self.get_logger().info(detail)
+
+    def _switch_event(self, m: State, before: str, after: str, value: float):
+        self._event(m, "switch", f"{self.channel} law {before} -> {after} at t = {m.step * self.dt:.6g} s (step {m.step})",
+                    from_law=before, to_law=after, command_after=value,
+                    command_before=math.nan if self.last_command is None else self.last_command)
 
     def finish(self):
         """After the loop: wait for acks so a recorder gets the last commands and events."""

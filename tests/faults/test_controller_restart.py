@@ -1,0 +1,53 @@
+"""SIGKILL of the altitude controller in the middle of a 40 s lockstep run with
+--on-fault restart: run_graph restarts it, it rejoins at the step the plant waited for
+(bumplessly: its first command equals the last applied one), and the run completes with
+every state recorded once, the fault and the recovery as events, exit status 0."""
+import pytest
+
+from faults.harness import Graph, bag_messages
+from ros.support import require_ros
+
+STEPS = 4000
+BUMP_BOUND = 1e-12  # tests/test_switch.py: |u_first - u_last| <= 1e-12 max(1, |u_last|)
+
+
+@pytest.fixture(scope="module")
+def restarted(tmp_path_factory):
+    require_ros()
+    tmp = tmp_path_factory.mktemp("controller_restart")
+    g = Graph(tmp, "--duration", "40", "--on-fault", "restart")
+    watch = g.signal_at("altitude_controller", 20.0, "SIGKILL")
+    g.wait_line(r"all nodes matched their peers")
+    g.note_shm()
+    kill_t, _ = watch.wait()
+    rc = g.finish()
+    return g, rc, kill_t
+
+
+def test_the_run_completes_with_exit_0_and_says_what_happened(restarted):
+    g, rc, _ = restarted
+    assert rc == 0, g.text()
+    err = g.text("stderr")
+    assert "fault: node altitude_controller died (killed by SIGKILL)" in err
+    assert "recovered: node altitude_controller killed by SIGKILL" in err and "rejoined" in err
+    assert g.orphans() == []
+    assert g.shm_leftovers() == []
+
+
+def test_every_step_once_and_the_rejoin_bumpless(restarted):
+    g, _, kill_t = restarted
+    msgs = bag_messages(g.bag)
+    assert [m.step for m in msgs["/hfv/state"]] == list(range(STEPS + 1))
+    for topic in ("/hfv/velocity/command", "/hfv/altitude/command"):
+        assert [m.step for m in msgs[topic]] == list(range(STEPS)), topic
+    events = {e.kind: e for e in msgs["/hfv/events"] if e.source == "altitude_controller"}
+    assert set(events) == {"fault", "recovery"}
+    k = events["recovery"].step
+    assert events["fault"].step == k and round(kill_t * 100) <= k <= round(kill_t * 100) + 100
+    assert "killed by SIGKILL" in events["fault"].detail
+    states = msgs["/hfv/state"]
+    elevator = msgs["/hfv/altitude/command"]
+    applied = states[k].elevator_applied  # the command of step k-1 as the plant applied it
+    assert applied == elevator[k - 1].elevator  # inside the actuator limits: unclipped
+    assert abs(elevator[k].elevator - applied) <= BUMP_BOUND * max(1.0, abs(applied))
+    assert elevator[k].law == "hb"
