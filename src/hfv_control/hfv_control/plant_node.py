@@ -1,6 +1,8 @@
-"""The `plant` node: a thin ROS 2 shell over hfv_plant.plant.Plant.
+"""The `plant` node: a thin ROS 2 shell over the plant's side of the loop (hfv_plant.loop).
 
-Starts from trim at (V0, h0, gamma0) and publishes /hfv/state (step k, stamp t_k = k/rate)
+Takes its run from one scenario file (parameter ``scenario``, loaded as the simulator
+loads it; ``rate``, ``duration`` and ``uncertainty`` may override it; ``model_data`` and
+``uncertainty_coefficients`` change the truth model), starts from the scenario's trim and publishes /hfv/state (step k, stamp t_k = k/rate)
 each step, and /clock = t_k right after it on the steps where a tick of ``clock_rate`` (Hz
 of sim time; 0: every step) is due (state first: it is what the controllers wait for). Every
 message carries its own stamp, so nothing but the nodes' clocks depends on /clock; fewer
@@ -15,9 +17,10 @@ docs/architecture.md.
   zero-order hold of the latest commands; each step whose commands had not arrived is
   reported (Event kind 'late_command') and counted, never hidden.
 
-A non-finite command is never integrated: the last good value of that channel is held and
-an Event of kind 'fault' says so. The node takes its parameters explicitly (no scenario
-file: hfv_plant does not depend on hfv_control); run_graph passes the scenario's values.
+What a bad or missing command does and when the run ends are the loop's rules
+(hfv_plant.loop.PlantLoop): a non-finite command is held at the last good one and reported
+(Event 'fault'); a departure publishes its last state and an Event 'departure' with the
+verdict, which HFV_DONE carries too (run_graph then exits with contract.EXIT_DEPARTED).
 
 The run starts once every endpoint has matched its peers (and, with ``autostart:=false``,
 once the supervisor writes ``start`` on stdin); after the last state x_N (N = duration*rate;
@@ -34,11 +37,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
-from hfv_plant.actuators import ActuatorLimits
+from hfv_control.run_parameters import declare_run
+from hfv_control.simulator import initial_condition, make_plant
+from hfv_plant.loop import PlantLoop
 from hfv_plant.params import load_params
-from hfv_plant.plant import DivergenceError, Plant
-from hfv_plant.trim import trim
-from hfv_plant.uncertainty import Uncertainty
 from hfv_tools import node_runtime as rt
 
 #: Wall-clock period of the readiness check before the start.
@@ -66,13 +68,10 @@ class PlantNode(Node):
     def __init__(self, **kwargs):
         kwargs["parameter_overrides"] = rt.sim_time_overrides(kwargs.get("parameter_overrides"))
         super().__init__("plant", **kwargs)
+        run = declare_run(self)
+        sc = run.scenario
         p = {name: self.declare_parameter(name, default).value for name, default in (
-            ("rate", 100.0), ("duration", 100.0), ("mode", "lockstep"), ("rate_factor", 1.0),
-            ("substeps", 2), ("V0", 7846.4), ("h0", 85000.0), ("gamma0", 0.0),
-            ("uncertainty", True), ("uncertainty_start", 50.0), ("uncertainty_amplitude", 0.4),
-            ("uncertainty_frequency", 0.1 * math.pi),
-            ("Phi_min", ActuatorLimits.Phi_min), ("Phi_max", ActuatorLimits.Phi_max),
-            ("delta_e_min", ActuatorLimits.delta_e_min), ("delta_e_max", ActuatorLimits.delta_e_max),
+            ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True))}
         if p["mode"] not in ("lockstep", "realtime"):
@@ -80,26 +79,22 @@ class PlantNode(Node):
         if not (p["rate_factor"] > 0 and math.isfinite(p["rate_factor"])):
             raise ValueError(f"plant: rate_factor must be a positive number, got {p['rate_factor']!r}")
         clock_rate = float(p["clock_rate"])
-        if not (0.0 <= clock_rate <= float(p["rate"])):
+        if not (0.0 <= clock_rate <= run.rate):
             raise ValueError(f"plant: clock_rate must be 0 (every step) or a rate in Hz up to rate "
-                             f"({p['rate']}), got {p['clock_rate']!r}")
+                             f"({run.rate}), got {p['clock_rate']!r}")
         #: /clock ticks per step: a tick is due at step k when k*q crosses an integer
-        self.clock_per_step = clock_rate / float(p["rate"]) if clock_rate else 1.0
+        self.clock_per_step = clock_rate / run.rate if clock_rate else 1.0
         self.clock_published = 0
         self.mode = p["mode"]
         self.rate_factor = float(p["rate_factor"])
         # model_data: another data file for the plant (the truth); the controllers keep their own
         # nominal model. uncertainty_coefficients: comma-separated names; empty = all of eq. 60.
-        params = load_params(p["model_data"] or None)
+        params = load_params(p["model_data"]) if p["model_data"] else None
         names = [n.strip() for n in str(p["uncertainty_coefficients"]).split(",") if n.strip()]
-        unc = Uncertainty(start=p["uncertainty_start"], amplitude=p["uncertainty_amplitude"],
-                          frequency=p["uncertainty_frequency"], enabled=bool(p["uncertainty"]),
-                          **({"coefficients": frozenset(names)} if names else {}))
-        limits = ActuatorLimits(p["Phi_min"], p["Phi_max"], p["delta_e_min"], p["delta_e_max"])
-        self.plant = Plant(params, uncertainty=unc, limits=limits, rate=float(p["rate"]), substeps=int(p["substeps"]))
-        self.steps = round(float(p["duration"]) * self.plant.rate)
-        self.trim = trim(float(p["V0"]), float(p["h0"]), params, gamma=float(p["gamma0"]), limits=limits)  # as the simulator
-        self.last_good = {"velocity": self.trim.Phi, "altitude": self.trim.delta_e}
+        self.plant = make_plant(sc, bool(p["uncertainty"]), params, run.rate, names)
+        self.steps = run.steps
+        self.x0, self.held = initial_condition(sc, params)  # as the simulator
+        self.loop = PlantLoop(self.plant, self.steps)
         self.exit_when_done = bool(p["exit_when_done"])
 
         self.pub_state = self.create_publisher(State, rt.TOPIC_STATE, rt.DATA_QOS)
@@ -123,7 +118,7 @@ class PlantNode(Node):
         self.readiness.expect(self.subs[1], 1)
         self.readiness.expect(self.pub_events, rec)
         self.readiness.expect(self.pub_clock, rec)
-        self.start_word = None if p["autostart"] else rt.stdin_word("start")
+        self.start_word = None if p["autostart"] else rt.stdin_word(rt.START_WORD)
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._ready_timer = self.create_timer(READY_PERIOD, self._poll_start, clock=self.steady)
         self._step_timer = None
@@ -133,7 +128,6 @@ class PlantNode(Node):
         self.latency = {"velocity": [], "altitude": []}
         self.latency_by_step = {}
         self.late = {"velocity": 0, "altitude": 0}
-        self.faults = 0
         self.wall_start = None
         self._last_progress = 0.0
         self.wall_end = None
@@ -154,7 +148,7 @@ class PlantNode(Node):
         self.started = True
         self.destroy_timer(self._ready_timer)
         self.wall_start = time.perf_counter()
-        self._publish(self.plant.reset(self.trim.x, 0, held=self.trim.u))
+        self._publish(self.loop.reset(self.x0, self.held))
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
@@ -184,10 +178,8 @@ class PlantNode(Node):
             self.clock_published += 1
         if r.step % 50 == 0:
             self._progress()
-        if r.step >= self.steps:
-            self.done = True
-            if self.mode == "lockstep":
-                self._finish()
+        if self.loop.over:
+            self._end()
 
     def _progress(self):
         """``HFV_PROGRESS plant {sim_time, rtf}`` on stdout, at most every 0.25 s of wall time."""
@@ -195,8 +187,16 @@ class PlantNode(Node):
         if now - self._last_progress >= 0.25:
             self._last_progress = now
             wall = now - self.wall_start
-            rt.report("HFV_PROGRESS", self.get_name(),
+            rt.report(rt.PROGRESS, self.get_name(),
                       {"sim_time": self.plant.t, "rtf": self.plant.t / wall if wall > 0 else 0.0})
+
+    def _end(self):
+        """The run is over (its last state published): lockstep finishes now, realtime at the next tick."""
+        self.done = True
+        if self.loop.verdict:
+            self.get_logger().error(self.loop.verdict)
+        if self.mode == "lockstep":
+            self._finish()
 
     def event(self, kind: str, detail: str, channel: str = "", step: int | None = None):
         step = self.plant.k if step is None else step
@@ -205,7 +205,7 @@ class PlantNode(Node):
         e.step, e.source, e.kind, e.channel, e.detail = step, self.get_name(), kind, channel, detail
         self.pub_events.publish(e)
         text = f"{kind} at step {step}: {detail}"
-        if kind == "fault":  # one call site per severity: rclpy refuses to mix them
+        if kind in ("fault", "departure"):  # one call site per severity: rclpy refuses to mix them
             self.get_logger().error(text)
         elif kind == "late_command":
             self.get_logger().warning(text)
@@ -231,28 +231,15 @@ class PlantNode(Node):
             if current in self.commands["velocity"] and current in self.commands["altitude"]:
                 self._advance(self.commands["velocity"].pop(current), self.commands["altitude"].pop(current))
 
-    def _value(self, channel: str, msg) -> float:
-        """The command to hold: the message's, or the last good one if it is not finite."""
-        value = msg.throttle if channel == "velocity" else msg.elevator
-        if math.isfinite(value):
-            self.last_good[channel] = value
-            return value
-        self.faults += 1
-        held = self.last_good[channel]
-        self.event("fault", f"non-finite {channel} command {value!r} from law '{msg.law}' for step {msg.step}: "
-                            f"not integrated, holding the last good command {held!r}", channel)
-        return held
-
     def _advance(self, v_msg, a_msg):
-        Phi = self._value("velocity", v_msg)
-        de = self._value("altitude", a_msg)
-        try:
-            r = self.plant.step(Phi, de)
-        except DivergenceError as exc:
-            self.failure = f"plant diverged: {exc}"
-            self.event("fault", self.failure)
-            self.done = True
-            self._finish()
+        """Step k under the commands of step k (None: none arrived); the loop's events, then x_{k+1}."""
+        r, events = self.loop.advance(None if v_msg is None else v_msg.throttle,
+                                      None if a_msg is None else a_msg.elevator,
+                                      ("" if v_msg is None else v_msg.law, "" if a_msg is None else a_msg.law))
+        for e in events:
+            self.event(e.kind, e.detail, e.channel, step=e.step)
+        if r is None:
+            self._end()
             return
         self._publish(r)
 
@@ -275,14 +262,7 @@ class PlantNode(Node):
         for channel in ("velocity", "altitude"):
             for old in [s for s in self.commands[channel] if s <= k]:
                 del self.commands[channel][old]
-        v, a = msgs["velocity"], msgs["altitude"]
-        if v is None or a is None:
-            # nothing received yet: hold the trim inputs (counted late above)
-            r = self.plant.step(self.last_good["velocity"] if v is None else self._value("velocity", v),
-                                self.last_good["altitude"] if a is None else self._value("altitude", a))
-            self._publish(r)
-            return
-        self._advance(v, a)
+        self._advance(msgs["velocity"], msgs["altitude"])  # the latest command, the held one if none yet
 
     # -- end ----------------------------------------------------------------------------------
     def _finish(self):
@@ -291,11 +271,11 @@ class PlantNode(Node):
         self.wall_end = time.perf_counter()
         if self._step_timer is not None:
             self.destroy_timer(self._step_timer)
-        if self.mode == "realtime" or self.faults:
+        if self.mode == "realtime":
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
-                               f"late altitude commands, {self.faults} faults", step=self.plant.k)
+                               f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
         self._wait_for_readers()
-        rt.report("HFV_DONE", self.get_name(), self.stats())
+        rt.report(rt.DONE, self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
             self.run_stop.set("done")
 
@@ -328,7 +308,8 @@ class PlantNode(Node):
         sim = self.plant.t
         both = [max(v) for v in self.latency_by_step.values() if len(v) == 2]
         return {"mode": self.mode, "steps": self.plant.k, "sim_time": sim, "wall_time": wall,
-                "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.faults,
+                "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.loop.faults,
+                "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
                             "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},
