@@ -41,10 +41,10 @@ def test_every_step_once_and_the_rejoin_bumpless(restarted):
     for topic in ("/hfv/velocity/command", "/hfv/altitude/command"):
         assert [m.step for m in msgs[topic]] == list(range(STEPS)), topic
     events = {e.kind: e for e in msgs["/hfv/events"] if e.source == "altitude_controller"}
-    assert set(events) == {"fault", "recovery"}
+    assert set(events) == {"node_fault", "recovery"}
     k = events["recovery"].step
-    assert events["fault"].step == k and round(kill_t * 100) <= k <= round(kill_t * 100) + 100
-    assert "killed by SIGKILL" in events["fault"].detail
+    assert events["node_fault"].step == k and round(kill_t * 100) <= k <= round(kill_t * 100) + 100
+    assert "killed by SIGKILL" in events["node_fault"].detail
     states = msgs["/hfv/state"]
     elevator = msgs["/hfv/altitude/command"]
     applied = states[k].elevator_applied  # the command of step k-1 as the plant applied it

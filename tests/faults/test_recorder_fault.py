@@ -47,8 +47,8 @@ def test_the_bag_holds_every_message_once_and_needs_no_recovery(killed_recorder)
     clock = [m.clock.sec * 10**9 + m.clock.nanosec for m in msgs["/clock"]]
     assert clock == sorted(set(clock))  # best effort before the kill: maybe not every tick, never twice
     events = [(e.source, e.kind) for e in msgs["/hfv/events"]]
-    assert events.count(("recorder", "fault")) == 1 and events.count(("recorder", "recovery")) == 1
-    fault = next(e for e in msgs["/hfv/events"] if e.kind == "fault")
+    assert events.count(("recorder", "node_fault")) == 1 and events.count(("recorder", "recovery")) == 1
+    fault = next(e for e in msgs["/hfv/events"] if e.kind == "node_fault")
     assert 0 < fault.step <= round(kill_t * 100)  # the last state the dead recorder had on disk
 
 

@@ -145,7 +145,7 @@ class ControllerNode(Node):
         law_name, applied = self.runner.rejoin(plant_state(m, self.dt), reference_sample(self.refs[k], self.dt))
         self.rejoin = False
         for kind, detail in (
-                ("fault", self.rejoin_detail or f"{self.get_name()} had died"),
+                ("node_fault", self.rejoin_detail or f"{self.get_name()} had died"),
                 ("recovery", f"{self.get_name()} rejoined at t = {k * self.dt:.6g} s (step {k}) with law "
                              f"{law_name}, initialised from the current state and the last applied command "
                              f"{applied!r}")):

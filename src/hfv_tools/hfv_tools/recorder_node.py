@@ -22,7 +22,7 @@ that died) it continues that bag (hfv_tools.bag_continuation): the dead recorder
 recovered into the bag first, the new messages go to a file of their own that is listed in
 metadata.yaml at close, and its readers are TRANSIENT_LOCAL, so the publishers resend their
 history (what the recorder missed while it was down); what is on disk already is dropped.
-Two events say so in the bag: a ``fault`` (the recorder died; what its file kept) and a
+Two events say so in the bag: a ``node_fault`` (the recorder died; what its file kept) and a
 ``recovery`` (the continuation started).
 """
 from __future__ import annotations
@@ -137,7 +137,7 @@ class Recorder(Node):
         how = f"its file recovered ({', '.join(self.continuation.recovered)})" if self.continuation.recovered \
             else "its bag was closed"
         for kind, detail in (
-                ("fault", f"recorder died; {kept} messages up to t = {last / 1e9:.6g} s kept, {how}"),
+                ("node_fault", f"recorder died; {kept} messages up to t = {last / 1e9:.6g} s kept, {how}"),
                 ("recovery", "recorder restarted: continuing the bag, the publishers' history fills the gap")):
             self.writer.write("/hfv/events", last, {"step": step, "source": "recorder", "kind": kind,
                                                     "detail": detail})
