@@ -287,7 +287,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"run_graph: flew {stats['sim_time']:g} s in {stats['wall_time']:.2f} s ({stats['rtf']:.1f}x real time), "
               f"whole run {wall:.2f} s wall; state-to-command latency p50 {lat['p50'] * 1e3:.2f} ms, "
               f"p99 {lat['p99'] * 1e3:.2f} ms, max {lat['max'] * 1e3:.2f} ms; late commands "
-              f"{stats['late']['velocity']} velocity, {stats['late']['altitude']} altitude; faults {stats['faults']}")
+              f"{stats['late']['velocity']} velocity, {stats['late']['altitude']} altitude; faults {stats['faults']}; rejected commands "
+              + (", ".join(f"{n} {kind}" for kind, n in stats.get("rejected", {}).items() if n) or "none"))
     if stats and graph.cpu_flight and stats["wall_time"] > 0:
         print("run_graph: CPU while flying (share of one core): " + ", ".join(
             f"{name} {cpu / stats['wall_time'] * 100:.0f}%" for name, cpu in graph.cpu_flight.items()))

@@ -39,7 +39,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
 from hfv_control.run_parameters import declare_run
 from hfv_control.simulator import initial_condition, make_plant
-from hfv_plant.loop import PlantLoop
+from hfv_plant.loop import CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
 
@@ -95,6 +95,7 @@ class PlantNode(Node):
         self.steps = run.steps
         self.x0, self.held = initial_condition(sc, params)  # as the simulator
         self.loop = PlantLoop(self.plant, self.steps)
+        self.gate = CommandGate()
         self.exit_when_done = bool(p["exit_when_done"])
 
         self.pub_state = self.create_publisher(State, rt.TOPIC_STATE, rt.DATA_QOS)
@@ -207,7 +208,7 @@ class PlantNode(Node):
         text = f"{kind} at step {step}: {detail}"
         if kind in ("fault", "departure"):  # one call site per severity: rclpy refuses to mix them
             self.get_logger().error(text)
-        elif kind == "late_command":
+        elif kind in ("late_command", "bad_message"):
             self.get_logger().warning(text)
         else:
             self.get_logger().info(text)
@@ -223,8 +224,13 @@ class PlantNode(Node):
         if not self.started:
             return
         current = self.plant.k
+        bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime")
+        if bad:
+            self.event("bad_message", f"{bad} {channel} command for step {step} (law '{msg.law}'), the plant at "
+                                      f"step {current}: rejected", channel, step=current)
+            return
         if step < current:
-            return  # stale: lockstep never gets these; realtime has counted it late already
+            return  # realtime: late, counted at its tick already
         self.commands[channel][step] = msg
         self.latest[channel] = msg
         if self.mode == "lockstep" and not self.done:
@@ -309,6 +315,7 @@ class PlantNode(Node):
         both = [max(v) for v in self.latency_by_step.values() if len(v) == 2]
         return {"mode": self.mode, "steps": self.plant.k, "sim_time": sim, "wall_time": wall,
                 "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.loop.faults,
+                "rejected": dict(self.gate.rejected),
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),

@@ -108,3 +108,43 @@ class PlantLoop:
             self.verdict = departure_verdict(r)
             if self.verdict and events is not None:
                 events.append(LoopEvent(r.step, "departure", "", self.verdict))
+
+
+#: Kinds of command the plant rejects before they reach the loop (CommandGate)
+REJECTED_KINDS = ("stale", "duplicate", "future")
+
+
+class CommandGate:
+    """Which arriving commands of a channel the plant keeps for step k, the step it waits for.
+
+    The rules (lockstep and realtime alike), each rejection counted per kind:
+
+    * ``stale``: a command for a step already integrated (step < k). In realtime that is a
+      command that came late, counted late by the plant already: not a bad message there;
+    * ``duplicate``: a second command for a step that already has one waiting: the first
+      one is kept (a second publisher on the topic must not replace what was sent);
+    * ``future``: a command for a step whose state the plant has not published (step > k):
+      no law can have answered it.
+
+    Why here and not in a node: these decide what is integrated, like the hold rule above.
+    """
+
+    def __init__(self):
+        self.rejected = {kind: 0 for kind in REJECTED_KINDS}
+
+    def check(self, step: int, current: int, waiting: bool, realtime: bool = False) -> str:
+        """'' to keep the command of ``step`` (the plant at ``current``; ``waiting``: this
+        channel has a command for ``step`` already), else the kind of rejection."""
+        if step < current:
+            if realtime:
+                return ""  # late, not bad: the plant counts it and drops it
+            kind = "stale"
+        elif step > current:
+            kind = "future"
+        elif waiting:
+            kind = "duplicate"
+        else:
+            return ""
+        self.rejected[kind] += 1
+        return kind
+
