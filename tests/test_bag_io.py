@@ -244,6 +244,7 @@ def test_metadata_records_the_qos_the_graph_offers(tmp_path):
     # rosbag2's enum numbers (rmw_qos_*_policy_e): reliability 1 reliable, durability 1 transient
     # local / 2 volatile, history 1 keep last
     assert offered["/hfv/reference"]["durability"] == 1 and offered["/hfv/reference"]["reliability"] == 1
-    assert offered["/clock"]["reliability"] == 1 and offered["/clock"]["durability"] == 2
+    assert offered["/clock"]["reliability"] == 1 and offered["/clock"]["durability"] == 1
     assert all(q["history"] == 1 and q["depth"] == 10000 for q in offered.values())
-    assert {t for t, q in offered.items() if q["durability"] == 1} == {"/hfv/reference"}
+    # every topic TRANSIENT_LOCAL: a restarted recorder is resent what it missed (bag_continuation)
+    assert all(q["durability"] == 1 for q in offered.values())
