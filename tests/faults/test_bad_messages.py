@@ -28,9 +28,9 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     from hfv_control.simulator import simulate
     from ros.bag_compare import by_step
 
-    g = Graph(tmp_path, "--duration", "10")
+    g = Graph(tmp_path, "--duration", "40")
     env = dict(os.environ, ROS_DOMAIN_ID=str(g.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / "foreign_commands.py"), "2.0"], env=env,
+    foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / "foreign_commands.py"), "5.0"], env=env,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         out, err = foreign.communicate(timeout=WAIT)
@@ -43,5 +43,5 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     bad = [e for e in bag_messages(g.bag)["/hfv/events"] if e.kind == "bad_message"]
     assert sorted(e.detail.split()[0] for e in bad) == ["future", "stale"]
     assert all(e.source == "plant" and e.channel == "altitude" for e in bad)
-    simulate(load_scenario(), duration=10.0, bag=str(tmp_path / "sim"))
+    simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
     assert by_step(g.bag)["/hfv/state"] == by_step(tmp_path / "sim")["/hfv/state"]  # nothing of them integrated

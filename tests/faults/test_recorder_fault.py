@@ -49,7 +49,8 @@ def test_the_bag_holds_every_message_once_and_needs_no_recovery(killed_recorder)
     events = [(e.source, e.kind) for e in msgs["/hfv/events"]]
     assert events.count(("recorder", "node_fault")) == 1 and events.count(("recorder", "recovery")) == 1
     fault = next(e for e in msgs["/hfv/events"] if e.kind == "node_fault")
-    assert 0 < fault.step <= round(kill_t * 100)  # the last state the dead recorder had on disk
+    # at the last state the dead recorder had on disk: flushed every second of wall time
+    assert 0 < fault.step < STEPS and "its file recovered" in fault.detail
 
 
 def test_the_continued_bag_equals_the_offline_simulator(killed_recorder, tmp_path):
