@@ -45,3 +45,26 @@ def test_the_bag_is_complete_up_to_the_fault(killed_controller):
     assert states == list(range(k + 1)) and round(kill_t * 100) - 5 <= k <= round(kill_t * 100) + 200
     assert [m.step for m in msgs["/hfv/altitude/command"]] == list(range(k))
     assert [m.step for m in msgs["/hfv/velocity/command"]][:k] == list(range(k))
+
+
+def test_a_silent_controller_is_caught_by_the_plant_watchdog(tmp_path):
+    """SIGSTOP: the altitude controller is alive but answers nothing. The plant's lockstep
+    watchdog ends the run COMMAND_TIMEOUT s of wall time after the state it waited on."""
+    require_ros()
+    from hfv_bringup.config import COMMAND_TIMEOUT
+
+    g = Graph(tmp_path, "--duration", "40")
+    watch = g.signal_at("altitude_controller", 20.0, "SIGSTOP")
+    g.wait_line(r"all nodes matched their peers")
+    g.note_shm()
+    _, stopped = watch.wait()
+    rc = g.finish()
+    assert rc == 1, g.text()
+    assert COMMAND_TIMEOUT <= g.ended_at - stopped < COMMAND_TIMEOUT + STOP_BOUND
+    assert "watchdog: no altitude command for step" in g.text("stderr")
+    msgs = bag_messages(g.bag)
+    k = msgs["/hfv/state"][-1].step
+    (e,) = [e for e in msgs["/hfv/events"] if e.kind == "node_fault"]
+    assert e.source == "plant" and e.step == k and "altitude_controller silent" in e.detail
+    assert g.orphans() == []
+    assert g.shm_leftovers() == []

@@ -28,6 +28,12 @@ CLOCK_RATE = 20.0
 
 #: --on-fault choices: what the death of a controller while flying does
 ON_FAULT = ("stop", "restart")
+#: The plant's lockstep watchdog (s of wall time without the commands of the step it waits
+#: for): a silent controller ends the run. Far above a step's round trip (about 1 ms) and the
+#: stalls of a loaded machine (tens of ms); with --on-fault restart it must outlast a
+#: restart (a process start, its discovery, the rejoin: seconds under load).
+COMMAND_TIMEOUT = 3.0
+RESTART_COMMAND_TIMEOUT = 30.0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -196,6 +202,8 @@ class RunConfig:
                 **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
                 "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
                 "autostart": False, "exit_when_done": True,
+                # lockstep watchdog (plant_node): with --on-fault restart, long enough for a restart
+                "command_timeout": RESTART_COMMAND_TIMEOUT if self.on_fault == "restart" else COMMAND_TIMEOUT,
             },
             "reference": dict(common_control),
         }

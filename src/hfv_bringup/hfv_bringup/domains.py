@@ -47,14 +47,19 @@ def active_graphs() -> list:
     return out
 
 
-def _domains_on_shm() -> set:
-    """Domains with Fast DDS port segments in /dev/shm (participant ports 7400 + 250*d + ...)."""
-    used = set()
+def port_files() -> dict:
+    """/dev/shm path -> domain of the Fast DDS port files there (ports 7400 + 250*d + ...)."""
+    out = {}
     for name in os.listdir("/dev/shm") if os.path.isdir("/dev/shm") else []:
-        m = re.fullmatch(r"fastrtps_port(\d+)(_el)?", name)
+        m = re.fullmatch(r"(?:sem\.)?fastrtps_port(\d+)(?:_el|_mutex)?", name)
         if m:
-            used.add((int(m.group(1)) - 7400) // 250)
-    return used
+            out[f"/dev/shm/{name}"] = (int(m.group(1)) - 7400) // 250
+    return out
+
+
+def _domains_on_shm() -> set:
+    """Domains with Fast DDS port segments in /dev/shm."""
+    return set(port_files().values())
 
 
 def pick_domain(requested: int | None) -> int:

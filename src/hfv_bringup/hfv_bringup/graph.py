@@ -202,7 +202,7 @@ class Graph:
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         killed += [c for c, _, _ in self.replaced]
-        return remove_shm_of(killed)
+        return remove_shm_of(killed, self.domain)
 
 
 def _install_signals(graph_holder: dict):

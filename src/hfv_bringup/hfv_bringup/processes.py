@@ -15,7 +15,7 @@ import threading
 import time
 from pathlib import Path
 
-from .domains import REPO
+from .domains import REPO, port_files
 
 #: Packages whose sources a checkout's children import (composed mode needs hfv_bringup).
 SOURCE_PACKAGES = ("hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
@@ -133,10 +133,13 @@ class Child:
         return self.finished and self.proc.poll() == -signal.SIGALRM
 
     def signal(self, sig: int):
+        """``sig`` to the child's process group, then SIGCONT: a stopped child (SIGSTOP, a
+        debugger let go) handles it at once instead of after the grace period."""
         if self.alive():
             self.signalled = self.signalled or signal.Signals(sig).name
             try:
                 os.killpg(self.pid, sig)
+                os.killpg(self.pid, signal.SIGCONT)
             except ProcessLookupError:
                 pass
 
@@ -178,9 +181,13 @@ def describe_exit(c: Child) -> str:
             else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
 
 
-def remove_shm_of(children: list) -> list:
-    """Delete the Fast DDS /dev/shm files of killed children that no live process still uses."""
+def remove_shm_of(children: list, domain: int | None = None) -> list:
+    """Delete the Fast DDS /dev/shm files of killed children that no live process still uses,
+    and (with ``domain``) the port files of the run's domain no live process uses: a killed
+    child may have opened a peer's port after its files were noted."""
     candidates = set().union(*(c.shm for c in children)) if children else set()
+    if children and domain is not None:
+        candidates |= {path for path, d in port_files().items() if d == domain}
     if not candidates:
         return []
     in_use = set()

@@ -43,6 +43,8 @@ from hfv_plant.loop import CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
 
+#: Wall-clock period of the lockstep watchdog's check (command_timeout).
+WATCHDOG_PERIOD = 0.1
 #: Wall-clock period of the readiness check before the start.
 READY_PERIOD = 0.005
 
@@ -73,7 +75,10 @@ class PlantNode(Node):
         p = {name: self.declare_parameter(name, default).value for name, default in (
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
-            ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True))}
+            ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
+            ("command_timeout", 0.0))}
+        #: lockstep watchdog: s of wall time the plant waits for the commands of a step (0: for ever)
+        self.command_timeout = float(p["command_timeout"])
         if p["mode"] not in ("lockstep", "realtime"):
             raise ValueError(f"plant: mode must be 'lockstep' or 'realtime', got {p['mode']!r}")
         if not (p["rate_factor"] > 0 and math.isfinite(p["rate_factor"])):
@@ -153,6 +158,25 @@ class PlantNode(Node):
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
+        elif self.command_timeout > 0 and not self.done:
+            self._step_timer = self.create_timer(WATCHDOG_PERIOD, self._on_watchdog, clock=self.steady)
+
+    def _on_watchdog(self):
+        """Lockstep: a controller that has not answered x_k within command_timeout s of wall
+        time (alive but silent, or stopped) ends the run as a failure, named."""
+        k = self.plant.k
+        sent = self.published_at.get(k)
+        if self.done or sent is None or time.perf_counter() - sent < self.command_timeout:
+            return
+        missing = [ch for ch in ("velocity", "altitude") if k not in self.commands[ch]]
+        if not missing:
+            return
+        self.failure = (f"watchdog: no {' and no '.join(missing)} command for step {k} (t = {k * self.plant.dt:.6g} s) "
+                        f"within {self.command_timeout:g} s of wall time: {', '.join(f'{ch}_controller' for ch in missing)} "
+                        "silent")
+        self.event("node_fault", self.failure, missing[0], step=k)
+        self.done = True
+        self._finish()
 
     # -- publishing -------------------------------------------------------------------------
     def _publish(self, r):
@@ -280,7 +304,10 @@ class PlantNode(Node):
         if self.mode == "realtime":
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
-        self._wait_for_readers()
+        if self.failure:  # a silent controller's reader may never come back: only the acknowledgements
+            rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+        else:
+            self._wait_for_readers()
         rt.report(rt.DONE, self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
             self.run_stop.set("done")
