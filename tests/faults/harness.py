@@ -118,6 +118,14 @@ class Graph:
         so that its watcher has matched /clock before the flight; ``Watch.wait()`` for the result)."""
         return Watch(self, self.wait_node_pid(name), sim_time, sig)
 
+    def fault_at(self, name: str, sim_time: float, sig: str) -> tuple[float, float]:
+        """``signal_at`` with the run's Fast DDS files noted once it flies: (sim time,
+        CLOCK_MONOTONIC time) of the signal."""
+        watch = self.signal_at(name, sim_time, sig)
+        self.wait_line(r"all nodes matched their peers")
+        self.note_shm()
+        return watch.wait()
+
     def finish(self, timeout: float = WAIT) -> int:
         """run_graph's exit status once it has exited (its output read to the end)."""
         try:

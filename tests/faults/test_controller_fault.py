@@ -16,10 +16,7 @@ def killed_controller(tmp_path_factory):
     require_ros()
     tmp = tmp_path_factory.mktemp("controller_fault")
     g = Graph(tmp, "--duration", "40")
-    watch = g.signal_at("altitude_controller", 20.0, "SIGKILL")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    kill_t, kill_wall = watch.wait()
+    kill_t, kill_wall = g.fault_at("altitude_controller", 20.0, "SIGKILL")
     rc = g.finish()
     return g, rc, kill_t, kill_wall
 
@@ -54,10 +51,7 @@ def test_a_silent_controller_is_caught_by_the_plant_watchdog(tmp_path):
     from hfv_bringup.config import COMMAND_TIMEOUT
 
     g = Graph(tmp_path, "--duration", "40")
-    watch = g.signal_at("altitude_controller", 20.0, "SIGSTOP")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    _, stopped = watch.wait()
+    _, stopped = g.fault_at("altitude_controller", 20.0, "SIGSTOP")
     rc = g.finish()
     assert rc == 1, g.text()
     assert COMMAND_TIMEOUT <= g.ended_at - stopped < COMMAND_TIMEOUT + STOP_BOUND

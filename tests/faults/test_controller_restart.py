@@ -16,10 +16,7 @@ def restarted(tmp_path_factory):
     require_ros()
     tmp = tmp_path_factory.mktemp("controller_restart")
     g = Graph(tmp, "--duration", "40", "--on-fault", "restart")
-    watch = g.signal_at("altitude_controller", 20.0, "SIGKILL")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    kill_t, _ = watch.wait()
+    kill_t, _ = g.fault_at("altitude_controller", 20.0, "SIGKILL")
     rc = g.finish()
     return g, rc, kill_t
 

@@ -15,10 +15,7 @@ def killed_recorder(tmp_path_factory):
     require_ros()
     tmp = tmp_path_factory.mktemp("recorder_fault")
     g = Graph(tmp, "--duration", f"{DURATION:g}")
-    watch = g.signal_at("recorder", 20.0, "SIGKILL")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    kill_t, _ = watch.wait()
+    kill_t, _ = g.fault_at("recorder", 20.0, "SIGKILL")
     g.note_shm()
     rc = g.finish()
     return g, rc, kill_t

@@ -27,10 +27,7 @@ def _check_aftermath(g):
 def test_sigkill_of_a_node_while_flying_stops_the_run(tmp_path, node):
     require_ros()
     g = Graph(tmp_path, "--duration", "40")
-    watch = g.signal_at(node, 5.0, "SIGKILL")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    _, kill_wall = watch.wait()
+    _, kill_wall = g.fault_at(node, 5.0, "SIGKILL")
     rc = g.finish()
     assert rc == 1, g.text()
     assert g.ended_at - kill_wall < STOP_BOUND, f"stopped {g.ended_at - kill_wall:.1f} s after the kill"
@@ -58,10 +55,7 @@ def test_sigkill_of_a_node_during_start_up_ends_the_run_with_a_clear_error(tmp_p
 def test_sigterm_of_run_graph_while_flying(tmp_path):
     require_ros()
     g = Graph(tmp_path, "--duration", "40")
-    watch = g.signal_at("plant", 5.0, "SIGCONT")  # a harmless signal: only the sim time is wanted
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    watch.wait()
+    g.fault_at("plant", 5.0, "SIGCONT")  # a harmless signal: only the sim time is wanted
     g.proc.send_signal(signal.SIGTERM)
     sent = time.monotonic()
     rc = g.finish()

@@ -190,7 +190,7 @@ class Graph:
         The reference and the controllers leave once the recorder has acknowledged their
         data; the recorder then drains until no publisher is left and its queue is empty.
         """
-        completed = self.done is not None and not self.interrupted
+        completed = self.done is not None and not self.interrupted and not self.done.get("failure")
         grace = END_GRACE if completed else STOP_GRACE_SIGINT
         data_nodes = ["reference", "velocity_controller", "altitude_controller"]
         if self.config.composed:
