@@ -39,7 +39,8 @@ def test_the_bag_is_complete_up_to_the_fault(killed_controller):
     msgs = bag_messages(g.bag)
     states = [m.step for m in msgs["/hfv/state"]]
     k = states[-1]  # the step the plant waited for when the controller died
-    assert states == list(range(k + 1)) and round(kill_t * 100) - 5 <= k <= round(kill_t * 100) + 1000  # the watcher may lag
+    assert states == list(range(k + 1))
+    assert round(kill_t * 100) - 5 <= k <= round(kill_t * 100) + 1000  # the watcher's /clock may lag the graph
     assert [m.step for m in msgs["/hfv/altitude/command"]] == list(range(k))
     assert [m.step for m in msgs["/hfv/velocity/command"]][:k] == list(range(k))
 

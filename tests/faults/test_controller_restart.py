@@ -40,7 +40,8 @@ def test_every_step_once_and_the_rejoin_bumpless(restarted):
     events = {e.kind: e for e in msgs["/hfv/events"] if e.source == "altitude_controller"}
     assert set(events) == {"node_fault", "recovery"}
     k = events["recovery"].step
-    assert events["node_fault"].step == k and round(kill_t * 100) <= k <= round(kill_t * 100) + 1000  # the watcher may lag
+    assert events["node_fault"].step == k
+    assert round(kill_t * 100) <= k <= round(kill_t * 100) + 1000  # the watcher's /clock may lag the graph
     assert "killed by SIGKILL" in events["node_fault"].detail
     states = msgs["/hfv/state"]
     elevator = msgs["/hfv/altitude/command"]
