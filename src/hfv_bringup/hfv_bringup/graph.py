@@ -261,8 +261,6 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
-    if stats.get("failure"):
-        failure = failure or stats["failure"]
     if failed:
         for c in failed:
             print(f"run_graph: node {c.name} failed ({describe_exit(c)}); the end of its stderr:\n{c.tail()}",

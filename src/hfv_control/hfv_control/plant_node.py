@@ -42,6 +42,7 @@ from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
+from hfv_tools.contract import STATE_X_FIELDS
 
 #: Wall-clock period of the lockstep watchdog's check (command_timeout).
 WATCHDOG_PERIOD = 0.1
@@ -137,7 +138,6 @@ class PlantNode(Node):
         self.wall_start = None
         self._last_progress = 0.0
         self.wall_end = None
-        self.failure = None
 
     # -- start ----------------------------------------------------------------------------
     def _poll_start(self):
@@ -184,8 +184,8 @@ class PlantNode(Node):
         m = State()
         rt.set_step_stamp(m.header.stamp, r.step, self.plant.dt)
         m.step = r.step
-        (m.velocity, m.altitude, m.flight_path_angle, m.pitch, m.pitch_rate,
-         m.eta1, m.eta1_dot, m.eta2, m.eta2_dot) = r.x
+        for name, value in zip(STATE_X_FIELDS, r.x):
+            setattr(m, name, value)
         m.angle_of_attack = r.alpha
         m.dynamic_pressure = r.qbar
         m.uncertainty_factor = r.factor
@@ -346,8 +346,7 @@ class PlantNode(Node):
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
-                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},
-                "failure": self.failure}
+                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)}}
 
     def finish(self):
         """After the loop: wait for acks so a recorder gets the last messages."""
