@@ -261,6 +261,7 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
+    failure = failure or stats.get("failure")  # the plant's watchdog: a silent controller
     if failed:
         for c in failed:
             print(f"run_graph: node {c.name} failed ({describe_exit(c)}); the end of its stderr:\n{c.tail()}",

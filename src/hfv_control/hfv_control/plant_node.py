@@ -138,6 +138,8 @@ class PlantNode(Node):
         self.wall_start = None
         self._last_progress = 0.0
         self.wall_end = None
+        #: why the run failed (the watchdog), for run_graph
+        self.failure = None
 
     # -- start ----------------------------------------------------------------------------
     def _poll_start(self):
@@ -346,7 +348,8 @@ class PlantNode(Node):
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
-                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)}}
+                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},
+                "failure": self.failure}
 
     def finish(self):
         """After the loop: wait for acks so a recorder gets the last messages."""
