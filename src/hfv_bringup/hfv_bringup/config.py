@@ -27,6 +27,16 @@ RECORDER_EXPECTS = {topic: 3 if topic == TOPIC_EVENTS else 1 for topic in TOPICS
 CLOCK_RATE = 20.0
 
 
+#: --on-fault choices: what the death of a controller while flying does
+ON_FAULT = ("stop", "restart")
+#: The plant's lockstep watchdog (s of wall time without the commands of the step it waits
+#: for): a silent controller ends the run. Far above a step's round trip (about 1 ms) and the
+#: stalls of a loaded machine (tens of ms); with --on-fault restart it must outlast a
+#: restart (a process start, its discovery, the rejoin: seconds under load).
+COMMAND_TIMEOUT = 3.0
+RESTART_COMMAND_TIMEOUT = 30.0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="run_graph.py",
@@ -78,6 +88,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--foxglove-wait", action="store_true",
                    help="with --foxglove: start flying only once a Foxglove client has subscribed to /hfv/state "
                         "(a lockstep run is over in seconds)")
+    p.add_argument("--on-fault", choices=ON_FAULT, default="stop",
+                   help="when a controller dies while flying: 'stop' the run (within seconds, complete bag, exit 1, "
+                        "the last line names the node), or 'restart' it (lockstep only): it rejoins at the step the "
+                        "plant waits for, bumplessly from the current state and the last applied command, and the "
+                        "run flies on. A dead recorder is always restarted into a continuation of the bag. Default: stop")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -144,6 +159,10 @@ class RunConfig:
             raise GraphError(f"--clock-rate must be between 1 Hz and the plant rate ({self.rate:g} Hz), "
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
+        self.on_fault = args.on_fault
+        if self.on_fault == "restart" and (self.realtime or self.composed):
+            raise GraphError("--on-fault restart needs lockstep process mode (in realtime the plant would have to "
+                             "fly a fallback meanwhile: not built yet; --composed has one process)")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
@@ -200,6 +219,8 @@ class RunConfig:
                 **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
                 "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
                 "autostart": False, "exit_when_done": True,
+                # lockstep watchdog (plant_node): with --on-fault restart, long enough for a restart
+                "command_timeout": RESTART_COMMAND_TIMEOUT if self.on_fault == "restart" else COMMAND_TIMEOUT,
             },
             "reference": dict(common_control),
         }

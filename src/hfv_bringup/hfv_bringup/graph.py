@@ -35,10 +35,11 @@ from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file
 from .domains import RunFile
 from .errors import GraphError
-from .processes import Child, child_env, remove_shm_of, stop_groups
+from .processes import Child, child_env, describe_exit, remove_shm_of, stop_groups
 from .report import Progress, load_scorer, print_score
 
 READY_TIMEOUT = 60.0
+CONTROLLERS = tuple(f"{ch}_controller" for ch in CHANNELS)
 #: Seconds a child has after SIGINT (then after SIGTERM) before the next signal, when the
 #: run is interrupted or a node failed.
 STOP_GRACE_SIGINT = 10.0
@@ -67,6 +68,10 @@ class Graph:
         self.cpu_flight = {}
         self.ready_time = None
         self.scheduling = {}
+        self.commands = {}
+        self.env = None
+        #: nodes that died while flying and were restarted: (child, how it ended, sim time)
+        self.replaced = []
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -77,6 +82,8 @@ class Graph:
         if kind == READY:
             with self.lock:
                 self.ready.add(name)
+            if child in self.children and self.scheduling and any(c.name == name for c, _, _ in self.replaced):
+                scheduling.apply_one(child, self.config)  # a restarted node, once its endpoints match
         elif kind == DONE and name == "plant":
             self.done = json.loads(payload)
         elif kind == PROGRESS and name == "plant":
@@ -88,7 +95,7 @@ class Graph:
         self.wake.set()
 
     def start(self):
-        env = child_env(self.domain, self.workdir)
+        env = self.env = child_env(self.domain, self.workdir)
         params = write_params_file(self.config.node_parameters(), self.workdir)
         ros_args = ["--ros-args", "--params-file", str(params), "--log-level", "warn"]
         if self.config.composed:
@@ -96,10 +103,34 @@ class Graph:
             self.children.append(Child("composed", cmd + ros_args, env, self._on_line))
         else:
             for name in self.config.nodes:
-                self.children.append(Child(name, [sys.executable, "-m", NODES[name]] + ros_args, env, self._on_line))
+                self.commands[name] = [sys.executable, "-m", NODES[name]] + ros_args
+                self.children.append(Child(name, self.commands[name], env, self._on_line))
         if self.config.foxglove is not None:
             self.children.append(Child(foxglove_live.NODE, [sys.executable, "-m", foxglove_live.MODULE] + ros_args,
                                        env, self._on_line))
+
+    def restart_dead(self, sim_time: float) -> None:
+        """A node that died while flying and can be restarted is started again: the recorder
+        always (it continues the same bag: recorder_node continue_bag), a controller with
+        --on-fault restart (it rejoins at the step the plant waits for: controller_node rejoin)."""
+        for c in list(self.children):
+            if c.alive() or c.signalled is not None:
+                continue
+            how = describe_exit(c)
+            if c.name == "recorder":
+                extra = ["-p", "continue_bag:=true"]
+            elif c.name in CONTROLLERS and self.config.on_fault == "restart":
+                extra = ["-p", "rejoin:=true", "-p", f"rejoin_detail:={c.name} {how}, restarted by run_graph"]
+            else:
+                continue
+            print(f"run_graph: fault: node {c.name} died ({how}) at t = {sim_time:.2f} s; restarting it",
+                  file=sys.stderr, flush=True)
+            c.wait_threads()
+            self.children.remove(c)
+            self.replaced.append((c, how, sim_time))
+            with self.lock:
+                self.ready.discard(c.name)
+            self.children.append(Child(c.name, self.commands[c.name] + extra, self.env, self._on_line))
 
     def set_priorities(self):
         """Once every child is ready (see hfv_bringup.scheduling)."""
@@ -154,6 +185,8 @@ class Graph:
         self.cpu_start = {c.name: c.cpu_seconds() for c in self.children}
         self.child("plant").send_and_close(START_WORD)
         while self.done is None and not self.interrupted:
+            if not self.config.composed:
+                self.restart_dead((self.progress or {}).get("sim_time", 0.0))
             if self.failed_children() or not self.child("plant").alive():
                 return
             self.wake.wait(0.2)
@@ -167,21 +200,25 @@ class Graph:
                 self.cpu_flight[c.name] = now - before
 
     def stop_all(self):
-        """Plant first, recorder last: each group exits before the next is told to.
+        """Plant first, recorder last: each group exits before the next is told to (after a
+        fault or a signal, plant, reference and controllers together, then the recorder).
 
         The reference and the controllers leave once the recorder has acknowledged their
         data; the recorder then drains until no publisher is left and its queue is empty.
         """
-        completed = self.done is not None and not self.interrupted
+        completed = self.done is not None and not self.interrupted and not self.done.get("failure")
         grace = END_GRACE if completed else STOP_GRACE_SIGINT
+        data_nodes = ["reference", "velocity_controller", "altitude_controller"]
         if self.config.composed:
             stop_groups(self.children, [["composed"], [foxglove_live.NODE]], grace)
-        else:
-            stop_groups(self.children, [["plant"], ["reference", "velocity_controller", "altitude_controller"],
-                                        ["recorder"], [foxglove_live.NODE]], grace)
+        elif completed:
+            stop_groups(self.children, [["plant"], data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
+        else:  # nothing more to fly: one stage less within the 5 s of a fault stop
+            stop_groups(self.children, [["plant"] + data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
-        return remove_shm_of(killed)
+        killed += [c for c, _, _ in self.replaced]
+        return remove_shm_of(killed, self.domain)
 
 
 def _install_signals(graph_holder: dict):
@@ -240,12 +277,11 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
+    failure = failure or stats.get("failure")  # the plant's watchdog: a silent controller
     if failed:
         for c in failed:
-            rc = c.proc.returncode
-            how = (f"had to be stopped with {c.signalled}" if c.signalled is not None
-                   else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
-            print(f"run_graph: node {c.name} failed ({how}); the end of its stderr:\n{c.tail()}", file=sys.stderr)
+            print(f"run_graph: node {c.name} failed ({describe_exit(c)}); the end of its stderr:\n{c.tail()}",
+                  file=sys.stderr)
     for c in graph.children:
         if c.teardown_timed_out():
             print(f"run_graph: note: node {c.name} hung in its ROS teardown after its data was acknowledged and "
@@ -253,6 +289,9 @@ def run(args: argparse.Namespace) -> int:
                   file=sys.stderr)
     if failure:
         print(f"run_graph: {failure}", file=sys.stderr)
+    for c, how, t in graph.replaced:
+        print(f"run_graph: recovered: node {c.name} {how} at t = {t:.2f} s was restarted"
+              + ("; the bag was continued" if c.name == "recorder" else " and rejoined"), file=sys.stderr)
     wall = time.perf_counter() - t_start
     bag_ok = config.record and (config.bag / "metadata.yaml").exists()
     if graph.interrupted:
@@ -263,7 +302,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"run_graph: flew {stats['sim_time']:g} s in {stats['wall_time']:.2f} s ({stats['rtf']:.1f}x real time), "
               f"whole run {wall:.2f} s wall; state-to-command latency p50 {lat['p50'] * 1e3:.2f} ms, "
               f"p99 {lat['p99'] * 1e3:.2f} ms, max {lat['max'] * 1e3:.2f} ms; late commands "
-              f"{stats['late']['velocity']} velocity, {stats['late']['altitude']} altitude; faults {stats['faults']}")
+              f"{stats['late']['velocity']} velocity, {stats['late']['altitude']} altitude; faults {stats['faults']}; rejected commands "
+              + (", ".join(f"{n} {kind}" for kind, n in stats.get("rejected", {}).items() if n) or "none"))
     if stats and graph.cpu_flight and stats["wall_time"] > 0:
         print("run_graph: CPU while flying (share of one core): " + ", ".join(
             f"{name} {cpu / stats['wall_time'] * 100:.0f}%" for name, cpu in graph.cpu_flight.items()))
@@ -282,6 +322,9 @@ def run(args: argparse.Namespace) -> int:
     verdict = stats.get("verdict")
     if verdict:
         print(f"run_graph: DEPARTED: {verdict}", file=sys.stderr)
+    if failed:
+        print("run_graph: stopped on a fault: " + "; ".join(f"node {c.name} {describe_exit(c)}" for c in failed)
+              + f" (t = {(graph.progress or {}).get('sim_time', 0.0):.2f} s)", file=sys.stderr)
     if failed or failure:
         return 1
     if verdict:

@@ -15,7 +15,7 @@ import threading
 import time
 from pathlib import Path
 
-from .domains import REPO
+from .domains import REPO, port_files
 
 #: Packages whose sources a checkout's children import (composed mode needs hfv_bringup).
 SOURCE_PACKAGES = ("hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
@@ -31,7 +31,11 @@ TAIL_LINES = 25
 #: defaults, peers that missed each other's five initial announcements (100 ms apart) only
 #: met at the next 3 s announcement (a start-up of seconds); 30 announcements and a 1 s
 #: period make it shorter (docs/graph.md). Writers' heartbeats every 50 ms (default 3 s) let
-#: a finished node's wait_for_all_acked return in milliseconds, not seconds.
+#: a finished node's wait_for_all_acked return in milliseconds, not seconds. A lease of 2 s
+#: (default 20 s; announced every 0.5 s): the endpoints of a node that was killed are dropped
+#: by its peers within 2 s, so that their reliable writers stop waiting for its
+#: acknowledgements and the recorder for its publishers (a stop after a SIGKILLed
+#: controller took 33 s with the default, 2.5 s with this: tests/faults).
 FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -43,7 +47,8 @@ FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8"?>
               <count>30</count>
               <period><sec>0</sec><nanosec>100000000</nanosec></period>
             </initialAnnouncements>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>
@@ -128,10 +133,13 @@ class Child:
         return self.finished and self.proc.poll() == -signal.SIGALRM
 
     def signal(self, sig: int):
+        """``sig`` to the child's process group, then SIGCONT: a stopped child (SIGSTOP, a
+        debugger let go) handles it at once instead of after the grace period."""
         if self.alive():
             self.signalled = self.signalled or signal.Signals(sig).name
             try:
                 os.killpg(self.pid, sig)
+                os.killpg(self.pid, signal.SIGCONT)
             except ProcessLookupError:
                 pass
 
@@ -166,9 +174,20 @@ class Child:
         return "\n".join(f"    {line}" for line in self.stderr_tail) or "    (no output on stderr)"
 
 
-def remove_shm_of(children: list) -> list:
-    """Delete the Fast DDS /dev/shm files of killed children that no live process still uses."""
+def describe_exit(c: Child) -> str:
+    """How a child ended, for a line naming it: 'killed by SIGKILL', 'exit 1', ..."""
+    rc = c.proc.returncode
+    return (f"had to be stopped with {c.signalled}" if c.signalled is not None
+            else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
+
+
+def remove_shm_of(children: list, domain: int | None = None) -> list:
+    """Delete the Fast DDS /dev/shm files of killed children that no live process still uses,
+    and (with ``domain``) the port files of the run's domain no live process uses: a killed
+    child may have opened a peer's port after its files were noted."""
     candidates = set().union(*(c.shm for c in children)) if children else set()
+    if children and domain is not None:
+        candidates |= {path for path, d in port_files().items() if d == domain}
     if not candidates:
         return []
     in_use = set()

@@ -122,19 +122,25 @@ def apply(children, config) -> tuple[dict, bool]:
     """Once every child is ready: the round trip SCHED_FIFO (and in lockstep pinned to
     CPUs), the recorder SCHED_FIFO below it, the reference niced. Returns each child's
     scheduling and whether SCHED_FIFO was refused."""
-    prio = RT_PRIORITY if config.rt_priority and (config.realtime or not config.composed) else 0
     refused = False
     for c in children:
-        if c.name in RT_NODES and prio:
-            refused |= not set_priority(c.pid, rt_priority=prio)
-        elif c.name == "recorder" and prio:
-            set_priority(c.pid, rt_priority=RECORDER_PRIORITY)
-        elif NICE.get(c.name):
-            set_priority(c.pid, nice=NICE[c.name])
-    if config.cpu_pinning:
-        pins = cpu_assignment(os.sched_getaffinity(0))
-        for c in children:
-            if c.name in pins:
-                pin(c.pid, pins[c.name])
+        refused |= not apply_one(c, config)
     return {c.name: scheduling(c.pid) for c in children}, refused
+
+
+def apply_one(c, config) -> bool:
+    """One child's priority and CPU as ``apply`` sets them (also for a restarted node, once it
+    is ready); False if SCHED_FIFO was refused."""
+    prio = RT_PRIORITY if config.rt_priority and (config.realtime or not config.composed) else 0
+    ok = True
+    if c.name in RT_NODES and prio:
+        ok = set_priority(c.pid, rt_priority=prio)
+    elif c.name == "recorder" and prio:
+        set_priority(c.pid, rt_priority=RECORDER_PRIORITY)
+    elif NICE.get(c.name):
+        set_priority(c.pid, nice=NICE[c.name])
+    pins = cpu_assignment(os.sched_getaffinity(0)) if config.cpu_pinning else {}
+    if c.name in pins:
+        pin(c.pid, pins[c.name])
+    return ok
 

@@ -92,6 +92,19 @@ class ChannelRunner:
         record, replayed): switch to this runner's law at the next step, bumplessly from it."""
         self.requested, self.law_name, self.last_command = self.law_name, from_law, command
 
+    def rejoin(self, s: PlantState, ref: ReferenceSample) -> tuple[str, float]:
+        """Take the channel over at x_k after the controller that flew it died: the law in force
+        at t_k (the scheduled swaps due by then, without a switch), initialised as a swap is,
+        bumplessly from the command the plant last applied (x_k's applied input). (law, command)."""
+        s = self.law_state(s)
+        while self.swaps and s.t >= self.swaps[0][0]:
+            self.law_name = self.swaps.pop(0)[1]
+        applied = s.Phi_applied if self.channel == "velocity" else s.delta_e_applied
+        self.law = self.make_law(self.law_name)
+        self.law.initialize(s, ref, applied)
+        self.last_command = applied
+        return self.law_name, applied
+
     def _target(self, t: float) -> str | None:
         target = None
         if self.requested is not None:

@@ -39,11 +39,13 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
 from hfv_control.run_parameters import declare_run
 from hfv_control.simulator import initial_condition, make_plant
-from hfv_plant.loop import PlantLoop
+from hfv_plant.loop import CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
 from hfv_tools.contract import STATE_X_FIELDS
 
+#: Wall-clock period of the lockstep watchdog's check (command_timeout).
+WATCHDOG_PERIOD = 0.1
 #: Wall-clock period of the readiness check before the start.
 READY_PERIOD = 0.005
 
@@ -74,7 +76,10 @@ class PlantNode(Node):
         p = {name: self.declare_parameter(name, default).value for name, default in (
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
-            ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True))}
+            ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
+            ("command_timeout", 0.0))}
+        #: lockstep watchdog: s of wall time the plant waits for the commands of a step (0: for ever)
+        self.command_timeout = float(p["command_timeout"])
         if p["mode"] not in ("lockstep", "realtime"):
             raise ValueError(f"plant: mode must be 'lockstep' or 'realtime', got {p['mode']!r}")
         if not (p["rate_factor"] > 0 and math.isfinite(p["rate_factor"])):
@@ -96,6 +101,7 @@ class PlantNode(Node):
         self.steps = run.steps
         self.x0, self.held = initial_condition(sc, params)  # as the simulator
         self.loop = PlantLoop(self.plant, self.steps)
+        self.gate = CommandGate()
         self.exit_when_done = bool(p["exit_when_done"])
 
         self.pub_state = self.create_publisher(State, rt.TOPIC_STATE, rt.DATA_QOS)
@@ -105,11 +111,14 @@ class PlantNode(Node):
         self.latest = {"velocity": None, "altitude": None}
         self.subs = [
             self.create_subscription(VelocityCommand, rt.TOPIC_COMMAND["velocity"],
-                                     lambda m: self._on_command("velocity", m), rt.DATA_QOS),
+                                     lambda m: self._on_command("velocity", m), rt.LIVE_QOS),
             self.create_subscription(AltitudeCommand, rt.TOPIC_COMMAND["altitude"],
-                                     lambda m: self._on_command("altitude", m), rt.DATA_QOS),
+                                     lambda m: self._on_command("altitude", m), rt.LIVE_QOS),
         ]
         rec = 1 if p["expect_recorder"] else 0
+        #: readers each publisher must have again before the run ends (a restarted recorder)
+        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec), (self.pub_events, rec),
+                               (self.pub_clock, rec)]
         self.readiness = rt.Readiness(self)
         self.readiness.expect(self.pub_state, int(p["state_subscribers"]) + rec)
         self.readiness.expect(self.subs[0], 1)
@@ -129,6 +138,8 @@ class PlantNode(Node):
         self.wall_start = None
         self._last_progress = 0.0
         self.wall_end = None
+        #: why the run failed (the watchdog), for run_graph
+        self.failure = None
 
     # -- start ----------------------------------------------------------------------------
     def _poll_start(self):
@@ -149,6 +160,25 @@ class PlantNode(Node):
         if self.mode == "realtime" and not self.done:
             period = self.plant.dt / self.rate_factor
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
+        elif self.command_timeout > 0 and not self.done:
+            self._step_timer = self.create_timer(WATCHDOG_PERIOD, self._on_watchdog, clock=self.steady)
+
+    def _on_watchdog(self):
+        """Lockstep: a controller that has not answered x_k within command_timeout s of wall
+        time (alive but silent, or stopped) ends the run as a failure, named."""
+        k = self.plant.k
+        sent = self.published_at.get(k)
+        if self.done or sent is None or time.perf_counter() - sent < self.command_timeout:
+            return
+        missing = [ch for ch in ("velocity", "altitude") if k not in self.commands[ch]]
+        if not missing:
+            return
+        self.failure = (f"watchdog: no {' and no '.join(missing)} command for step {k} (t = {k * self.plant.dt:.6g} s) "
+                        f"within {self.command_timeout:g} s of wall time: {', '.join(f'{ch}_controller' for ch in missing)} "
+                        "silent")
+        self.event("node_fault", self.failure, missing[0], step=k)
+        self.done = True
+        self._finish()
 
     # -- publishing -------------------------------------------------------------------------
     def _publish(self, r):
@@ -204,7 +234,7 @@ class PlantNode(Node):
         text = f"{kind} at step {step}: {detail}"
         if kind in ("fault", "departure"):  # one call site per severity: rclpy refuses to mix them
             self.get_logger().error(text)
-        elif kind == "late_command":
+        elif kind in ("late_command", "bad_message"):
             self.get_logger().warning(text)
         else:
             self.get_logger().info(text)
@@ -220,8 +250,13 @@ class PlantNode(Node):
         if not self.started:
             return
         current = self.plant.k
+        bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime")
+        if bad:
+            self.event("bad_message", f"{bad} {channel} command for step {step} (law '{msg.law}'), the plant at "
+                                      f"step {current}: rejected", channel, step=current)
+            return
         if step < current:
-            return  # stale: lockstep never gets these; realtime has counted it late already
+            return  # realtime: late, counted at its tick already
         self.commands[channel][step] = msg
         self.latest[channel] = msg
         if self.mode == "lockstep" and not self.done:
@@ -271,10 +306,37 @@ class PlantNode(Node):
         if self.mode == "realtime":
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
-        rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+        if self.failure:  # a silent controller's reader may never come back: only the acknowledgements
+            rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+        else:
+            self._wait_for_readers()
         rt.report(rt.DONE, self.get_name(), self.stats())
         if self.exit_when_done and hasattr(self, "run_stop"):
             self.run_stop.set("done")
+
+    def _wait_for_readers(self) -> None:
+        """Until every publisher has its readers and they have acknowledged everything
+        (bounded by rt.ACK_TIMEOUT, or a stop).
+
+        Why: a recorder restarted by run_graph after a crash is resent the history it missed
+        (TRANSIENT_LOCAL) only while the publishers live; the plant must not end the run
+        before it has matched. The dead recorder's readers count until their lease ends
+        (graph.FASTDDS_PROFILE), so the counts are checked again after the acknowledgements.
+        Polled: no DDS event says that a reader matched."""
+        deadline = time.monotonic() + rt.ACK_TIMEOUT.nanoseconds * 1e-9
+        stop = getattr(self, "run_stop", None)
+        pubs = [self.pub_state, self.pub_clock, self.pub_events]
+        while True:
+            while not self._readers_there():
+                if time.monotonic() > deadline or (stop is not None and stop.requested):
+                    return
+                time.sleep(0.01)
+            rt.wait_acked(pubs)
+            if self._readers_there():
+                return
+
+    def _readers_there(self) -> bool:
+        return all(pub.get_subscription_count() >= n for pub, n in self.readers_at_end)
 
     def stats(self) -> dict:
         wall = (self.wall_end or time.perf_counter()) - (self.wall_start or time.perf_counter())
@@ -282,10 +344,12 @@ class PlantNode(Node):
         both = [max(v) for v in self.latency_by_step.values() if len(v) == 2]
         return {"mode": self.mode, "steps": self.plant.k, "sim_time": sim, "wall_time": wall,
                 "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.loop.faults,
+                "rejected": dict(self.gate.rejected),
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
-                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)}}
+                            "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},
+                "failure": self.failure}
 
     def finish(self):
         """After the loop: wait for acks so a recorder gets the last messages."""

@@ -35,12 +35,13 @@ REFERENCE_FIELDS = ("velocity", "velocity_dot", "velocity_ddot", "altitude", "al
 #: (RELIABLE) can lag far behind without the plant ever waiting for it or a sample being
 #: overwritten before it was acknowledged.
 DEPTH = 10000
-_DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "durability": "volatile"}
-#: The QoS each topic is offered with. /hfv/reference is published ahead of need and kept
-#: for late joiners (TRANSIENT_LOCAL); /clock is offered RELIABLE so that a reliable recorder
-#: gets every tick (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
+_DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "durability": "transient_local"}
+#: The QoS each topic is offered with. TRANSIENT_LOCAL: a late joiner that asks for it gets
+#: the history (/hfv/reference is published ahead of need; a recorder restarted after a crash
+#: is resent what it missed, hfv_tools.bag_continuation); VOLATILE readers are compatible and
+#: get live data only. /clock is offered RELIABLE so that a reliable recorder gets every tick
+#: (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
 QOS = {topic: dict(_DATA) for topic in TOPICS}
-QOS[TOPIC_REFERENCE]["durability"] = "transient_local"
 
 #: Lines a node prints on stdout for a supervisor (hfv_tools.node_runtime.report)
 READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"

@@ -46,6 +46,11 @@ def qos_profile(topic: str) -> QoSProfile:
 DATA_QOS = qos_profile(TOPIC_STATE)
 REFERENCE_QOS = qos_profile(TOPIC_REFERENCE)
 CLOCK_QOS = qos_profile(TOPIC_CLOCK)
+#: Readers that want live data only (the controllers, the plant, tools): VOLATILE, compatible
+#: with the TRANSIENT_LOCAL the data topics are offered with, and a late joiner gets no
+#: history (a restarted controller must not answer old states; only a continuing recorder asks).
+LIVE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DATA_QOS.depth, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
 
 #: How long a finished node waits for its readers (a lagging recorder) to acknowledge: a
 #: reliable writer that left earlier would take its unacknowledged data with it.
