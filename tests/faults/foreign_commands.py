@@ -1,7 +1,10 @@
 """A foreign publisher in a graph's domain: once sim time reaches T, one altitude command
 for a future step and one for a step long integrated (law 'foreign'), then exits.
 
-Usage: foreign_commands.py T   (environment: the graph's ROS_DOMAIN_ID). Prints ``SENT t``.
+Usage: foreign_commands.py T   (environment: the graph's ROS_DOMAIN_ID). Prints ``UP`` once
+its participant exists (start the graph after it, so discovery happens during the graph's
+start-up, not during a lockstep flight that lasts seconds), then ``SENT t``; exits 3 with
+``MISSED`` if the run ended (its /clock writer left) before T.
 """
 import sys
 
@@ -28,8 +31,15 @@ def main() -> int:
     pub = node.create_publisher(AltitudeCommand, "/hfv/altitude/command", RELIABLE)
     now = []
     node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
+    print("UP", flush=True)
+    seen_clock = False
     while not (now and now[-1] >= at and pub.get_subscription_count() >= 2):  # the plant and the recorder
         rclpy.spin_once(node, timeout_sec=0.05)
+        writers = node.count_publishers("/clock")
+        seen_clock = seen_clock or writers > 0
+        if seen_clock and writers == 0:
+            print(f"MISSED the run ended at t = {now[-1] if now else 0.0:.3f} s, before {at} s", flush=True)
+            return 3
     for step in (FUTURE_STEP, STALE_STEP):
         msg = AltitudeCommand()
         msg.step, msg.elevator, msg.law = step, 0.5, "foreign"

@@ -28,15 +28,19 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     from hfv_control.simulator import simulate
     from ros.bag_compare import by_step
 
-    g = Graph(tmp_path, "--duration", "40")
-    env = dict(os.environ, ROS_DOMAIN_ID=str(g.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    from hfv_bringup.domains import pick_domain
+
+    domain = pick_domain(None)
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / "foreign_commands.py"), "5.0"], env=env,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
+        assert foreign.stdout.readline().strip() == "UP", foreign.stderr.read()
+        g = Graph(tmp_path, "--duration", "40", "--domain", str(domain))
         out, err = foreign.communicate(timeout=WAIT)
     finally:
         kill_group(foreign)
-    assert "SENT" in out, err
+    assert "SENT" in out, out + err
     assert g.finish() == 0, g.text()
     flew = next(line for line in g.text("stdout").splitlines() if line.startswith("run_graph: flew"))
     assert flew.endswith("rejected commands 1 future, 1 stale"), flew
