@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 from hfv_campaign import cli
+from hfv_campaign.engine import TIMING_COLUMNS
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
@@ -46,8 +47,8 @@ def _wait(predicate, timeout=240.0, what=""):
 
 
 def _rows(path) -> list:
-    """The table's rows without the wall time, NaN spelt 'nan' so that equal rows compare equal."""
-    return [{k: "nan" if isinstance(v, float) and math.isnan(v) else v for k, v in r.items() if k != "wall_time"}
+    """The table's rows without the wall-time columns, NaN spelt 'nan' so that equal rows compare equal."""
+    return [{k: "nan" if isinstance(v, float) and math.isnan(v) else v for k, v in r.items() if k not in TIMING_COLUMNS}
             for r in pq.read_table(path).to_pylist()]
 
 

@@ -15,8 +15,6 @@ from pathlib import Path
 
 from .spec import SpecError, load_spec, rescaled, studies
 
-IGNORED_IN_RERUN = ("wall_time",)
-
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="campaign.py", description=__doc__.splitlines()[0])
@@ -44,7 +42,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
     from hfv_tools.score import score_bag
 
-    from .engine import row_from_score
+    from .engine import TIMING_COLUMNS, row_from_score, step_cost_us
     from .runner import RESULTS, load_manifest
     from .spec import expand
 
@@ -61,11 +59,11 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     from .engine import fly
 
     res = fly(spec, run, bag)
-    row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time)
-    diff = [k for k in stored if k not in IGNORED_IN_RERUN and not _same(stored[k], row.get(k))]
+    row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res))
+    diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))]
     print(f"bag: {bag}")
     for k in stored:
-        if k not in IGNORED_IN_RERUN and not isinstance(stored[k], list):
+        if k not in TIMING_COLUMNS and not isinstance(stored[k], list):
             print(f"{k:<28} {stored[k]!s:<24} {row.get(k)!s:<24}{'' if k not in diff else '  DIFFERS'}")
     print("rerun equals the row" if not diff else f"rerun differs from the row in {', '.join(diff)}")
     return 0 if not diff else 1

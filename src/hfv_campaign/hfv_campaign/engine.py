@@ -14,6 +14,8 @@ import time
 import traceback
 from pathlib import Path
 
+import numpy as np
+
 from hfv_control.simulator import simulate
 from hfv_plant.params import load_params
 from hfv_tools.score import score_result
@@ -24,7 +26,10 @@ from .spec import Spec, scenario_of
 SCORE_COLUMNS = (
     "velocity_rms_nominal", "velocity_rms_uncertain", "altitude_rms_nominal", "altitude_rms_uncertain",
     "velocity_max_nominal", "velocity_max_uncertain", "altitude_max_nominal", "altitude_max_uncertain",
-    "throttle_tv", "elevator_tv", "throttle_saturated_s", "elevator_saturated_s", "simulated_s", "wall_time")
+    "throttle_tv", "elevator_tv", "throttle_saturated_s", "elevator_saturated_s", "simulated_s",
+    "velocity_step_us", "altitude_step_us", "wall_time")
+#: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
+TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 
@@ -32,8 +37,15 @@ def _num(v) -> float:
     return math.nan if v is None else float(v)
 
 
-def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wall: float) -> dict:
-    """The row of one run from score_bag's dict and the simulator's departure, if any."""
+def step_cost_us(res) -> dict:
+    """channel -> the median wall time of the law's control step over the run, in microseconds
+    (the simulator's compute_time; the median, robust to a loaded machine's preemptions)."""
+    return {ch: float(np.median(t)) * 1e6 if len(t) else math.nan for ch, t in res.compute_time.items()}
+
+
+def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wall: float, step_us: dict) -> dict:
+    """The row of one run from score_bag's dict, the simulator's departure, if any, and the
+    control-step costs (``step_cost_us``)."""
     row = base_row(run)
     ok = score["bounded"]["ok"] and not diverged
     reason = diverged or ("" if ok else score["bounded"]["reason"])
@@ -49,7 +61,8 @@ def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wa
     for cmd in ("throttle", "elevator"):
         row[f"{cmd}_tv"] = _num(score[cmd]["total_variation"])
         row[f"{cmd}_saturated_s"] = _num(score[cmd]["time_saturated"]["whole"])
-    row.update(simulated_s=float(simulated_s), wall_time=float(wall))
+    row.update(simulated_s=float(simulated_s), velocity_step_us=step_us["velocity"],
+               altitude_step_us=step_us["altitude"], wall_time=float(wall))
     return row
 
 
@@ -78,7 +91,8 @@ def run_row(spec: Spec, run: dict) -> dict:
     t0 = time.perf_counter()
     try:
         res = fly(spec, run)
-        return row_from_score(run, score_result(res), res.diverged, float(res.t[-1]), time.perf_counter() - t0)
+        return row_from_score(run, score_result(res), res.diverged, float(res.t[-1]), time.perf_counter() - t0,
+                              step_cost_us(res))
     except Exception as exc:  # a run that raises is a row with its reason
         where = traceback.extract_tb(exc.__traceback__)[-1]
         return failed_row(run, f"error: {type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})")

@@ -149,8 +149,42 @@ def _default(path: str) -> float:
     return float(law_class(ch, law).GAINS[gain].default)
 
 
+def fwnn_size(table, spec: Spec, out: Path) -> list:
+    """Tracking error and control-step cost against the FWNN size N, one line per centre
+    layout (the mean over the other axes and samples at each N; bounded runs only)."""
+    c = columns(table)
+    n_col = next(p for p in c if p.startswith("gains.") and p.endswith(".N"))
+    lay_col = next((p for p in c if p.startswith("gains.") and p.endswith(".centres")), None)
+    layouts = list(dict.fromkeys(c[lay_col])) if lay_col else ["lattice"]
+    panels = (("altitude_rms_uncertain", "RMS |h - h_ref|, 50-100 s (ft)"),
+              ("velocity_rms_uncertain", "RMS |V - V_ref|, 50-100 s (ft/s)"),
+              ("altitude_step_us", "altitude law step, median (us)"),
+              ("velocity_step_us", "velocity law step, median (us)"))
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
+    for ax, (metric, title) in zip(axes.ravel(), panels):
+        for layout in layouts:
+            sel = c["bounded"] & (c[lay_col] == layout if lay_col else True)
+            Ns = np.array(sorted(set(c[n_col][sel].astype(float))))
+            y = [np.mean(c[metric][sel & (c[n_col] == N)].astype(float)) for N in Ns]
+            ax.plot(Ns, y, marker="o", label=layout)
+        ax.axvline(10, color="k", lw=0.6, ls=":")
+        ax.set_xscale("log")
+        ax.set_xlabel("FWNN rules N (both channels; dotted: the paper's 10)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8, title="centres")
+    fig.suptitle(f"{spec.name}: {int(np.sum(c['bounded']))}/{len(c['bounded'])} runs bounded; "
+                 "step cost is wall time on the machine that ran it", fontsize=10)
+    fig.tight_layout()
+    path = out / "fwnn_size.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def draw(table, spec: Spec, out: Path) -> list:
-    """The spec's figures (``figures`` key): robustness, stability or none."""
+    """The spec's figures (``figures`` key): robustness, stability, fwnn_size or none."""
     if len(table) == 0 or spec.figures == "none":
         return []
-    return (robustness if spec.figures == "robustness" else stability)(table, spec, Path(out))
+    return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size}[spec.figures](
+        table, spec, Path(out))

@@ -33,15 +33,14 @@ DEFAULT_CHUNK = 2
 
 def schema(spec: Spec) -> pa.Schema:
     """Columns of the results table: identity, every varied parameter, the score."""
-    paths = []
+    paths = {}    # path -> a value (its type: list, name or number)
     for run in expand(spec):
-        for path in run["params"]:
-            if path not in paths:
-                paths.append(path)
+        for path, value in run["params"].items():
+            paths.setdefault(path, value)
     fields = [("run_id", pa.int64()), ("sample", pa.int64()), ("seed", pa.int64()),
               ("velocity_law", pa.string()), ("altitude_law", pa.string()), ("plant", pa.string())]
-    fields += [(p, pa.list_(pa.float64()) if p.endswith("_i") else pa.float64())
-               for p in paths]
+    fields += [(p, pa.list_(pa.float64()) if p.endswith("_i") else pa.string() if isinstance(v, str) else pa.float64())
+               for p, v in paths.items()]
     fields += [("bounded", pa.bool_()), ("departure_time", pa.float64()), ("reason", pa.string())]
     fields += [(c, pa.float64()) for c in SCORE_COLUMNS]
     return pa.schema(fields)

@@ -4,12 +4,13 @@ A spec (YAML) names a scenario and lists law pairs; every pair is flown on every
 (flexible, rigid), every point of the grid and every seeded sample, so the same sample seed
 is flown by each pair (paired comparisons). Parameters are dotted paths:
 
-  gains.<channel>.<law>.<gain>          any gain of a law (checked against the law's GAINS)
+  gains.<channel>.<law>.<gain>          any gain of a law (checked against the law's GAINS);
+                                        channel * : the gain of every channel flying <law>
   initial.velocity | initial.altitude | initial.flight_path_deg     the trim condition
   reference.<channel>.steps.<i>.<start|change|duration>             the command steps
   uncertainty.<start|amplitude|frequency|phase|ramp>                the schedule's numbers
 
-each a number (fixed), ``{uniform: [lo, hi]}`` (drawn per sample), ``{grid: [v, ...]}``,
+each a number (fixed; a name for a choice gain such as HB's ``centres``), ``{uniform: [lo, hi]}`` (drawn per sample), ``{grid: [v, ...]}``,
 ``{linspace: [lo, hi, n]}`` or ``{logspace: [lo, hi, n]}`` (grid axes). ``uncertainty_mode:
 independent`` draws the uncertainty's amplitude, frequency and phase once per coefficient
 (hfv_plant.uncertainty overrides) instead of once per run: the run holds them as lists,
@@ -42,7 +43,7 @@ KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws"
 FORMS = ("uniform", "grid", "linspace", "logspace")
 SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
 PER_COEFFICIENT = ("amplitude", "frequency", "phase")
-FIGURES = ("robustness", "stability", "none")
+FIGURES = ("robustness", "stability", "fwnn_size", "none")
 
 
 class SpecError(ValueError):
@@ -71,7 +72,29 @@ def _number(v, where: str) -> float:
     return float(v)
 
 
-def _parse_param(path: str, value, where: str) -> Param:
+def _parse_param(path: str, value, where: str, gain=None, law: str = "") -> Param:
+    """``gain``: the law's Gain for a gains path, whose every fixed and grid value it checks."""
+    if gain is not None and gain.check == "choice":
+        values = value.get("grid") if isinstance(value, dict) and list(value) == ["grid"] else [value]
+        if not isinstance(values, list) or not values:
+            raise SpecError(f"{where}: a name or {{grid: [names]}} of {', '.join(gain.choices)}, got {value!r}")
+        for v in values:
+            if v not in gain.choices:
+                raise SpecError(f"{where}: {v!r} unknown; allowed: {', '.join(gain.choices)}")
+        return Param(path, "grid" if isinstance(value, dict) else "fixed", tuple(values))
+    param = _parse_fixed_or_form(path, value, where)
+    if gain is not None:
+        if gain.check == "integer" and param.kind == "uniform":
+            raise SpecError(f"{where}: an integer gain takes a number or a grid, not uniform")
+        for v in param.values:
+            try:
+                gain.validate(law, path.split(".")[-1], v)
+            except ValueError as exc:
+                raise SpecError(f"{where}: {exc}") from None
+    return param
+
+
+def _parse_fixed_or_form(path: str, value, where: str) -> Param:
     if not isinstance(value, dict):
         return Param(path, "fixed", (_number(value, where),))
     if len(value) != 1 or next(iter(value)) not in FORMS:
@@ -98,8 +121,9 @@ def _parse_param(path: str, value, where: str) -> Param:
     return Param(path, "grid", tuple(float(v) for v in pts), lo, hi)
 
 
-def _check_path(path: str, laws: dict, where: str) -> None:
-    """A dotted path the scenario knows; gains of a law flown under this pair only."""
+def _check_path(path: str, laws: dict, where: str):
+    """A dotted path the scenario knows; gains of a law flown under this pair only.
+    Returns the law's Gain for a gains path (channel * : the first channel that has it)."""
     parts = path.split(".")
     head = parts[0]
     allowed = ("gains.<channel>.<law>.<gain>, initial.<velocity|altitude|flight_path_deg>, "
@@ -107,8 +131,15 @@ def _check_path(path: str, laws: dict, where: str) -> None:
                f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>")
     if head == "gains" and len(parts) == 4:
         _, ch, law, gain = parts
+        if ch == "*":
+            found = [c for c in CHANNELS if law in available_laws(c) and gain in law_class(c, law).GAINS
+                     and (not laws or laws[c] == law)]
+            if not found:
+                raise SpecError(f"{where}: no channel{' of this pair' if laws else ''} flies a law '{law}' "
+                                f"with a gain '{gain}'")
+            return _check_path(f"gains.{found[0]}.{law}.{gain}", laws, where)
         if ch not in CHANNELS:
-            raise SpecError(f"{where}: unknown channel '{ch}'; allowed: {', '.join(CHANNELS)}")
+            raise SpecError(f"{where}: unknown channel '{ch}'; allowed: {', '.join(CHANNELS)}, *")
         if laws and laws.get(ch) != law:
             raise SpecError(f"{where}: the {ch} law of this pair is '{laws.get(ch)}', not '{law}'")
         try:
@@ -118,6 +149,7 @@ def _check_path(path: str, laws: dict, where: str) -> None:
         if gain not in cls.GAINS or cls.GAINS[gain].check == "bool":
             raise SpecError(f"{where}: {ch} law '{law}' has no numeric gain '{gain}'; allowed: "
                             f"{', '.join(sorted(k for k, g in cls.GAINS.items() if g.check != 'bool'))}")
+        return cls.GAINS[gain]
     elif head == "initial" and len(parts) == 2:
         if parts[1] not in ("velocity", "altitude", "flight_path_deg"):
             raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: velocity, altitude, flight_path_deg")
@@ -139,8 +171,10 @@ def _parse_vary(raw, laws: dict, where: str) -> tuple:
     out = []
     for path, value in raw.items():
         w = f"{where}.{path}"
-        _check_path(str(path), laws, w)
-        out.append(_parse_param(str(path), value, w))
+        gain = _check_path(str(path), laws, w)
+        _, ch, name, *_ = (*str(path).split("."), "", "")
+        law = f"{'' if ch == '*' else ch + ' '}law '{name}'" if gain is not None else ""
+        out.append(_parse_param(str(path), value, w, gain, law))
     return tuple(out)
 
 
@@ -222,7 +256,8 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
     vary = _parse_vary(data.get("vary"), {}, f"{source}: vary")
     for p in (*vary, *(q for pair in pairs for q in pair.vary)):
         if p.path.startswith("gains.") and not any(
-                getattr(pair, p.path.split(".")[1]) == p.path.split(".")[2] for pair in pairs):
+                getattr(pair, ch) == p.path.split(".")[2] for pair in pairs
+                for ch in (CHANNELS if p.path.split(".")[1] == "*" else (p.path.split(".")[1],))):
             raise SpecError(f"{source}: vary.{p.path}: no law pair flies {p.path.split('.')[2]}")
     spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", "")), str(scen_path),
                 duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data))
@@ -329,6 +364,11 @@ def scenario_of(spec: Spec, run: dict):
         if parts[0] == "uncertainty" and parts[1].endswith("_i"):
             for name, v in zip(UNCERTAIN_COEFFICIENTS, value):
                 per.setdefault(name, {})[parts[1][:-2]] = v
+            continue
+        if parts[:2] == ["gains", "*"]:
+            for ch in CHANNELS:
+                if run[f"{ch}_law"] == parts[2] and parts[3] in law_class(ch, parts[2]).GAINS:
+                    _set(data, ["gains", ch, *parts[2:]], value)
             continue
         if parts[0] == "reference":
             steps = data["reference"][parts[1]]["steps"]

@@ -127,7 +127,7 @@ def _structure(channel: str, name: str, rate: float, limits, key: str, gains: di
     k = (channel, name, rate, limits, key)
     if k not in _STRUCTURES:
         law = law_class(channel, name)(1.0 / rate, params=default_params(), limits=limits, **gains)
-        _STRUCTURES[k] = (tuple(sorted((g, v) for g, v in law.gains.items() if isinstance(v, bool))),
+        _STRUCTURES[k] = (tuple(sorted((g, v) for g, v in law.gains.items() if law.GAINS[g].structural)),
                           getattr(law, "_cross_held", None))
     return _STRUCTURES[k]
 

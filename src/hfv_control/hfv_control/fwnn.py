@@ -15,6 +15,10 @@ Choice of centres and dilations (ours; the paper gives only the input ranges and
   (j * p_i) mod N with p_i = 1, 3, 7, 9, ... (coprime with N), so each input's projection is
   evenly covered and, for n > 1, the rules are spread over the cube instead of lying on its
   diagonal; for n = 1 this is the plain even grid;
+* other layouts (``centre_layout``, the HB laws' ``centres`` option): ``halton``, the first N
+  points of the Halton sequence (bases 2, 3, 5, ...: radical inverses of 1..N) mapped to
+  [-1, 1]^n, low-discrepancy for any N; ``random``, N points drawn uniformly in [-1, 1]^n
+  from numpy's default_rng(seed) (the ``centre_seed`` option);
 * one dilation b for all rules and inputs, set from the median nearest-neighbour distance d
   between centres (scaled units) by b^2 (d/2)^2 = ln 2: half-way between two neighbouring
   rules each fires at half its peak, so neighbouring rules overlap (N = 10: b = 7.49 for
@@ -37,6 +41,9 @@ from hfv_plant.backend import SCALAR
 
 # multipliers coprime with 10 (N = 10): 1, 3, 7, 9; more inputs are not needed here
 _LATTICE = (1, 3, 7, 9, 11, 13, 17, 19)
+#: centre layouts of ``centre_layout`` (the first one is the default)
+LAYOUTS = ("lattice", "halton", "random")
+_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19)
 
 
 def lattice_centres(N: int, n: int) -> np.ndarray:
@@ -48,6 +55,31 @@ def lattice_centres(N: int, n: int) -> np.ndarray:
     if len(mult) < n:
         raise ValueError(f"no lattice for n = {n} inputs with N = {N} rules")
     return np.array([[grid[(j * p) % N] for p in mult] for j in range(N)])
+
+
+def _radical_inverse(j: int, base: int) -> float:
+    """j's digits in ``base`` mirrored about the point: the Halton sequence's coordinate."""
+    x, f = 0.0, 1.0 / base
+    while j:
+        j, d = divmod(j, base)
+        x += d * f
+        f /= base
+    return x
+
+
+def centre_layout(layout: str, N: int, n: int, seed: int = 0) -> np.ndarray:
+    """(N, n) centres in [-1, 1]^n of a named layout (LAYOUTS; see the module docstring)."""
+    if layout == "lattice":
+        return lattice_centres(N, n)
+    if N < 2:
+        raise ValueError(f"FWNN needs N >= 2 rules, got {N}")
+    if layout == "halton":
+        if n > len(_PRIMES):
+            raise ValueError(f"no Halton layout for n = {n} inputs (at most {len(_PRIMES)})")
+        return np.array([[2.0 * _radical_inverse(j, b) - 1.0 for b in _PRIMES[:n]] for j in range(1, N + 1)])
+    if layout == "random":
+        return np.random.default_rng(seed).uniform(-1.0, 1.0, (N, n))
+    raise ValueError(f"unknown FWNN centre layout {layout!r}; allowed: {', '.join(LAYOUTS)}")
 
 
 def overlap_dilation(centres: np.ndarray) -> float:

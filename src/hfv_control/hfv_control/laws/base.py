@@ -100,14 +100,31 @@ class Gain:
     """A tunable number of a law: default, what values are allowed, and what it is."""
 
     default: float
-    check: str = "positive"   # positive | nonnegative | bool | probability
+    check: str = "positive"   # positive | nonnegative | bool | probability | integer | choice
     doc: str = ""
+    low: int = 0              # integer: the smallest value allowed
+    choices: tuple = ()       # choice: the names allowed
+
+    @property
+    def structural(self) -> bool:
+        """A choice of the law's structure (bool, integer, choice): one value per batched law."""
+        return self.check in ("bool", "integer", "choice")
 
     def validate(self, law: str, name: str, value):
         if self.check == "bool":
             if not isinstance(value, bool):
                 raise ValueError(f"{law}: gain '{name}' must be true or false, got {value!r}")
             return value
+        if self.check == "choice":
+            if value not in self.choices:
+                raise ValueError(f"{law}: gain '{name}' must be one of {', '.join(self.choices)}, got {value!r}")
+            return value
+        if self.check == "integer":
+            # integral floats too (10.0: a campaign grid's value)
+            if (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)
+                    or value != int(value) or value < self.low):
+                raise ValueError(f"{law}: gain '{name}' must be an integer >= {self.low}, got {value!r}")
+            return int(value)
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ValueError(f"{law}: gain '{name}' must be a number, got {value!r}")
         value = float(value)
@@ -166,7 +183,8 @@ class ControlLaw(ABC):
                 limits: ActuatorLimits | None = None) -> "ControlLaw":
         """One law stepping len(gains_per_run) runs at once: each run's gains (a dict, may hold
         ``gain_set``) are validated as a scalar law's would be (same errors), then its numeric
-        gains become (B,) arrays; boolean gains must be the same for every run."""
+        gains become (B,) arrays; structural gains (bool, integer, choice) must be the same
+        for every run."""
         if not gains_per_run:
             raise ValueError(f"{cls.channel} law '{cls.name}': a batch needs at least one run")
         built = {}
@@ -182,9 +200,9 @@ class ControlLaw(ABC):
         law.gains = {}
         for name, gain in cls.GAINS.items():
             values = [s.gains[name] for s in scalars]
-            if gain.check == "bool":
+            if gain.structural:
                 if len(set(values)) > 1:
-                    raise ValueError(f"{cls.channel} law '{cls.name}': boolean gain '{name}' differs between "
+                    raise ValueError(f"{cls.channel} law '{cls.name}': structural gain '{name}' differs between "
                                      "runs of one batch; group the runs by it")
                 law.gains[name] = values[0]
             else:

@@ -33,6 +33,9 @@ Readings of the printed text that are ours (each is also a gain/option of the la
   kappa_h, eta_h, rho_h); K_h = 3 and mu_h = 1.5 replace 50 and 7, which excite the
   flexible modes of this plant (gain set "paper" keeps them all; docs/controllers.md).
 * ``flight_path_error`` reports e_h of the regulated output, y - gamma_d.
+* FWNN structure (both laws): ``N`` rules (the paper's 10) on the ``centres`` layout
+  (fwnn.LAYOUTS; default the lattice, ``random`` drawn from ``centre_seed``), dilation from
+  the layout's spacing (fwnn.overlap_dilation). Structural: a batched law has one of each.
 """
 from __future__ import annotations
 
@@ -40,7 +43,7 @@ import math
 
 from hfv_plant.backend import SCALAR
 
-from ..fwnn import FWNN
+from ..fwnn import FWNN, LAYOUTS, centre_layout
 from ..nominal import NominalModel
 from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law
 
@@ -61,6 +64,23 @@ def _lowpass_gain(dt: float, tau, xp=SCALAR):
     """Per-step gain of the exact ZOH first-order low-pass of time constant tau (0: none, gain 1)."""
     held = tau == 0.0
     return xp.where(held, 1.0, 1.0 - xp.exp(-dt / xp.where(held, 1.0, tau)))
+
+
+def fwnn_gains() -> dict:
+    """The FWNN structure options of an HB law: N, the centre layout, the random layout's seed."""
+    return {"N": Gain(10, "integer", "number of FWNN rules (paper: 10)", low=2),
+            "centres": Gain(LAYOUTS[0], "choice", "FWNN centre layout (fwnn.LAYOUTS)", choices=LAYOUTS),
+            "centre_seed": Gain(0, "integer", "seed of the random centre layout", low=0)}
+
+
+def fwnn_of(law, ranges) -> FWNN:
+    """The law's FWNN over ``ranges`` with its N and centre layout (errors name the law)."""
+    g = law.gains
+    try:
+        centres = centre_layout(g["centres"], g["N"], len(ranges), g["centre_seed"])
+    except ValueError as exc:
+        raise ValueError(f"{law.channel} law '{law.name}': {exc}") from None
+    return FWNN(ranges, N=g["N"], centres=centres, xp=law.xp)
 
 
 def tau_cross_gain(other: str) -> Gain:
@@ -108,6 +128,7 @@ class HBVelocity(CrossInput, ControlLaw):
         "rho_V": Gain(SQRT2, "positive", "robust term v_V4 = -V~/(2 rho_V^2) (eq. 27)"),
         "phi_hat0": Gain(0.0, "nonnegative", "initial phi_hat_V"),
         "tau_cross": tau_cross_gain("delta_e, in the drag"),
+        **fwnn_gains(),
     }
     GAIN_SETS = {"paper": {"K_V1": 0.5, "K_V2": 0.8, "eta_V": 0.1, "rho_V": SQRT2, "tau_cross": 0.0}}
     STATE = ("integral", "phi_hat", "cross")
@@ -115,7 +136,7 @@ class HBVelocity(CrossInput, ControlLaw):
     def _configure(self):
         g = self.gains
         self.model = NominalModel(self.params, elevator_lift=True, xp=self.xp)
-        self.net = FWNN(V_RANGE, xp=self.xp)
+        self.net = fwnn_of(self, V_RANGE)
         self._decay = math.exp(-2.0 * self.dt)
         self._k_rob = 1.0 / (2.0 * g["rho_V"] ** 2)
         self._configure_cross()
@@ -195,6 +216,7 @@ class HBAltitude(CrossInput, ControlLaw):
         "synthetic_output": Gain(True, "bool", "regulate y = gamma - k(V) Q instead of gamma"),
         "elevator_lift": Gain(True, "bool", "keep C_L^de in the controller's nominal model"),
         "tau_cross": tau_cross_gain("Phi"),
+        **fwnn_gains(),
     }
     GAIN_SETS = {
         # section 4's gains with the textbook reading (gamma output, C_L^de neglected, held inputs)
@@ -215,7 +237,7 @@ class HBAltitude(CrossInput, ControlLaw):
         g = self.gains
         self.geo = AltitudeGeometry(self.params, g["elevator_lift"], g["synthetic_output"],
                                     g["kappa_h"], g["gamma_d_max"], self.xp)
-        self.net = FWNN(H_RANGE, xp=self.xp)
+        self.net = fwnn_of(self, H_RANGE)
         self._decay = math.exp(-2.0 * self.dt)
         mu = g["mu_h"]
         self._c1, self._c2, self._c3 = 3.0 * mu, 3.0 * mu * mu, mu ** 3
