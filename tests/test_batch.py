@@ -82,6 +82,21 @@ def test_mixed_batch_equals_scalar_runs():
     assert diverged == 1 and out[2]["departure"]["t"] < T
 
 
+def test_fwnn_structures_are_law_groups():
+    """Runs with different FWNN sizes and layouts in one call: each flies as its scalar run;
+    one batched law cannot hold two sizes."""
+    from hfv_control.laws import law_class
+
+    T = 6.0
+    sc = _scenario(start=3.0)
+    specs = [RunSpec(sc, "hb", "hb", duration=T, gains={ch: {"hb": g} for ch in ("velocity", "altitude")})
+             for g in ({}, {"N": 5}, {"N": 20, "centres": "halton"}, {"N": 20, "centres": "random"})]
+    for spec, row in zip(specs, run_batch(specs)):
+        _check(row, simulate(spec.scenario, "hb", "hb", duration=T, gains=spec.gains))
+    with pytest.raises(ValueError, match="structural gain 'N' differs between runs of one batch"):
+        law_class("altitude", "hb").batched(0.01, [{"N": 5}, {"N": 20}])
+
+
 def test_rigid_plant_and_uncertainty_objects():
     """Plant data per group (rigid) and an Uncertainty given per run, as simulate() takes them."""
     rigid = load_params().rigid()

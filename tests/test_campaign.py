@@ -59,6 +59,11 @@ def _rows(path) -> list:
     ({"vary": {"initial.mach": 6.0}}, "unknown key 'mach'; allowed: velocity, altitude, flight_path_deg"),
     ({"plants": ["wooden"]}, "plants must be a non-empty list of flexible, rigid"),
     ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: hb, tbc"),
+    ({"vary": {"gains.*.hb.N": {"grid": [2, 1]}}}, "gains.*.hb.N: law 'hb': gain 'N' must be an integer >= 2, got 1"),
+    ({"vary": {"gains.velocity.hb.N": 2.5}}, "velocity law 'hb': gain 'N' must be an integer >= 2, got 2.5"),
+    ({"vary": {"gains.*.hb.centres": {"grid": ["lattice", "hex"]}}},
+     "gains.*.hb.centres: 'hex' unknown; allowed: lattice, halton, random"),
+    ({"vary": {"gains.*.pid.N": 5}}, "no channel flies a law 'pid' with a gain 'N'"),
 ])
 def test_a_bad_spec_is_one_line_and_exit_2(tmp_path, capsys, change, message):
     out = tmp_path / "out"
@@ -206,3 +211,26 @@ def test_another_campaign_in_the_same_out_is_refused(tmp_path, capsys):
     assert "holds another campaign" in capsys.readouterr().err
     with pytest.raises(SpecError):
         parse_spec({**TINY, "seed": -1})
+
+
+def test_a_tiny_fwnn_size_campaign_has_the_step_cost_and_its_figure(tmp_path):
+    """The built-in study cut to 2 sizes and 1 s: N and the layout reach both laws (scenario_of),
+    every row carries each channel's median step cost, and the figure is written."""
+    raw = load_spec("fwnn_size").raw
+    raw = {**raw, "duration": 1.0, "vary": {"gains.*.hb.N": {"grid": [2, 10]}},
+           "laws": [raw["laws"][0], {**raw["laws"][1], "vary": {**raw["laws"][1]["vary"],
+                                                                 "gains.*.hb.centre_seed": 3}}]}
+    spec = parse_spec(raw)
+    runs = list(expand(spec))
+    assert len(runs) == 2 * 2 + 2
+    gains = scenario_of(spec, runs[-1]).gains
+    assert all(gains[ch]["hb"] == {"N": 10.0, "centres": "random", "centre_seed": 3.0} for ch in ("velocity", "altitude"))
+    out = tmp_path / "out"
+    path = tmp_path / "fwnn.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    rows = _campaign(path, out, "--workers", "1").to_pylist()
+    assert [(r["gains.*.hb.N"], r["gains.*.hb.centres"]) for r in rows] == [
+        (2.0, "lattice"), (2.0, "halton"), (10.0, "lattice"), (10.0, "halton"), (2.0, "random"), (10.0, "random")]
+    for r in rows:
+        assert r["bounded"] and 0 < r["velocity_step_us"] < 1e5 and 0 < r["altitude_step_us"] < 1e5
+    assert (out / "fwnn_size.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

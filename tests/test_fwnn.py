@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hfv_control.fwnn import FWNN, ConventionalFWNN, lattice_centres, overlap_dilation
+from hfv_control.fwnn import LAYOUTS, FWNN, ConventionalFWNN, centre_layout, lattice_centres, overlap_dilation
 from hfv_control.laws.hb import H_RANGE, V_RANGE
 
 RNG = np.random.default_rng(7)
@@ -146,3 +146,35 @@ def test_conventional_update_is_the_euler_step_of_its_gradient_laws():
     np.testing.assert_allclose(conv.c, c1, rtol=1e-12)
     np.testing.assert_allclose(conv.b, b1, rtol=1e-12)
     assert not np.array_equal(conv.c, c0) and not np.array_equal(conv.b, b0)
+
+
+def test_halton_layout_is_the_radical_inverse_sequence():
+    """Halton points by hand: base 2 gives 1/2, 1/4, 3/4, 1/8; base 3 gives 1/3, 2/3, 1/9, 4/9."""
+    want = np.array([[1 / 2, 1 / 3], [1 / 4, 2 / 3], [3 / 4, 1 / 9], [1 / 8, 4 / 9]])
+    np.testing.assert_allclose(centre_layout("halton", 4, 2), 2 * want - 1, rtol=0, atol=1e-15)
+
+
+def test_random_layout_is_seeded_and_in_the_box():
+    a, b = centre_layout("random", 20, 3, seed=1), centre_layout("random", 20, 3, seed=2)
+    assert a.shape == (20, 3) and np.all(np.abs(a) <= 1) and np.array_equal(a, centre_layout("random", 20, 3, 1))
+    assert not np.array_equal(a, b)
+    assert np.array_equal(centre_layout("lattice", 10, 3), lattice_centres(10, 3))
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+@pytest.mark.parametrize("N", [2, 5, 40])
+@pytest.mark.parametrize("ranges", [V_RANGE, H_RANGE])
+def test_psi_sq_fast_path_equals_explicit_for_every_layout_and_size(layout, N, ranges):
+    net = FWNN(ranges, N=N, centres=centre_layout(layout, N, len(ranges), seed=3))
+    assert net.N == N and net.centres.shape == (N, len(ranges))
+    for l in samples(ranges, 50, margin=0.3):
+        psi, nphi = explicit_psi(net, l)
+        assert nphi.sum() == pytest.approx(1.0, rel=1e-12)
+        assert net.psi_sq(l) == pytest.approx(float(psi @ psi), rel=1e-11, abs=1e-300)
+
+
+def test_bad_layout():
+    with pytest.raises(ValueError, match="unknown FWNN centre layout 'hex'; allowed: lattice, halton, random"):
+        centre_layout("hex", 10, 1)
+    with pytest.raises(ValueError, match="N >= 2"):
+        centre_layout("halton", 1, 1)

@@ -189,3 +189,32 @@ def test_a_third_law_is_one_registered_class():
             pass
     with pytest.raises(ValueError, match="channel"):
         register_law(type("Bad", (HBAltitude,), {"channel": "roll"}))
+
+
+@pytest.mark.parametrize("kwargs,message", [
+    ({"N": 1}, "gain 'N' must be an integer >= 2, got 1"),
+    ({"N": 2.5}, "gain 'N' must be an integer >= 2, got 2.5"),
+    ({"N": True}, "gain 'N' must be an integer >= 2, got True"),
+    ({"centres": "hex"}, "gain 'centres' must be one of lattice, halton, random, got 'hex'"),
+    ({"centre_seed": -1}, "gain 'centre_seed' must be an integer >= 0, got -1"),
+])
+@pytest.mark.parametrize("channel", ["velocity", "altitude"])
+def test_bad_fwnn_structure_is_one_line(channel, kwargs, message):
+    with pytest.raises(ValueError) as exc:
+        make_law(channel, "hb", DT, **kwargs)
+    assert str(exc.value) == f"{channel} law 'hb': {message}"
+
+
+@pytest.mark.parametrize("layout", ["lattice", "halton", "random"])
+def test_fwnn_size_and_layout_reach_the_network(layout):
+    from hfv_control.fwnn import centre_layout
+
+    for channel, ranges in (("velocity", V_RANGE), ("altitude", H_RANGE)):
+        law = make_law(channel, "hb", DT, N=20.0, centres=layout, centre_seed=4)   # 20.0: a campaign grid value
+        assert law.gains["N"] == 20 and isinstance(law.gains["N"], int)
+        assert np.array_equal(law.net.centres, centre_layout(layout, 20, len(ranges), 4))
+        net = FWNN(ranges, N=20, centres=law.net.centres)
+        z = (7950.0,) if channel == "velocity" else (0.01, 0.03, -0.02)
+        assert law.net.psi_sq(z) == net.psi_sq(z)
+    default = make_law("altitude", "hb", DT)
+    assert default.gains["N"] == 10 and np.array_equal(default.net.centres, FWNN(H_RANGE).centres)

@@ -151,7 +151,8 @@ def _default(path: str) -> float:
 
 def fwnn_size(table, spec: Spec, out: Path) -> list:
     """Tracking error and control-step cost against the FWNN size N, one line per centre
-    layout (the mean over the other axes and samples at each N; bounded runs only)."""
+    layout: the mean over its runs at each N (other axes, e.g. the random layout's seeds, and
+    samples), shaded from their min to max when they differ; bounded runs only."""
     c = columns(table)
     n_col = next(p for p in c if p.startswith("gains.") and p.endswith(".N"))
     lay_col = next((p for p in c if p.startswith("gains.") and p.endswith(".centres")), None)
@@ -165,8 +166,11 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
         for layout in layouts:
             sel = c["bounded"] & (c[lay_col] == layout if lay_col else True)
             Ns = np.array(sorted(set(c[n_col][sel].astype(float))))
-            y = [np.mean(c[metric][sel & (c[n_col] == N)].astype(float)) for N in Ns]
-            ax.plot(Ns, y, marker="o", label=layout)
+            v = [c[metric][sel & (c[n_col] == N)].astype(float) for N in Ns]
+            runs = max(len(x) for x in v)
+            line, = ax.plot(Ns, [x.mean() for x in v], marker="o", label=layout + (f" ({runs} seeds)" if runs > 1 else ""))
+            if runs > 1:
+                ax.fill_between(Ns, [x.min() for x in v], [x.max() for x in v], color=line.get_color(), alpha=0.2)
         ax.axvline(10, color="k", lw=0.6, ls=":")
         ax.set_xscale("log")
         ax.set_xlabel("FWNN rules N (both channels; dotted: the paper's 10)")
