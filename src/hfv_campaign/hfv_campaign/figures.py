@@ -173,6 +173,8 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
                 ax.fill_between(Ns, [x.min() for x in v], [x.max() for x in v], color=line.get_color(), alpha=0.2)
         ax.axvline(10, color="k", lw=0.6, ls=":")
         ax.set_xscale("log")
+        ax.set_xticks(Ns, [f"{N:g}" for N in Ns])
+        ax.minorticks_off()
         ax.set_xlabel("FWNN rules N (both channels; dotted: the paper's 10)")
         ax.set_title(title, fontsize=9)
         ax.grid(alpha=0.3)
