@@ -1,7 +1,7 @@
 """`python scripts/campaign.py SPEC --out DIR [--runs N] [--workers N] [--scheduler ADDRESS]`
 and `python scripts/campaign.py --rerun DIR RUN_ID --bag PATH`.
 
-SPEC is a built-in study (robustness, stability_velocity, stability_altitude) or a YAML
+SPEC is a built-in study (robustness, stability_velocity, stability_altitude, fwnn_size) or a YAML
 file (hfv_campaign.spec). Writes DIR/results.parquet (one row per run) and the figures.
 A bad spec or argument is one line and exit 2, before anything runs; an interrupted
 campaign exits 130 and resumes when started again with the same --out.
