@@ -224,7 +224,8 @@ def test_a_tiny_fwnn_size_campaign_has_the_step_cost_and_its_figure(tmp_path):
     runs = list(expand(spec))
     assert len(runs) == 2 * 2 + 2
     gains = scenario_of(spec, runs[-1]).gains
-    assert all(gains[ch]["hb"] == {"N": 10.0, "centres": "random", "centre_seed": 3.0} for ch in ("velocity", "altitude"))
+    want = {"N": 10.0, "centres": "random", "centre_seed": 3.0}
+    assert gains["velocity"]["hb"] == want and gains["altitude"]["hb"] == want
     out = tmp_path / "out"
     path = tmp_path / "fwnn.yaml"
     path.write_text(yaml.safe_dump(raw))

@@ -168,7 +168,8 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
             Ns = np.array(sorted(set(c[n_col][sel].astype(float))))
             v = [c[metric][sel & (c[n_col] == N)].astype(float) for N in Ns]
             runs = max(len(x) for x in v)
-            line, = ax.plot(Ns, [x.mean() for x in v], marker="o", label=layout + (f" ({runs} seeds)" if runs > 1 else ""))
+            label = layout + (f" ({runs} seeds)" if runs > 1 else "")
+            line, = ax.plot(Ns, [x.mean() for x in v], marker="o", label=label)
             if runs > 1:
                 ax.fill_between(Ns, [x.min() for x in v], [x.max() for x in v], color=line.get_color(), alpha=0.2)
         ax.axvline(10, color="k", lw=0.6, ls=":")

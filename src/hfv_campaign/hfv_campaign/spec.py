@@ -10,8 +10,9 @@ is flown by each pair (paired comparisons). Parameters are dotted paths:
   reference.<channel>.steps.<i>.<start|change|duration>             the command steps
   uncertainty.<start|amplitude|frequency|phase|ramp>                the schedule's numbers
 
-each a number (fixed; a name for a choice gain such as HB's ``centres``), ``{uniform: [lo, hi]}`` (drawn per sample), ``{grid: [v, ...]}``,
-``{linspace: [lo, hi, n]}`` or ``{logspace: [lo, hi, n]}`` (grid axes). ``uncertainty_mode:
+each a number (fixed; a name for a choice gain such as HB's ``centres``), ``{uniform: [lo,
+hi]}`` (drawn per sample), ``{grid: [v, ...]}``, ``{linspace: [lo, hi, n]}`` or
+``{logspace: [lo, hi, n]}`` (grid axes); a gain's values are checked by the law's rule. ``uncertainty_mode:
 independent`` draws the uncertainty's amplitude, frequency and phase once per coefficient
 (hfv_plant.uncertainty overrides) instead of once per run: the run holds them as lists,
 uncertainty.<amplitude|frequency|phase>_i, in UNCERTAIN_COEFFICIENTS order. A law pair may carry a ``vary``
