@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hfv_plant.loop import PlantLoop, departure_verdict, is_last
+from hfv_plant.loop import FALLBACK_HOLD, FALLBACK_RAMP, PlantLoop, departure_verdict, is_last
 from hfv_plant.plant import Plant
 from hfv_plant.rules import ENVELOPE_DEG, clip, diverged, envelope_breach, hold, is_finite, outside_envelope
 from hfv_plant.trim import trim
@@ -91,6 +91,36 @@ def test_a_non_finite_or_missing_command_holds_the_last_good_one_and_a_bad_one_i
     for u in ((0.3, trimmed.delta_e),) * 3:
         x = ref.step(*u).x
     assert r3.x == x and loop.faults == 1 and not loop.over
+
+
+def test_the_fallback_holds_the_last_command_then_ramps_to_the_trim_of_the_condition_at_the_fault(trimmed):
+    """The velocity channel falls back at step 3 of a run off trim: its commands are the last
+    one for FALLBACK_HOLD s, a straight line to the trim Phi at x_3's (V, h) over
+    FALLBACK_RAMP s, then that trim; the altitude channel still takes its own commands.
+    (The open-loop vehicle is unstable in pitch: a few steps are integrated, the rest of the
+    schedule is asked of the rule.)"""
+    rate = 100.0
+    loop = PlantLoop(Plant(rate=rate), steps=1000)
+    loop.reset(trimmed.x, trimmed.u)
+    for _ in range(3):
+        loop.advance(0.3, trimmed.delta_e)
+    x3 = loop.plant.x
+    e = loop.fall_back("velocity", "lost")
+    assert (e.step, e.kind, e.channel) == (3, "fallback", "velocity") and e.detail.startswith("lost: ")
+    fb = loop.fallbacks["velocity"]
+    phi_trim = trim(x3[0], x3[1]).Phi  # independent: a trim of its own at the same condition
+    assert abs(phi_trim - 0.3) > 0.01  # the ramp goes somewhere
+    for k in range(3, 8):
+        r, ev = loop.advance(math.nan, trimmed.delta_e + 1e-4)  # the dead channel's value is ignored: no fault
+        assert ev == [] and r.Phi_applied == fb.command(k) == 0.3 and r.de_applied == trimmed.delta_e + 1e-4
+    assert loop.faults == 0
+    hold, ramp = round(FALLBACK_HOLD * rate), round(FALLBACK_RAMP * rate)
+    u = [fb.command(k) for k in range(3, 3 + hold + ramp + 20)]
+    assert u[:hold + 1] == [0.3] * (hold + 1)
+    mid = hold + ramp // 2
+    assert u[mid] == pytest.approx(0.3 + (phi_trim - 0.3) * (ramp // 2) / ramp, rel=1e-12)
+    assert u[hold + ramp:] == [pytest.approx(phi_trim, rel=1e-12)] * 20
+    assert np.all(np.diff(u) * np.sign(phi_trim - 0.3) >= 0)  # monotone: no overshoot
 
 
 def test_the_run_ends_at_step_n_or_at_the_first_state_outside_the_envelope(trimmed):

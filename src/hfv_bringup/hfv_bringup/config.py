@@ -28,7 +28,7 @@ CLOCK_RATE = 20.0
 
 
 #: --on-fault choices: what the death of a controller while flying does
-ON_FAULT = ("stop", "restart")
+ON_FAULT = ("stop", "restart", "fallback")
 #: The plant's lockstep watchdog (s of wall time without the commands of the step it waits
 #: for): a silent controller ends the run. Far above a step's round trip (about 1 ms) and the
 #: stalls of a loaded machine (tens of ms); with --on-fault restart it must outlast a
@@ -160,8 +160,8 @@ class RunConfig:
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
         self.on_fault = args.on_fault
-        if self.on_fault == "restart" and (self.realtime or self.composed):
-            raise GraphError("--on-fault restart needs lockstep process mode (in realtime the plant would have to "
+        if self.on_fault != "stop" and (self.realtime or self.composed):
+            raise GraphError(f"--on-fault {self.on_fault} needs lockstep process mode (in realtime the plant would have to "
                              "fly a fallback meanwhile: not built yet; --composed has one process)")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
@@ -218,7 +218,7 @@ class RunConfig:
             "plant": {
                 **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
                 "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
-                "autostart": False, "exit_when_done": True,
+                "autostart": False, "exit_when_done": True, "on_fault": self.on_fault,
                 # lockstep watchdog (plant_node): with --on-fault restart, long enough for a restart
                 "command_timeout": RESTART_COMMAND_TIMEOUT if self.on_fault == "restart" else COMMAND_TIMEOUT,
             },

@@ -15,8 +15,10 @@ to be acknowledged), and the recorder last, which drains and closes the bag. On 
 SIGTERM every child gets SIGINT, then SIGTERM, then SIGKILL if it ignores them. Exit
 status: 0 on success, 1 if a node failed (named, with the tail of its stderr),
 contract.EXIT_DEPARTED (3) if the vehicle departed (the verdict is printed and is an Event
-in the bag, which is complete up to the last state), 130/143 if interrupted, 2 for a bad
-command line.
+in the bag, which is complete up to the last state), EXIT_FALLBACK (4) if the run completed
+but a channel was flown by the plant's fallback (--on-fault fallback: a complete bag, but not
+a result of the controller under test, so no script may take it for one), 130/143 if
+interrupted, 2 for a bad command line.
 """
 from __future__ import annotations
 
@@ -40,6 +42,8 @@ from .report import Progress, load_scorer, print_score
 
 READY_TIMEOUT = 60.0
 CONTROLLERS = tuple(f"{ch}_controller" for ch in CHANNELS)
+#: Exit status of a completed run of which a channel was flown by the plant's fallback
+EXIT_FALLBACK = 4
 #: Seconds a child has after SIGINT (then after SIGTERM) before the next signal, when the
 #: run is interrupted or a node failed.
 STOP_GRACE_SIGINT = 10.0
@@ -72,6 +76,8 @@ class Graph:
         self.env = None
         #: nodes that died while flying and were restarted: (child, how it ended, sim time)
         self.replaced = []
+        #: controllers that died while flying with --on-fault fallback (the plant flies their channel)
+        self.fallen = []
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -114,9 +120,14 @@ class Graph:
         always (it continues the same bag: recorder_node continue_bag), a controller with
         --on-fault restart (it rejoins at the step the plant waits for: controller_node rejoin)."""
         for c in list(self.children):
-            if c.alive() or c.signalled is not None:
+            if c.alive() or c.signalled is not None or c in self.fallen:
                 continue
             how = describe_exit(c)
+            if c.name in CONTROLLERS and self.config.on_fault == "fallback":
+                print(f"run_graph: fault: node {c.name} died ({how}) at t = {sim_time:.2f} s; the plant flies its "
+                      "channel by its fallback once its watchdog finds it silent", file=sys.stderr, flush=True)
+                self.fallen.append(c)
+                continue
             if c.name == "recorder":
                 extra = ["-p", "continue_bag:=true"]
             elif c.name in CONTROLLERS and self.config.on_fault == "restart":
@@ -148,7 +159,7 @@ class Graph:
 
     def failed_children(self) -> list:
         return [c for c in self.children if not c.alive() and c.proc.returncode != 0 and c.signalled is None
-                and not c.teardown_timed_out()]
+                and not c.teardown_timed_out() and c not in self.fallen]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT):
         deadline = time.monotonic() + timeout
@@ -217,7 +228,7 @@ class Graph:
             stop_groups(self.children, [["plant"] + data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
-        killed += [c for c, _, _ in self.replaced]
+        killed += [c for c, _, _ in self.replaced] + self.fallen
         return remove_shm_of(killed, self.domain)
 
 
@@ -325,12 +336,20 @@ def run(args: argparse.Namespace) -> int:
     if failed:
         print("run_graph: stopped on a fault: " + "; ".join(f"node {c.name} {describe_exit(c)}" for c in failed)
               + f" (t = {(graph.progress or {}).get('sim_time', 0.0):.2f} s)", file=sys.stderr)
+    fellback = stats.get("fallback") or {}
+    if fellback:
+        dead = "; ".join(f"node {c.name} {describe_exit(c)}" for c in graph.fallen) or "a silent controller"
+        print("run_graph: completed under fallback (exit 4): " + ", ".join(
+            f"{ch} flown by the plant's fallback from step {fb['step']} for {fb['steps']} steps"
+            for ch, fb in fellback.items()) + f", after {dead}", file=sys.stderr)
     if failed or failure:
         return 1
     if verdict:
         return EXIT_DEPARTED
     if graph.interrupted:
         return 130 if graph.interrupted == "SIGINT" else 143
+    if fellback:
+        return EXIT_FALLBACK
     return 0
 
 

@@ -39,7 +39,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
 from hfv_control.run_parameters import declare_run
 from hfv_control.simulator import initial_condition, make_plant
-from hfv_plant.loop import CommandGate, PlantLoop
+from hfv_plant.loop import FALLBACK_LAW, CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_tools import node_runtime as rt
 from hfv_tools.contract import STATE_X_FIELDS
@@ -77,7 +77,9 @@ class PlantNode(Node):
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
-            ("command_timeout", 0.0))}
+            ("command_timeout", 0.0), ("on_fault", "stop"))}
+        #: lockstep watchdog: with 'fallback' a silent channel is flown by the loop's Fallback rule
+        self.on_fault_fallback = p["on_fault"] == "fallback"
         #: lockstep watchdog: s of wall time the plant waits for the commands of a step (0: for ever)
         self.command_timeout = float(p["command_timeout"])
         if p["mode"] not in ("lockstep", "realtime"):
@@ -108,6 +110,8 @@ class PlantNode(Node):
         self.pub_clock = self.create_publisher(ClockMsg, rt.TOPIC_CLOCK, rt.CLOCK_QOS)
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.commands = {"velocity": {}, "altitude": {}}
+        #: channel -> the plant's publisher of its fallback commands (once it fell back)
+        self.fallback_pubs = {}
         self.latest = {"velocity": None, "altitude": None}
         self.subs = [
             self.create_subscription(VelocityCommand, rt.TOPIC_COMMAND["velocity"],
@@ -173,12 +177,39 @@ class PlantNode(Node):
         missing = [ch for ch in ("velocity", "altitude") if k not in self.commands[ch]]
         if not missing:
             return
-        self.failure = (f"watchdog: no {' and no '.join(missing)} command for step {k} (t = {k * self.plant.dt:.6g} s) "
-                        f"within {self.command_timeout:g} s of wall time: {', '.join(f'{ch}_controller' for ch in missing)} "
-                        "silent")
-        self.event("node_fault", self.failure, missing[0], step=k)
+        why = (f"watchdog: no {' and no '.join(missing)} command for step {k} (t = {k * self.plant.dt:.6g} s) "
+               f"within {self.command_timeout:g} s of wall time: {', '.join(f'{ch}_controller' for ch in missing)} "
+               "silent")
+        self.event("node_fault", why, missing[0], step=k)
+        if self.on_fault_fallback:
+            for ch in missing:
+                self._fall_back(ch, why)
+            self._advance_if_complete()
+            return
+        self.failure = why
         self.done = True
         self._finish()
+
+    def _fall_back(self, channel: str, why: str) -> None:
+        """The loop's Fallback rule flies ``channel`` from step k on; the plant publishes each of
+        its commands on the channel's topic (law 'fallback': the per-step mark in the bag). The
+        silent controller's state reader is not waited for at the end."""
+        e = self.loop.fall_back(channel, why)
+        self.event(e.kind, e.detail, e.channel, step=e.step)
+        msg_type = VelocityCommand if channel == "velocity" else AltitudeCommand
+        pub = self.fallback_pubs[channel] = self.create_publisher(msg_type, rt.TOPIC_COMMAND[channel], rt.DATA_QOS)
+        pub_state, n = self.readers_at_end[0]
+        self.readers_at_end[0] = (pub_state, n - 1)
+        self.readers_at_end.append((pub, self.readers_at_end[1][1]))
+
+    def _publish_fallback(self, k: int) -> None:
+        """The fallback commands of step k, as the controllers publish theirs."""
+        for channel, pub in self.fallback_pubs.items():
+            m = VelocityCommand() if channel == "velocity" else AltitudeCommand()
+            rt.set_step_stamp(m.header.stamp, k, self.plant.dt)
+            m.step, m.law = k, FALLBACK_LAW
+            setattr(m, "throttle" if channel == "velocity" else "elevator", self.loop.fallbacks[channel].command(k))
+            pub.publish(m)
 
     # -- publishing -------------------------------------------------------------------------
     def _publish(self, r):
@@ -247,8 +278,8 @@ class PlantNode(Node):
         if sent is not None:
             self.latency[channel].append(now - sent)
             self.latency_by_step.setdefault(step, []).append(now - sent)
-        if not self.started:
-            return
+        if not self.started or channel in self.loop.fallbacks:
+            return  # a fallen channel's controller is not heard again (nor the plant's own fallback)
         current = self.plant.k
         bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime")
         if bad:
@@ -259,12 +290,20 @@ class PlantNode(Node):
             return  # realtime: late, counted at its tick already
         self.commands[channel][step] = msg
         self.latest[channel] = msg
-        if self.mode == "lockstep" and not self.done:
-            if current in self.commands["velocity"] and current in self.commands["altitude"]:
-                self._advance(self.commands["velocity"].pop(current), self.commands["altitude"].pop(current))
+        if self.mode == "lockstep":
+            self._advance_if_complete()
+
+    def _advance_if_complete(self):
+        """Lockstep: step k once each channel has its command of step k (or has fallen back)."""
+        k = self.plant.k
+        if self.done or not all(ch in self.loop.fallbacks or k in self.commands[ch] for ch in self.commands):
+            return
+        self._advance(*(self.commands[ch].pop(k, None) for ch in ("velocity", "altitude")))
 
     def _advance(self, v_msg, a_msg):
-        """Step k under the commands of step k (None: none arrived); the loop's events, then x_{k+1}."""
+        """Step k under the commands of step k (None: none arrived, or fallen back: the loop's
+        Fallback gives it); the loop's events, then x_{k+1}."""
+        self._publish_fallback(self.plant.k)
         r, events = self.loop.advance(None if v_msg is None else v_msg.throttle,
                                       None if a_msg is None else a_msg.elevator,
                                       ("" if v_msg is None else v_msg.law, "" if a_msg is None else a_msg.law))
@@ -307,7 +346,7 @@ class PlantNode(Node):
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
         if self.failure:  # a silent controller's reader may never come back: only the acknowledgements
-            rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+            rt.wait_acked(self._data_pubs())
         else:
             self._wait_for_readers()
         rt.report(rt.DONE, self.get_name(), self.stats())
@@ -325,7 +364,7 @@ class PlantNode(Node):
         Polled: no DDS event says that a reader matched."""
         deadline = time.monotonic() + rt.ACK_TIMEOUT.nanoseconds * 1e-9
         stop = getattr(self, "run_stop", None)
-        pubs = [self.pub_state, self.pub_clock, self.pub_events]
+        pubs = self._data_pubs()
         while True:
             while not self._readers_there():
                 if time.monotonic() > deadline or (stop is not None and stop.requested):
@@ -345,15 +384,20 @@ class PlantNode(Node):
         return {"mode": self.mode, "steps": self.plant.k, "sim_time": sim, "wall_time": wall,
                 "rtf": sim / wall if wall > 0 else 0.0, "late": dict(self.late), "faults": self.loop.faults,
                 "rejected": dict(self.gate.rejected),
+                "fallback": {ch: {"step": fb.step0, "steps": self.plant.k - fb.step0}
+                             for ch, fb in self.loop.fallbacks.items()},
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),
                             "altitude": percentiles(self.latency["altitude"]), "both": percentiles(both)},
                 "failure": self.failure}
 
+    def _data_pubs(self) -> list:
+        return [self.pub_state, self.pub_clock, self.pub_events, *self.fallback_pubs.values()]
+
     def finish(self):
         """After the loop: wait for acks so a recorder gets the last messages."""
-        rt.wait_acked([self.pub_state, self.pub_clock, self.pub_events])
+        rt.wait_acked(self._data_pubs())
 
 
 def main(args=None) -> int:

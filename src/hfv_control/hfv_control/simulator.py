@@ -21,13 +21,14 @@ from functools import lru_cache
 
 import numpy as np
 
-from hfv_plant.loop import PlantLoop
+from hfv_plant.loop import FALLBACK_LAW, PlantLoop
 from hfv_plant.params import load_params
 from hfv_plant.plant import Plant
 from hfv_plant.trim import trim
 
-from .channel import ChannelRunner, Switch
+from .channel import ChannelRunner, ChannelStep, Switch
 from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
+from .laws.base import Command
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
 
@@ -158,14 +159,24 @@ class SimResult:
                 "uncertain": self.phase_errors(split, end) if end > split else None}
 
 
+def _fallen(loop: PlantLoop, channel: str, k: int):
+    """The fallback's command of step k as a channel's output, or None (not fallen back)."""
+    fb = loop.fallbacks.get(channel)
+    if fb is None:
+        return None
+    return ChannelStep(Command(fb.command(k), False, {}), FALLBACK_LAW, None)
+
+
 def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: str | None = None,
              uncertainty: bool | None = None, duration: float | None = None, swaps=None,
              gains: dict | None = None, bag: str | None = None, bag_metadata: dict | None = None,
-             plant_params=None) -> SimResult:
+             plant_params=None, fallback: dict | None = None) -> SimResult:
     """Run the scenario offline. ``swaps``: iterable of Swap or (t, channel, law), replacing
     the scenario's; ``gains``: channel -> law -> {gain: value} overrides; ``bag``: write the
     run to this path (hfv_tools.bag_io) after the loop; ``plant_params``: the plant's model
-    data (default: the shipped data; the laws always use the nominal model of the latter)."""
+    data (default: the shipped data; the laws always use the nominal model of the latter);
+    ``fallback``: channel -> step at which its controller is lost and the plant's fallback
+    rule (hfv_plant.loop.Fallback) gives its commands to the end, as the plant node does."""
     rate = scenario.rate
     dt = 1.0 / rate
     T = scenario.duration if duration is None else float(duration)
@@ -216,10 +227,13 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         if loop.over:
             last_k = n_cmd = k
             break
+        for ch, at in (fallback or {}).items():
+            if at == k:
+                plant_events.append(loop.fall_back(ch, f"{ch} controller lost at step {k} (simulate's fallback)"))
         c0 = clock()
-        cv = vel.step(s, rk)
+        cv = _fallen(loop, "velocity", k) or vel.step(s, rk)
         c1 = clock()
-        ca = alt.step(s, rk)
+        ca = _fallen(loop, "altitude", k) or alt.step(s, rk)
         c2 = clock()
         for ch, c, dtc in (("velocity", cv, c1 - c0), ("altitude", ca, c2 - c1)):
             cmd[ch][k] = c.command.value

@@ -24,6 +24,7 @@ from typing import NamedTuple
 
 from .plant import DivergenceError, Plant, StepResult
 from .rules import envelope_breach, hold, outside_envelope
+from .trim import TrimError, trim
 
 CHANNELS = ("velocity", "altitude")
 
@@ -32,7 +33,7 @@ class LoopEvent(NamedTuple):
     """What the plant reports about a step (an hfv_msgs/Event's fields)."""
 
     step: int
-    kind: str        # 'fault' | 'departure'
+    kind: str        # 'fault' | 'departure' | 'fallback'
     channel: str
     detail: str
 
@@ -61,6 +62,8 @@ class PlantLoop:
         self.faults = 0
         self.verdict = ""
         self.over = False
+        #: channel -> Fallback: the channels whose commands the fallback rule gives
+        self.fallbacks = {}
 
     def reset(self, x0, held) -> StepResult:
         """x_0, held by ``held`` (Phi, delta_e) before t = 0: also the first 'last good' commands."""
@@ -90,8 +93,8 @@ class PlantLoop:
         events = []
         if self.over:
             return None, events
-        u = (self._command("velocity", Phi, laws[0], k, events),
-             self._command("altitude", delta_e, laws[1], k, events))
+        u = tuple(self.fallbacks[ch].command(k) if ch in self.fallbacks else self._command(ch, v, law, k, events)
+                  for ch, v, law in zip(CHANNELS, (Phi, delta_e), laws))
         try:
             r = self.plant.step(*u)
         except DivergenceError as exc:
@@ -100,6 +103,19 @@ class PlantLoop:
             return None, events
         self._check_end(r, events)
         return r, events
+
+    def fall_back(self, channel: str, cause: str) -> LoopEvent:
+        """From the step the plant is at on, ``channel``'s commands are the Fallback rule's
+        (its trim command at the V, h of the current state, within the actuator limits); the
+        'fallback' event that says so, with ``cause``."""
+        k, x = self.plant.k, self.plant.x
+        try:  # the controllers' nominal model: the plant side knows no better than they do
+            u = trim(float(x[0]), float(x[1]), limits=self.plant.limits).u[CHANNELS.index(channel)]
+            note = ""
+        except TrimError as exc:  # no trim within the limits there: hold the last command
+            u, note = self.last_good[channel], f" (no trim at the fault: {exc}; the last command held instead)"
+        fb = self.fallbacks[channel] = Fallback(channel, k, self.last_good[channel], u, self.plant.rate)
+        return LoopEvent(k, "fallback", channel, f"{cause}: {fb.describe()}{note}")
 
     def _check_end(self, r: StepResult, events: list | None = None) -> None:
         if is_last(r.step, r.alpha, r.x[2], r.x[3], self.steps):
@@ -147,3 +163,47 @@ class CommandGate:
         self.rejected[kind] += 1
         return kind
 
+
+
+#: The law name of the fallback's commands (the plant publishes them: the per-step mark)
+FALLBACK_LAW = "fallback"
+#: The fallback rule's times (s of sim time): hold, then ramp (Fallback)
+FALLBACK_HOLD = 1.0
+FALLBACK_RAMP = 5.0
+
+
+class Fallback:
+    """The safe command the plant applies on a channel whose controller died or went silent.
+
+    The rule: hold the last command the plant applied on that channel for FALLBACK_HOLD s,
+    then ramp linearly over FALLBACK_RAMP s to the channel's trim command u_trim of the
+    flight condition at the fault (trim at the V, h of the state then, level flight:
+    hfv_plant.trim, computed once, by the caller), and hold u_trim to the end. Why:
+    the last command answered a state next to the current one, so for a moment it is the
+    best estimate of what keeps the vehicle where it is; held for long without feedback it
+    drives the vehicle off (it was not an equilibrium input), whereas the trim input is the
+    open-loop equilibrium of the condition the vehicle is in. A ramp, not a jump, so the
+    change excites neither the actuator limits nor the flexible modes. The other channel's
+    controller, alive, keeps closing its loop. Only the channel that fell back is affected;
+    it stays in fallback to the end (rejoining is ``--on-fault restart``'s job).
+    """
+
+    def __init__(self, channel: str, step: int, last: float, trim_command: float, rate: float,
+                 hold_s: float = FALLBACK_HOLD, ramp_s: float = FALLBACK_RAMP):
+        self.channel, self.step0, self.last, self.trim = channel, step, float(last), float(trim_command)
+        self.hold_steps = int(round(hold_s * rate))
+        self.ramp_steps = max(1, int(round(ramp_s * rate)))
+        self.steps = 0
+
+    def command(self, step: int) -> float:
+        """The fallback command of ``step`` (>= the step the fallback began at)."""
+        n = step - self.step0 - self.hold_steps
+        if n <= 0:
+            return self.last
+        if n >= self.ramp_steps:
+            return self.trim
+        return self.last + (self.trim - self.last) * (n / self.ramp_steps)
+
+    def describe(self) -> str:
+        return (f"{self.channel} fallback from step {self.step0}: hold {self.last!r} for {self.hold_steps} steps, "
+                f"ramp over {self.ramp_steps} steps to the trim command {self.trim!r}, hold it to the end")
