@@ -76,6 +76,8 @@ class Graph:
         self.env = None
         #: nodes that died while flying and were restarted: (child, how it ended, sim time)
         self.replaced = []
+        #: HFV_DONE payloads of the controllers (their rejected inputs)
+        self.controller_done = {}
         #: controllers that died while flying with --on-fault fallback (the plant flies their channel)
         self.fallen = []
 
@@ -92,6 +94,8 @@ class Graph:
                 scheduling.apply_one(child, self.config)  # a restarted node, once its endpoints match
         elif kind == DONE and name == "plant":
             self.done = json.loads(payload)
+        elif kind == DONE and name in CONTROLLERS:
+            self.controller_done[name] = json.loads(payload)
         elif kind == PROGRESS and name == "plant":
             self.progress = json.loads(payload)
         elif kind == FOXGLOVE_URL:
@@ -315,6 +319,10 @@ def run(args: argparse.Namespace) -> int:
               f"p99 {lat['p99'] * 1e3:.2f} ms, max {lat['max'] * 1e3:.2f} ms; late commands "
               f"{stats['late']['velocity']} velocity, {stats['late']['altitude']} altitude; faults {stats['faults']}; rejected commands "
               + (", ".join(f"{n} {kind}" for kind, n in stats.get("rejected", {}).items() if n) or "none"))
+    rejected_inputs = [f"{n} {what} ({name})" for name, done in sorted(graph.controller_done.items())
+                       for what, n in done.get("rejected", {}).items() if n]
+    if rejected_inputs:
+        print("run_graph: rejected inputs: " + ", ".join(rejected_inputs))
     if stats and graph.cpu_flight and stats["wall_time"] > 0:
         print("run_graph: CPU while flying (share of one core): " + ", ".join(
             f"{name} {cpu / stats['wall_time'] * 100:.0f}%" for name, cpu in graph.cpu_flight.items()))

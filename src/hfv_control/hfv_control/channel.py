@@ -13,6 +13,12 @@
   before ``new.step(x_k, r_k)``; each switch is reported with the commands either side.
 
 The simulator holds one per channel; so does each controller node; replay's --rerun too.
+
+``check_input`` is the rule for what a law may be fed at all: a state or a reference with
+a non-finite field, or one outside the model's domain, is rejected before any law (or its
+adaptive estimate) sees it. The controller nodes apply it to every message that arrives
+(from the plant, the reference node or a foreign publisher); the simulator's inputs are
+the loop's own, which ends the run before a state leaves the domain (hfv_plant.loop).
 """
 from __future__ import annotations
 
@@ -24,6 +30,27 @@ from hfv_plant.rules import is_finite
 
 from .laws import PlantState, ReferenceSample, available_laws
 from .laws.base import Command
+
+
+#: Kinds of state or reference a controller rejects before its law (check_input)
+REJECTED_INPUT_KINDS = ("non_finite", "out_of_range")
+#: Fields a plant may leave NaN (it does not report the inputs that held x_0): law_state
+#: replaces them, so they are not rejected
+_MAY_BE_NAN = frozenset({"Phi_applied", "delta_e_applied"})
+
+
+def check_input(sample) -> tuple[str, str]:
+    """('', '') for a PlantState or ReferenceSample a law may see, else (kind, why):
+    ``non_finite`` (NaN or inf in any field), ``out_of_range`` (step < 0, or V <= 0: outside
+    the model's domain, hfv_plant.rules.diverged; a speed reference <= 0 likewise)."""
+    for name, v in zip(sample._fields, sample):
+        if name not in _MAY_BE_NAN and not is_finite(float(v)):
+            return "non_finite", f"{name} = {v!r}"
+    if sample.step < 0:
+        return "out_of_range", f"step = {sample.step} < 0"
+    if not sample.V > 0.0:
+        return "out_of_range", f"V = {sample.V!r} <= 0"
+    return "", ""
 
 
 class Switch(NamedTuple):

@@ -29,7 +29,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityCommand
-from hfv_control.channel import ChannelRunner
+from hfv_control.channel import REJECTED_INPUT_KINDS, ChannelRunner, check_input
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
 from hfv_control.simulator import initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
@@ -111,6 +111,8 @@ class ControllerNode(Node):
                                     functools.partial(initial_inputs, self.scenario))
         self.states = {}
         self.refs = {}
+        #: rejected inputs (check_input) per message and kind, reported at the end
+        self.rejected = {f"{what} {kind}": 0 for what in ("state", "reference") for kind in REJECTED_INPUT_KINDS}
         self.field = COMMAND_FIELD[ch]
         self.diag_fields = DIAGNOSTICS[ch]
         self.msg_type = COMMAND_TYPE[ch]
@@ -169,7 +171,19 @@ class ControllerNode(Node):
         return SetParametersResult(successful=True)
 
     # -- data -----------------------------------------------------------------------------------
+    def _rejected(self, what: str, msg, sample) -> bool:
+        """check_input's verdict on an arriving message: a rejected one is counted, reported
+        (Event 'bad_message') and dropped; True if so."""
+        kind, why = check_input(sample)
+        if not kind:
+            return False
+        self.rejected[f"{what} {kind}"] += 1
+        self._event(msg, "bad_message", f"{kind} {what} for step {msg.step} ({why}): rejected, not fed to the law")
+        return True
+
     def _on_state(self, msg: State):
+        if self._rejected("state", msg, plant_state(msg, self.dt)):
+            return
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
             if self.newest is None or msg.step > self.newest.step:
                 self.newest, self.newest_at = msg, time.monotonic()
@@ -178,6 +192,8 @@ class ControllerNode(Node):
         self._compute()
 
     def _on_reference(self, msg: Reference):
+        if self._rejected("reference", msg, reference_sample(msg, self.dt)):
+            return
         self.refs[msg.step] = msg
         if msg.step in self.states:
             self._compute()
@@ -212,7 +228,7 @@ class ControllerNode(Node):
         if out.switch is not None:
             self._switch_event(m, out.switch)
 
-    def _event(self, m: State, kind: str, detail: str, **fields) -> None:
+    def _event(self, m, kind: str, detail: str, **fields) -> None:
         e = Event()
         e.header.stamp = m.header.stamp
         e.step = m.step
@@ -230,5 +246,7 @@ class ControllerNode(Node):
                     command_before=sw.command_before, command_after=sw.command_after)
 
     def finish(self):
-        """After the loop: wait for acks so a recorder gets the last commands and events."""
+        """After the loop: wait for acks so a recorder gets the last commands and events; then
+        ``HFV_DONE <node> {"rejected": ...}`` for run_graph's report."""
         rt.wait_acked([self.pub_command, self.pub_events])
+        rt.report(rt.DONE, self.get_name(), {"rejected": self.rejected})

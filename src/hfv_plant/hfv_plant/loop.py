@@ -175,7 +175,8 @@ FALLBACK_RAMP = 5.0
 class Fallback:
     """The safe command the plant applies on a channel whose controller died or went silent.
 
-    The rule: hold the last command the plant applied on that channel for FALLBACK_HOLD s,
+    The rule: hold the last command the plant integrated on that channel (before its limits,
+    which still apply) for FALLBACK_HOLD s,
     then ramp linearly over FALLBACK_RAMP s to the channel's trim command u_trim of the
     flight condition at the fault (trim at the V, h of the state then, level flight:
     hfv_plant.trim, computed once, by the caller), and hold u_trim to the end. Why:
