@@ -1,6 +1,8 @@
-"""Bad commands: the plant's CommandGate (hfv_plant.loop) alone, and against the real graph
-with a foreign publisher in the domain: each rejected command is never integrated, counted
-per kind, recorded as a 'bad_message' event and reported at the end."""
+"""Bad commands, states and references: the plant's CommandGate (hfv_plant.loop) and the
+controllers' check_input (hfv_control.channel) alone, and against the real graph with a
+foreign publisher in the domain: each rejected message is never integrated nor fed to a
+law, counted per kind, recorded as a 'bad_message' event and reported at the end."""
+import math
 import os
 import subprocess
 import sys
@@ -10,6 +12,34 @@ from hfv_plant.loop import CommandGate
 from faults.harness import WAIT, Graph, bag_messages
 from ros.graph_support import kill_group
 from ros.support import require_ros
+
+
+def send_foreign(g: Graph, script: str, at: float) -> None:
+    """tests/faults/SCRIPT in the graph's domain, sending once sim time reaches ``at``."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(g.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / script), repr(at)], env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        out, err = foreign.communicate(timeout=WAIT)
+    finally:
+        kill_group(foreign)
+    assert "SENT" in out, err
+
+
+def test_check_input_rejects_non_finite_and_out_of_domain_states_and_references():
+    from hfv_control.channel import check_input
+    from hfv_control.laws import PlantState, ReferenceSample
+
+    s = PlantState(3, 0.03, 7846.4, 85000.0, 0.0, 0.03, 0.0, 1.0, 0.0, 1.0, 0.0, 0.03, 2000.0, 1.0, 0.2, 0.1)
+    r = ReferenceSample(3, 0.03, 7846.4, 0.0, 0.0, 85000.0, 0.0, 0.0, 0.0, 0.0)
+    assert check_input(s) == check_input(r) == ("", "")
+    assert check_input(s._replace(Phi_applied=math.nan, delta_e_applied=math.nan)) == ("", "")  # not reported
+    assert check_input(s._replace(Q=math.inf)) == ("non_finite", "Q = inf")
+    assert check_input(s._replace(V=math.nan))[0] == "non_finite"
+    assert check_input(s._replace(V=-1.0)) == ("out_of_range", "V = -1.0 <= 0")
+    assert check_input(s._replace(step=-1))[0] == "out_of_range"
+    assert check_input(r._replace(h_dot=-math.inf)) == ("non_finite", "h_dot = -inf")
+    assert check_input(r._replace(V=0.0))[0] == "out_of_range"
 
 
 def test_the_gate_keeps_one_command_per_step_the_plant_waits_for():
@@ -29,14 +59,7 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     from ros.bag_compare import by_step
 
     g = Graph(tmp_path, "--duration", "40")
-    env = dict(os.environ, ROS_DOMAIN_ID=str(g.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / "foreign_commands.py"), "5.0"], env=env,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
-    try:
-        out, err = foreign.communicate(timeout=WAIT)
-    finally:
-        kill_group(foreign)
-    assert "SENT" in out, err
+    send_foreign(g, "foreign_commands.py", 5.0)
     assert g.finish() == 0, g.text()
     flew = next(line for line in g.text("stdout").splitlines() if line.startswith("run_graph: flew"))
     assert flew.endswith("rejected commands 1 future, 1 stale"), flew
@@ -45,3 +68,27 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     assert all(e.source == "plant" and e.channel == "altitude" for e in bad)
     simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
     assert by_step(g.bag)["/hfv/state"] == by_step(tmp_path / "sim")["/hfv/state"]  # nothing of them integrated
+
+
+def test_foreign_bad_states_and_references_are_rejected_by_both_controllers_and_change_nothing(tmp_path):
+    require_ros()
+    from hfv_control.scenario import load_scenario
+    from hfv_control.simulator import simulate
+    from ros.bag_compare import by_step, differences
+
+    g = Graph(tmp_path, "--duration", "40")
+    send_foreign(g, "foreign_inputs.py", 5.0)
+    assert g.finish() == 0, g.text()
+    out = g.text("stdout")
+    assert "rejected commands none" in out  # no law answered a foreign state
+    line = next(x for x in out.splitlines() if x.startswith("run_graph: rejected inputs: "))
+    for node in ("altitude_controller", "velocity_controller"):
+        for what in ("state non_finite", "state out_of_range", "reference non_finite"):
+            assert f"1 {what} ({node})" in line, line
+    bad = [e for e in bag_messages(g.bag)["/hfv/events"] if e.kind == "bad_message"]
+    assert sorted((e.source, e.step, e.detail.split()[0]) for e in bad) == sorted(
+        (f"{ch}_controller", step, kind) for ch in ("velocity", "altitude")
+        for step, kind in ((3900, "non_finite"), (3901, "out_of_range"), (3902, "non_finite")))
+    simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
+    # the foreign messages are in the bag too (all traffic); the real ones of their steps came later
+    assert differences(by_step(g.bag), by_step(tmp_path / "sim")) == []
