@@ -21,24 +21,36 @@ FUTURE_STEP = 10**9
 STALE_STEP = 0
 
 
+def wait_until(node: Node, at: float, pubs, readers: int) -> float:
+    """Spin until sim time reaches ``at`` and each of ``pubs`` has ``readers`` readers; the sim time."""
+    now = []
+    node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
+    while not (now and now[-1] >= at and all(p.get_subscription_count() >= readers for p in pubs)):
+        rclpy.spin_once(node, timeout_sec=0.05)
+    return now[-1]
+
+
+def sent(node: Node, pubs, t: float) -> int:
+    """Once every reader has acknowledged: ``SENT t`` and the node's end."""
+    for p in pubs:
+        p.wait_for_all_acked(Duration(seconds=30))
+    print(f"SENT {t:.6f}", flush=True)
+    node.destroy_node()
+    rclpy.try_shutdown()
+    return 0
+
+
 def main() -> int:
     at = float(sys.argv[1])
     rclpy.init()
     node = Node("foreign_commands")
     pub = node.create_publisher(AltitudeCommand, "/hfv/altitude/command", RELIABLE)
-    now = []
-    node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
-    while not (now and now[-1] >= at and pub.get_subscription_count() >= 2):  # the plant and the recorder
-        rclpy.spin_once(node, timeout_sec=0.05)
+    t = wait_until(node, at, [pub], 2)  # the plant and the recorder
     for step in (FUTURE_STEP, STALE_STEP):
         msg = AltitudeCommand()
         msg.step, msg.elevator, msg.law = step, 0.5, "foreign"
         pub.publish(msg)
-    pub.wait_for_all_acked(Duration(seconds=30))
-    print(f"SENT {now[-1]:.6f}", flush=True)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return sent(node, [pub], t)
 
 
 if __name__ == "__main__":

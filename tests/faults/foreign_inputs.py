@@ -8,19 +8,16 @@ import math
 import sys
 
 import rclpy
-from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rosgraph_msgs.msg import Clock
 
+from foreign_commands import sent, wait_until  # the same directory: on sys.path when run as a script
 from hfv_msgs.msg import Reference, State
 
 #: TRANSIENT_LOCAL: the controllers' reference readers are TRANSIENT_LOCAL (a VOLATILE writer
 #: would not match them); VOLATILE readers match it too
 OFFERED = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
-BEST_EFFORT = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.BEST_EFFORT,
-                         durability=DurabilityPolicy.VOLATILE)
 #: far ahead of the flight when sent (t = 5 s of a 40 s run): the real messages of these
 #: steps come later and replace nothing
 STEPS = {"nan_state": 3900, "negative_state": 3901, "inf_reference": 3902}
@@ -33,11 +30,8 @@ def main() -> int:
     node = Node("foreign_inputs")
     pub_state = node.create_publisher(State, "/hfv/state", OFFERED)
     pub_ref = node.create_publisher(Reference, "/hfv/reference", OFFERED)
-    now = []
-    node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
-    pubs = (pub_state, pub_ref)
-    while not (now and now[-1] >= at and all(p.get_subscription_count() >= READERS for p in pubs)):
-        rclpy.spin_once(node, timeout_sec=0.05)
+    pubs = [pub_state, pub_ref]
+    t = wait_until(node, at, pubs, READERS)
     for step, velocity in ((STEPS["nan_state"], math.nan), (STEPS["negative_state"], -1.0)):
         s = State()
         s.step, s.velocity, s.altitude, s.dynamic_pressure = step, velocity, 85000.0, 2000.0
@@ -45,12 +39,7 @@ def main() -> int:
     r = Reference()
     r.step, r.velocity, r.altitude, r.altitude_dot = STEPS["inf_reference"], 7846.4, 85000.0, math.inf
     pub_ref.publish(r)
-    for p in pubs:
-        p.wait_for_all_acked(Duration(seconds=30))
-    print(f"SENT {now[-1]:.6f}", flush=True)
-    node.destroy_node()
-    rclpy.try_shutdown()
-    return 0
+    return sent(node, pubs, t)
 
 
 if __name__ == "__main__":
