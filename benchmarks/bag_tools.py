@@ -25,6 +25,7 @@ from benchmarks._support import use_sources  # noqa: E402
 
 use_sources("hfv_tools")
 
+from hfv_control import scoring  # noqa: E402
 from hfv_tools import bag_io, score, synthetic  # noqa: E402
 
 
@@ -51,7 +52,7 @@ def _writer(tmp: Path, n: int) -> dict:
 def _decoding(n: int = 5000) -> dict:
     store = bag_io.typestore()
     data = bag_io.serialize("/hfv/state", 1, synthetic.signals(7, 100.0, 50.0)["/hfv/state"])
-    reader = bag_io.FieldReader("hfv_msgs/msg/State", score.STATE_FIELDS)
+    reader = bag_io.FieldReader("hfv_msgs/msg/State", scoring.STATE_FIELDS)
     start = time.perf_counter()
     for _ in range(n):
         store.deserialize_cdr(data, "hfv_msgs/msg/State")

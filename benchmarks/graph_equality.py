@@ -24,8 +24,9 @@ def check(law: str, tmp: Path) -> dict:
 
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
 
-    simulate(load_scenario(), law, law, bag=str(tmp / f"sim_{law}"))
+    write_bag(simulate(load_scenario(), law, law), str(tmp / f"sim_{law}"))
     sim = by_step(tmp / f"sim_{law}")
     out = {}
     for mode in ("process", "composed"):

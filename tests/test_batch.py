@@ -22,7 +22,7 @@ from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import load_params
 from hfv_plant.uncertainty import Uncertainty, eq60_factor
-from hfv_tools.score import score_result
+from hfv_control.scoring import score_result
 
 SC = load_scenario()
 REL = 1e-12

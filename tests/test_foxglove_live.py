@@ -134,10 +134,11 @@ def test_replay_serves_a_recorded_bag_with_the_derived_signals(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
     from ros.foxglove_client import FoxgloveClient
     from ros.support import ros_env
 
-    simulate(load_scenario(), duration=1.0, bag=str(tmp_path / "sim"))
+    write_bag(simulate(load_scenario(), duration=1.0), str(tmp_path / "sim"))
     proc = start_script("replay_bag.py", str(tmp_path / "sim"), "--rate", "4", "--foxglove", "0", "--foxglove-wait",
                         env=ros_env())
     try:

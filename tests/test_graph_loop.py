@@ -13,7 +13,7 @@ from ros.support import require_ros
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "src" / "hfv_control" / "hfv_control" / "scenarios" / "paper.yaml"
-EXIT_DEPARTED = 3  # hfv_tools.contract.EXIT_DEPARTED, written out: the test checks the number
+EXIT_DEPARTED = 3  # hfv_runtime.contract.EXIT_DEPARTED, written out: the test checks the number
 
 
 def _scenario(tmp_path, name, **changes) -> Path:

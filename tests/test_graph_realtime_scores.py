@@ -26,13 +26,14 @@ def test_realtime_scores_equal_lockstep_within_the_stated_tolerance(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
     from hfv_tools.score import score_bag
 
     res = run_script("run_graph.py", "--realtime", "--rate-factor", "2", "--duration", "8", "--bag",
                      str(tmp_path / "rt"), "--quiet", "--stats-json", str(tmp_path / "stats.json"), timeout=120)
     assert res.returncode == 0, res.stderr
     late = json.loads((tmp_path / "stats.json").read_text())["plant"]["late"]
-    simulate(load_scenario(), duration=8.0, bag=str(tmp_path / "lockstep"))  # = the lockstep graph, bit for bit
+    write_bag(simulate(load_scenario(), duration=8.0), str(tmp_path / "lockstep"))  # = the lockstep graph, bit for bit
     rt, ls = score_bag(tmp_path / "rt"), score_bag(tmp_path / "lockstep")
     assert rt["states"] == ls["states"] == 801
     for path, floor in TOLERANCE.items():

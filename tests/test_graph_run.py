@@ -28,8 +28,9 @@ def _messages(bag):
 def _simulate(bag, duration, swaps):
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
 
-    simulate(load_scenario(), duration=duration, swaps=swaps, bag=str(bag))
+    write_bag(simulate(load_scenario(), duration=duration, swaps=swaps), str(bag))
 
 
 @pytest.fixture(scope="module")
@@ -170,7 +171,7 @@ def _teardown_child(tmp_path, after_finished: str):
     from hfv_bringup.processes import Child, child_env
 
     graph = Graph(None, 0, tmp_path, quiet=True)
-    code = ("from hfv_tools import node_runtime as rt\n"
+    code = ("from hfv_runtime import node_runtime as rt\n"
             "rt.TEARDOWN_TIMEOUT = 0.5\n"
             "rt.guard_teardown(['node'])\n" + after_finished)
     t0 = time.monotonic()

@@ -163,7 +163,7 @@ def test_transmission_zeros_textbook():
 
 
 def test_pole_zero_png(tp, tmp_path):
-    from hfv_plant.polezero import plot_pole_zero
+    from hfv_tools.polezero import plot_pole_zero
     out = plot_pole_zero(tp, tmp_path / "pz.png")
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20000

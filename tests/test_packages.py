@@ -1,8 +1,11 @@
-"""The package dependency DAG: hfv_msgs <- hfv_tools <- hfv_plant <- hfv_control <- hfv_campaign <- hfv_bringup.
+"""The package dependency DAG:
+hfv_msgs <- hfv_runtime <- hfv_plant <- hfv_control <- hfv_tools <- hfv_campaign <- hfv_bringup.
 
 Every module's imports (also those inside functions) are read with ast: a package imports
 only packages below it, and its package.xml lists every ROS package and Python library it
 imports (libraries without a rosdep key, installed by pip, are named in a comment there).
+The node side (the contract and node runtime, the pure cores, the nodes) neither imports nor
+depends on, directly or through another hfv package, a bag, plotting or analysis library.
 """
 import ast
 import sys
@@ -12,7 +15,11 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
-ORDER = ("hfv_msgs", "hfv_tools", "hfv_plant", "hfv_control", "hfv_campaign", "hfv_bringup")
+ORDER = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign", "hfv_bringup")
+#: What the plant and controller nodes run from (hfv_control holds the nodes)
+NODE_SIDE = ("hfv_runtime", "hfv_plant", "hfv_control")
+#: Libraries of the bag/analysis side that the node side must not pull in
+ANALYSIS_ONLY = {"matplotlib", "rosbags", "mcap", "foxglove", "dask", "distributed", "pyarrow", "tqdm"}
 #: import name -> package.xml key (ROS packages are keyed by their own name)
 ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
           "matplotlib": "python3-matplotlib"}
@@ -36,6 +43,17 @@ def exec_depends(pkg: str) -> set:
     return {e.text for e in ET.parse(SRC / pkg / "package.xml").getroot().iter("exec_depend")}
 
 
+def hfv_closure(pkg: str) -> set:
+    """pkg and every hfv package it depends on (package.xml), transitively."""
+    seen, todo = set(), [pkg]
+    while todo:
+        p = todo.pop()
+        if p not in seen:
+            seen.add(p)
+            todo += [d for d in exec_depends(p) if d in ORDER]
+    return seen
+
+
 @pytest.mark.parametrize("pkg", ORDER[1:])
 def test_imports_follow_the_dag(pkg):
     below = set(ORDER[:ORDER.index(pkg)])
@@ -54,6 +72,17 @@ def test_package_xml_lists_every_import(pkg):
     text = (SRC / pkg / "package.xml").read_text()
     for lib in names & PIP_ONLY:
         assert lib in text and "pip" in text, f"{pkg}/package.xml: say that {lib} comes from pip"
+
+
+@pytest.mark.parametrize("pkg", NODE_SIDE)
+def test_the_node_side_pulls_in_no_bag_or_plotting_library(pkg):
+    closure = hfv_closure(pkg) - {"hfv_msgs"}
+    assert closure <= set(NODE_SIDE), f"{pkg} depends on {sorted(closure - set(NODE_SIDE))}"
+    for p in closure:
+        assert not imports_of(p) & ANALYSIS_ONLY, f"{p} imports {sorted(imports_of(p) & ANALYSIS_ONLY)}"
+        listed = exec_depends(p) & {ROSDEP.get(n, n) for n in ANALYSIS_ONLY}
+        text = (SRC / p / "package.xml").read_text()
+        assert not listed and not any(lib in text for lib in ANALYSIS_ONLY), f"{p}/package.xml names an analysis library"
 
 
 def test_every_package_is_built_by_the_bootstrap():

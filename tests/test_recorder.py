@@ -74,7 +74,8 @@ PUBLISHER = textwrap.dedent("""
 
 LAGGING_RECORDER = textwrap.dedent("""
     import sys, time
-    from hfv_tools import node_runtime, recorder_node
+    from hfv_runtime import node_runtime
+    from hfv_tools import recorder_node
 
     class Stop(node_runtime.Stop):
         made = []

@@ -119,10 +119,11 @@ def sim_bags(tmp_path_factory):
         pytest.skip(missing)
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
 
     tmp = tmp_path_factory.mktemp("sim")
     scenario = load_scenario()
-    simulate(scenario, duration=2.0, swaps=[(1.0, "velocity", "tbc")], bag=str(tmp / "swap"))
+    write_bag(simulate(scenario, duration=2.0, swaps=[(1.0, "velocity", "tbc")]), str(tmp / "swap"))
     # the same run with one recorded throttle command off by 1e-6: a regression to detect
     with bag_io.open_bag(tmp / "swap") as bag, bag_io.BagWriter(tmp / "tampered", bag.metadata) as out:
         for topic, t_ns, msg in bag.messages():

@@ -9,6 +9,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
+from hfv_control import scoring
 from hfv_tools import bag_io, score, synthetic
 
 A_V, A_H = (1.0, 3.0), (10.0, 30.0)  # error amplitudes (nominal, uncertain) of the synthetic runs
@@ -39,7 +40,7 @@ def test_values_match_closed_forms(run100):
     assert r["uncertainty_start"] == 50.0 and r["states"] == 10001
     for channel, (an, au) in (("velocity", A_V), ("altitude", A_H)):
         expected = _closed_form(an, au)
-        for phase in score.PHASES:
+        for phase in scoring.PHASES:
             assert r[channel]["rms_error"][phase] == pytest.approx(expected[phase], rel=1e-9)
         assert r[channel]["max_abs_error"]["nominal"] == pytest.approx(an, rel=1e-9)
         assert r[channel]["max_abs_error"]["uncertain"] == pytest.approx(au, rel=1e-9)
@@ -65,8 +66,8 @@ def test_phase_boundary_from_metadata(tmp_path):
     # nominal k = 0..400: 2 periods plus a zero sample; uncertain k = 401..1000: 3 periods
     assert r["velocity"]["rms_error"]["nominal"] == pytest.approx(math.sqrt(200 / 401), rel=1e-9)
     assert r["velocity"]["rms_error"]["uncertain"] == pytest.approx(3.0 * math.sqrt(0.5), rel=1e-9)
-    assert score.uncertainty_start({}) == 50.0
-    assert score.uncertainty_start({"scenario": {"uncertainty": {"start": 60}}}) == 60.0
+    assert scoring.uncertainty_start({}) == 50.0
+    assert scoring.uncertainty_start({"scenario": {"uncertainty": {"start": 60}}}) == 60.0
 
 
 def test_errors_from_commands_without_references(tmp_path):
@@ -226,16 +227,18 @@ def test_score_result_equals_score_of_its_bag(case, tmp_path):
     phases included)."""
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
 
     sc = load_scenario()
     if case == "swap":
-        res = simulate(sc, duration=60.0, swaps=[(30.0, "altitude", "tbc")], bag=str(tmp_path / "bag"))
+        res = simulate(sc, duration=60.0, swaps=[(30.0, "altitude", "tbc")])
+        write_bag(res, str(tmp_path / "bag"))
     else:
-        res = simulate(sc, duration=20.0, gains={"altitude": {"hb": {"gain_set": "paper"}}},
-                       bag=str(tmp_path / "bag"))
+        res = simulate(sc, duration=20.0, gains={"altitude": {"hb": {"gain_set": "paper"}}})
+        write_bag(res, str(tmp_path / "bag"))
         assert res.diverged
     from_bag = score.score_bag(tmp_path / "bag")
-    mine = score.score_result(res)
+    mine = scoring.score_result(res)
     for r in (from_bag, mine):
         r.pop("bag"), r.pop("metadata")
     _assert_same_score(mine, from_bag)

@@ -8,8 +8,9 @@ import pytest
 
 from hfv_control.laws import PlantState, ReferenceSample
 from hfv_control.scenario import DEFAULT_SCENARIO, Swap, load_scenario
-from hfv_control.simulate_cli import main
+from hfv_tools.simulate_cli import main
 from hfv_control.simulator import initial_inputs, law_factory, simulate
+from hfv_tools.sim_bag import write_bag
 from hfv_plant.plant import Plant
 from hfv_plant.uncertainty import Uncertainty
 
@@ -72,7 +73,8 @@ def test_bag_holds_every_topic(tmp_path):
     from hfv_tools.bag_io import BagReader
 
     path = tmp_path / "run"
-    res = simulate(SC, "hb", "hb", duration=0.5, swaps=[Swap(0.2, "altitude", "tbc")], bag=str(path))
+    res = simulate(SC, "hb", "hb", duration=0.5, swaps=[Swap(0.2, "altitude", "tbc")])
+    write_bag(res, str(path))
     counts, states, alt = {}, [], []
     with BagReader(path).open() as bag:
         for topic, t_ns, msg in bag.messages():

@@ -139,7 +139,7 @@ def test_result_helpers():
 
 def test_cli_json(capsys):
     import json
-    from hfv_plant.trim_cli import main
+    from hfv_tools.trim_cli import main
     assert main(["--V", "7846.4", "--h", "85000", "--json"]) == 0
     r = json.loads(capsys.readouterr().out)
     for key in ("alpha_deg", "delta_e_deg", "Phi", "eta1", "eta2", "residual", "poles", "zeros_delta_e_to_gamma"):
@@ -159,7 +159,7 @@ def test_cli_human_and_errors(capsys, tmp_path):
     import re
 
     from hfv_plant.params import DEFAULT_DATA_FILE
-    from hfv_plant.trim_cli import main
+    from hfv_tools.trim_cli import main
     assert main(["--plot", str(tmp_path / "pz.png")]) == 0
     out = capsys.readouterr().out
     assert "delta_e" in out and "PLACEHOLDERS" in out and "right-half-plane" in out

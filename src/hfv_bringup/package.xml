@@ -14,6 +14,7 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>hfv_msgs</exec_depend>
+  <exec_depend>hfv_runtime</exec_depend>
   <exec_depend>hfv_tools</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>hfv_control</exec_depend>

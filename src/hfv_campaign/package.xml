@@ -7,9 +7,9 @@
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>hfv_tools</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>hfv_control</exec_depend>
+  <exec_depend>hfv_tools</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

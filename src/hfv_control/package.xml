@@ -7,11 +7,13 @@
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
+  <!-- The node side: no bag, plotting or analysis library, here or in what it depends on
+       (tests/test_packages.py); its bags are written by hfv_tools (sim_bag, recorder). -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>hfv_msgs</exec_depend>
-  <exec_depend>hfv_tools</exec_depend>
+  <exec_depend>hfv_runtime</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

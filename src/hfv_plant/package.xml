@@ -3,13 +3,12 @@
 <package format="3">
   <name>hfv_plant</name>
   <version>0.1.0</version>
-  <description>Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization and the plant side of the closed loop (hfv_plant.loop). No ROS: the plant node is hfv_control.plant_node.</description>
+  <description>Parker et al. (2007) flexible hypersonic vehicle model: equations of motion, uncertainty, trim, linearization and the plant side of the closed loop (hfv_plant.loop). No ROS and no plotting: the plant node is hfv_control.plant_node, the pole-zero figure and trim.py are hfv_tools'.</description>
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -15,7 +15,7 @@ setup(
     zip_safe=False,
     maintainer="hfv-ros maintainers",
     maintainer_email="maintainers@hfv-ros.org",
-    description="Bags of hfv-ros runs (recorder node, recovery, scoring, plots) and the runtime the hfv nodes share.",
+    description="Bags and analysis of hfv-ros runs: recorder, recovery, simulator bags, scoring, plots, Foxglove bridge.",
     license="Apache-2.0",
     entry_points={
         "console_scripts": [

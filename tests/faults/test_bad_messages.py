@@ -26,6 +26,7 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     require_ros()
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step
 
     g = Graph(tmp_path, "--duration", "40")
@@ -43,5 +44,5 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     bad = [e for e in bag_messages(g.bag)["/hfv/events"] if e.kind == "bad_message"]
     assert sorted(e.detail.split()[0] for e in bad) == ["future", "stale"]
     assert all(e.source == "plant" and e.channel == "altitude" for e in bad)
-    simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
+    write_bag(simulate(load_scenario(), duration=40.0), str(tmp_path / "sim"))
     assert by_step(g.bag)["/hfv/state"] == by_step(tmp_path / "sim")["/hfv/state"]  # nothing of them integrated

@@ -8,7 +8,7 @@ import rclpy
 from rclpy.node import Node
 
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
-from hfv_tools import node_runtime as rt
+from hfv_runtime import node_runtime as rt
 
 
 def main():

@@ -18,7 +18,7 @@ import traceback
 import rclpy
 from rclpy.signals import SignalHandlerOptions
 
-from hfv_tools import node_runtime as rt
+from hfv_runtime import node_runtime as rt
 
 
 def main(args=None) -> int:

@@ -8,7 +8,7 @@ import re
 import time
 from pathlib import Path
 
-from hfv_tools.contract import CHANNELS, TOPIC_EVENTS, TOPICS
+from hfv_runtime.contract import CHANNELS, TOPIC_EVENTS, TOPICS
 
 from . import foxglove_live
 from .errors import GraphError

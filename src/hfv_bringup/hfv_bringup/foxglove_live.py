@@ -16,7 +16,7 @@ import socket
 import sys
 import time
 
-from hfv_tools.contract import FOXGLOVE_PORT, FOXGLOVE_URL, READY
+from hfv_runtime.contract import FOXGLOVE_PORT, FOXGLOVE_URL, READY
 
 NODE = "foxglove_bridge"
 MODULE = "hfv_tools.foxglove_bridge_node"

@@ -8,7 +8,7 @@ signal escalation (processes), domains and run files (domains), scheduling (sche
 what it prints (report); this module is the run itself.
 
 Sequence: every node prints ``HFV_READY`` once all its endpoints have matched their peers
-(hfv_tools.node_runtime); only then is the plant told ``start`` on its stdin, so no
+(hfv_runtime.node_runtime); only then is the plant told ``start`` on its stdin, so no
 message is lost to discovery. The plant reports progress and ``HFV_DONE``; then the
 reference and the controllers are stopped (their reliable publishers wait for their data
 to be acknowledged), and the recorder last, which drains and closes the bag. On Ctrl-C or
@@ -29,7 +29,7 @@ import threading
 import time
 from pathlib import Path
 
-from hfv_tools.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
+from hfv_runtime.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
 
 from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file

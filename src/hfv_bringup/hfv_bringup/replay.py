@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from hfv_tools.bag_io import BagError, open_bag
-from hfv_tools.contract import (CHANNELS, COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
+from hfv_runtime.contract import (CHANNELS, COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
                                 TOPIC_REFERENCE, TOPIC_STATE, TOPICS)
 
 from . import foxglove_live
@@ -64,7 +64,7 @@ def publish(path, rate: float = 1.0, wait_subscribers: int = 0, wait_timeout: fl
     from rclpy.duration import Duration
     from rclpy.signals import SignalHandlerOptions
 
-    from hfv_tools.node_runtime import qos_profile
+    from hfv_runtime.node_runtime import qos_profile
     from hfv_tools.recorder_node import message_class
 
     stop = []

@@ -61,7 +61,7 @@ def swap(channels, law: str, domain: int, timeout: float, say=print) -> dict:
     from rclpy.signals import SignalHandlerOptions
 
     from hfv_msgs.msg import Event
-    from hfv_tools import node_runtime as rt
+    from hfv_runtime import node_runtime as rt
 
     rclpy.init(domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
     node = rclpy.create_node("swap_controller")

@@ -16,7 +16,8 @@ from pathlib import Path
 
 from hfv_control.simulator import simulate
 from hfv_plant.params import load_params
-from hfv_tools.score import score_result
+from hfv_control.scoring import score_result
+from hfv_tools.sim_bag import write_bag
 
 from .spec import Spec, scenario_of
 
@@ -69,8 +70,10 @@ def fly(spec: Spec, run: dict, bag: str | None = None):
     """Simulate one run (and write its bag at ``bag``); returns the SimResult."""
     scenario = scenario_of(spec, run)
     params = load_params().rigid() if run["plant"] == "rigid" else None
-    return simulate(scenario, plant_params=params, bag=bag,
-                    bag_metadata={"campaign": spec.name, "run_id": run["run_id"], "seed": run["seed"]})
+    res = simulate(scenario, plant_params=params)
+    if bag is not None:
+        write_bag(res, bag, {"campaign": spec.name, "run_id": run["run_id"], "seed": run["seed"]})
+    return res
 
 
 def run_row(spec: Spec, run: dict) -> dict:

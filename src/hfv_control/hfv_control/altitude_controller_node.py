@@ -1,6 +1,6 @@
 """The `altitude_controller` node: the altitude channel's law (see controller_node for the contract)."""
 from hfv_control.controller_node import ControllerNode
-from hfv_tools import node_runtime
+from hfv_runtime import node_runtime
 
 
 class AltitudeControllerNode(ControllerNode):

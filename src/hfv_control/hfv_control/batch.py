@@ -60,12 +60,11 @@ from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty, eq60_factor
 from hfv_plant.backend import NUMPY
-from hfv_tools.bag_io import run_label
-from hfv_tools.score import new_signals, stamp_time, summarize
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
 from .scenario import Scenario
+from .scoring import new_signals, run_label, stamp_time, summarize
 from .simulator import default_params, initial_inputs, initial_state
 
 #: steps buffered before they are folded into the score's running sums

@@ -33,8 +33,8 @@ from hfv_control.channel import ChannelRunner
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
 from hfv_control.simulator import initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
-from hfv_tools import node_runtime as rt
-from hfv_tools.contract import COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS
+from hfv_runtime import node_runtime as rt
+from hfv_runtime.contract import COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS
 
 COMMAND_TYPE = {"velocity": VelocityCommand, "altitude": AltitudeCommand}
 READY_PERIOD = 0.005

@@ -41,8 +41,8 @@ from hfv_control.run_parameters import declare_run
 from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import CommandGate, PlantLoop
 from hfv_plant.params import load_params
-from hfv_tools import node_runtime as rt
-from hfv_tools.contract import STATE_X_FIELDS
+from hfv_runtime import node_runtime as rt
+from hfv_runtime.contract import STATE_X_FIELDS
 
 #: Wall-clock period of the lockstep watchdog's check (command_timeout).
 WATCHDOG_PERIOD = 0.1

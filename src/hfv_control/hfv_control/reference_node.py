@@ -14,8 +14,8 @@ from rclpy.node import Node
 from hfv_msgs.msg import Reference
 from hfv_control.reference import ReferenceGenerator
 from hfv_control.run_parameters import declare_run
-from hfv_tools import node_runtime as rt
-from hfv_tools.contract import REFERENCE_FIELDS
+from hfv_runtime import node_runtime as rt
+from hfv_runtime.contract import REFERENCE_FIELDS
 
 READY_PERIOD = 0.005
 #: Wall-clock period of the look at the sim time. Polling the node's clock (which follows

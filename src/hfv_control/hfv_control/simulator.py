@@ -26,7 +26,7 @@ from hfv_plant.params import load_params
 from hfv_plant.plant import Plant
 from hfv_plant.trim import trim
 
-from .channel import ChannelRunner, Switch
+from .channel import ChannelRunner
 from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
@@ -160,12 +160,11 @@ class SimResult:
 
 def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: str | None = None,
              uncertainty: bool | None = None, duration: float | None = None, swaps=None,
-             gains: dict | None = None, bag: str | None = None, bag_metadata: dict | None = None,
-             plant_params=None) -> SimResult:
+             gains: dict | None = None, plant_params=None) -> SimResult:
     """Run the scenario offline. ``swaps``: iterable of Swap or (t, channel, law), replacing
-    the scenario's; ``gains``: channel -> law -> {gain: value} overrides; ``bag``: write the
-    run to this path (hfv_tools.bag_io) after the loop; ``plant_params``: the plant's model
-    data (default: the shipped data; the laws always use the nominal model of the latter)."""
+    the scenario's; ``gains``: channel -> law -> {gain: value} overrides; ``plant_params``: the plant's model
+    data (default: the shipped data; the laws always use the nominal model of the latter).
+    Its bag: hfv_tools.sim_bag.write_bag(result, path)."""
     rate = scenario.rate
     dt = 1.0 / rate
     T = scenario.duration if duration is None else float(duration)
@@ -248,52 +247,4 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         diagnostics={ch: {k: v[:n_cmd] for k, v in diag[ch].items()} for ch in CHANNELS},
         compute_time={ch: ctime[ch][:n_cmd] for ch in CHANNELS}, events=events, diverged=loop.verdict,
         plant_events=plant_events, faults=loop.faults, wall_time=wall)
-    if bag is not None:
-        write_bag(res, bag, bag_metadata)
     return res
-
-
-def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
-    """All topics of the run (state, reference, both commands, events, /clock) as an hfv bag."""
-    from hfv_tools.bag_io import BagWriter
-    from hfv_tools.contract import (COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
-                                    TOPIC_EVENTS, TOPIC_REFERENCE, TOPIC_STATE)
-
-    sc = res.scenario
-    meta = {"source": "simulator", "mode": "offline", "scenario": sc.source, "scenario_name": sc.name,
-            "rate": sc.rate, "duration": float(res.t[-1]), "laws": dict(res.laws),
-            "swaps": [f"{e['t']:g}:{e['channel']}={e['to_law']}" for e in res.events],
-            "uncertainty": res.uncertainty, "uncertainty_start": sc.uncertainty.start,
-            "diverged": res.diverged}
-    meta.update(metadata or {})
-    ev_at = {}
-    for e in res.events:
-        ev_at.setdefault(e["step"], []).append({
-            "step": e["step"], "source": "simulator", "kind": "switch", "channel": e["channel"],
-            "from_law": e["from_law"], "to_law": e["to_law"], "command_before": e["command_before"],
-            "command_after": e["command_after"], "detail": Switch(**e).detail()})
-    for e in res.plant_events:
-        ev_at.setdefault(e.step, []).append({"step": e.step, "source": "simulator", "kind": e.kind,
-                                             "channel": e.channel, "detail": e.detail})
-    ns = [round(k * 1e9 * res.dt) for k in range(len(res.t))]
-    ncmd = len(res.command["velocity"])
-    with BagWriter(path, meta) as w:
-        for k, t_ns in enumerate(ns):
-            x = res.x[k]
-            w.write(TOPIC_CLOCK, t_ns, {})
-            w.write(TOPIC_STATE, t_ns, {
-                "step": k, **dict(zip(STATE_X_FIELDS, x)), "angle_of_attack": res.alpha[k], "dynamic_pressure": res.qbar[k],
-                "uncertainty_factor": res.factor[k], "throttle_applied": res.Phi_applied[k],
-                "elevator_applied": res.de_applied[k], "throttle_clipped": bool(res.Phi_clipped[k]),
-                "elevator_clipped": bool(res.de_clipped[k])})
-            w.write(TOPIC_REFERENCE, t_ns, {"step": k, **dict(zip(REFERENCE_FIELDS, res.ref[k]))})
-            for ch, topic in TOPIC_COMMAND.items():
-                if k >= ncmd:  # the last state gets no command
-                    break
-                fields = {"step": k, COMMAND_FIELD[ch]: res.command[ch][k], "law": res.law_name[ch][k],
-                          "saturated": bool(res.saturated[ch][k]), "compute_time": res.compute_time[ch][k]}
-                for key, v in res.diagnostics[ch].items():
-                    fields[key] = bool(v[k]) if key == "flight_path_command_clipped" else float(v[k])
-                w.write(topic, t_ns, fields)
-            for e in ev_at.get(k, ()):
-                w.write(TOPIC_EVENTS, t_ns, e)

@@ -1,6 +1,6 @@
 """The `velocity_controller` node: the velocity channel's law (see controller_node for the contract)."""
 from hfv_control.controller_node import ControllerNode
-from hfv_tools import node_runtime
+from hfv_runtime import node_runtime
 
 
 class VelocityControllerNode(ControllerNode):

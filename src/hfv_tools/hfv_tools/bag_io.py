@@ -20,7 +20,7 @@ from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, Qo
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
-from .contract import QOS, TOPICS
+from hfv_runtime.contract import QOS, TOPICS
 
 HFV_TYPES = ("State", "Reference", "VelocityCommand", "AltitudeCommand", "Event")
 STORAGES = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
@@ -305,32 +305,11 @@ def decode_custom_data(custom: dict | None) -> dict:
     return meta
 
 
-def run_label(metadata: dict, fallback: dict | None = None, path=None) -> str:
-    """Short name of a run for legends and tables, from its `laws` metadata.
-
-    `laws` may be a {channel: law} dict or a string; without it, the laws named in the
-    commands (fallback), else the bag's directory name. A run with swaps gets "+swap".
-    """
-    laws = metadata.get("laws") or {k: v for k, v in (fallback or {}).items() if v}
-    if isinstance(laws, dict) and laws:
-        names = {str(v) for v in laws.values()}
-        label = names.pop() if len(names) == 1 else " ".join(
-            f"{'V' if k == 'velocity' else 'h' if k == 'altitude' else k}:{v}" for k, v in sorted(laws.items(),
-                                                                                                  reverse=True))
-    elif isinstance(laws, (list, tuple)) and laws:
-        label = "/".join(map(str, laws))
-    elif laws:
-        label = str(laws)
-    else:
-        label = Path(str(path)).name if path else "run"
-    return label + (" +swap" if metadata.get("swaps") else "")
-
-
 _POLICY = {"history": QosHistory, "reliability": QosReliability, "durability": QosDurability}
 
 
 def _qos_for(topic: str) -> list:
-    """The QoS the graph offers on ``topic`` (hfv_tools.contract.QOS), for the bag's metadata:
+    """The QoS the graph offers on ``topic`` (hfv_runtime.contract.QOS), for the bag's metadata:
     what ``ros2 bag play`` then offers again."""
     infinite = QosTime(sec=2147483647, nsec=4294967295)
     q = QOS[topic]

@@ -39,7 +39,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from . import node_runtime as rt
+from hfv_runtime import node_runtime as rt
 from .bag_io import TOPICS, cdr_stamp_ns
 from .foxglove_view import (DERIVED, MESSAGE_ENCODING, SCHEMA_ENCODING, TOPIC_ADAPTIVE_ESTIMATE,
                             TOPIC_TRACKING_ERROR, DerivedSignals, encode, ros2msg_schema)

@@ -14,8 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .bag_io import BagError, open_bag, run_label
-from .score import uncertainty_start
+from hfv_control.scoring import run_label, uncertainty_start
+
+from .bag_io import BagError, open_bag
 
 DEG = 180.0 / math.pi
 STATE = ("header.stamp.sec", "header.stamp.nanosec", "step", "velocity", "altitude", "flight_path_angle", "pitch",

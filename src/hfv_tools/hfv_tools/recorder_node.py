@@ -40,7 +40,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from . import node_runtime as rt
+from hfv_runtime import node_runtime as rt
 from .bag_continuation import Continuation, disk_index, message_key
 from .bag_io import TOPICS, BagWriter, cdr_stamp_ns
 

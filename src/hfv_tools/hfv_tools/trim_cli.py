@@ -6,9 +6,10 @@ import json
 import math
 import sys
 
-from .linearize import linearize
-from .params import ModelDataError, load_params
-from .trim import TrimError, trim
+from hfv_plant.linearize import linearize
+from hfv_plant.params import ModelDataError, load_params
+from hfv_plant.trim import TrimError, trim
+
 
 PLACEHOLDER_NOTE = ("flexible-mode data (omega, zeta, psi, N fits) are PLACEHOLDERS, not published values; "
                     "eta and the flexible poles/zeros are illustrative")

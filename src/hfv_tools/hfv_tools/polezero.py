@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .linearize import linearize
+from hfv_plant.linearize import linearize
 
 
 def plot_pole_zero(trim_point, path: str | Path) -> Path:

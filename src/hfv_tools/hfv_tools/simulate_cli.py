@@ -8,13 +8,14 @@ import sys
 import time
 from pathlib import Path
 
+from hfv_control.laws import CHANNELS, available_laws
+from hfv_control.scenario import ScenarioError, Swap, load_scenario
+from hfv_control.simulator import initial_inputs, law_factory, simulate
 from hfv_plant.params import ModelDataError
 from hfv_plant.trim import TrimError
-from hfv_tools.contract import EXIT_DEPARTED
+from hfv_runtime.contract import EXIT_DEPARTED
 
-from .laws import CHANNELS, available_laws
-from .scenario import ScenarioError, Swap, load_scenario
-from .simulator import initial_inputs, law_factory, simulate, write_bag
+from .sim_bag import write_bag
 
 REPO = Path(__file__).resolve().parents[3]
 

@@ -1,6 +1,6 @@
 """The graph's contract, written once: topics, message fields per channel, QoS, the
 supervisor's lines, exit statuses. Pure Python (no rclpy): a user, a bag tool or a test
-reads it without ROS; hfv_tools.node_runtime builds the rclpy QoS profiles from QOS.
+reads it without ROS; hfv_runtime.node_runtime builds the rclpy QoS profiles from QOS.
 """
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ _DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "dur
 #: (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
 QOS = {topic: dict(_DATA) for topic in TOPICS}
 
-#: Lines a node prints on stdout for a supervisor (hfv_tools.node_runtime.report)
+#: Lines a node prints on stdout for a supervisor (hfv_runtime.node_runtime.report)
 READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"
 #: The Foxglove bridge's line with the address it serves, and its default port
 FOXGLOVE_URL, FOXGLOVE_PORT = "HFV_FOXGLOVE", 8765

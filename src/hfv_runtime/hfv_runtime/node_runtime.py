@@ -38,7 +38,7 @@ _POLICY = {"history": HistoryPolicy, "reliability": ReliabilityPolicy, "durabili
 
 
 def qos_profile(topic: str) -> QoSProfile:
-    """The rclpy QoSProfile of a topic of the contract (hfv_tools.contract.QOS)."""
+    """The rclpy QoSProfile of a topic of the contract (hfv_runtime.contract.QOS)."""
     q = QOS[topic]
     return QoSProfile(depth=q["depth"], **{key: getattr(enum, q[key].upper()) for key, enum in _POLICY.items()})
 

@@ -1,0 +1,279 @@
+"""Scores of closed-loop runs, pure (no ROS, no bag library): tracking errors, control
+effort, chattering, boundedness, folded into running sums by phase.
+
+Phases: `nominal` is t <= t_u (the uncertainty onset, from the run's metadata, else 50 s),
+`uncertain` is t > t_u, `whole` is the run. Tracking errors are state minus reference at
+the same plant step (the ground truth; the commands' own tracking_error is used only if a
+bag has no references). Total variation sums |u_(k+1) - u_k| over consecutive commands; an
+increment counts in the phase of its later sample, so nominal + uncertain = whole.
+
+``score_result`` scores an in-memory run (SimResult), the batched engine feeds ``Signals``
+itself; the bag scorer (hfv_tools.score.score_bag) reads a bag's fields into the same sums.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+PHASES = ("nominal", "uncertain", "whole")
+DEFAULT_UNCERTAINTY_START = 50.0
+DEG = math.pi / 180.0
+# The "bounded" verdict: every state finite and inside this envelope (a generous box
+# around the paper's flight condition and FWNN input ranges, V 7700-8700 ft/s, |gamma| <=
+# 5 deg, |theta| <= 10 deg, |Q| <= 10 deg/s), and every command finite.
+ENVELOPE = {
+    "velocity": (7000.0, 9500.0),           # ft/s
+    "altitude": (75000.0, 95000.0),         # ft
+    "flight_path_angle": (-10 * DEG, 10 * DEG),  # rad
+    "pitch": (-20 * DEG, 20 * DEG),         # rad
+    "pitch_rate": (-30 * DEG, 30 * DEG),    # rad/s
+    "angle_of_attack": (-15 * DEG, 15 * DEG),  # rad
+}
+STATE_FIELDS = ("header.stamp.sec", "header.stamp.nanosec", "step", "velocity", "altitude", "eta1", "eta2",
+                *[k for k in ENVELOPE if k not in ("velocity", "altitude")])
+REF_FIELDS = ("step", "velocity", "altitude")
+STAMP = ("header.stamp.sec", "header.stamp.nanosec")
+CHANNELS = {"velocity": ("ft/s", "throttle", "/hfv/velocity/command", "-"),
+            "altitude": ("ft", "elevator", "/hfv/altitude/command", "rad")}
+BLOCK = 8192          # rows buffered per signal before a numpy reduction
+MAX_PENDING = 10_000  # unmatched states/references kept while waiting for their partner
+
+
+def _max_abs(old: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """Running max |x| per run that keeps a NaN once it has seen one (a diverged run);
+    ``m`` is the block's max |x| (-inf for a run with no sample in the block)."""
+    return np.where(old != old, old, np.where((m > old) | (m != m), m, old))
+
+
+def stamp_time(step, dt: float):
+    """Time of plant step ``step`` as a bag stamp gives it: ns = round(k 1e9 dt), then
+    sec + nanosec 1e-9 (the scorer's reading of a header), so in-memory scores phase
+    their samples exactly as the bag's do."""
+    ns = np.rint(np.asarray(step, dtype=float) * 1e9 * dt).astype(np.int64)
+    return (ns // 1_000_000_000).astype(float) + (ns % 1_000_000_000).astype(float) * 1e-9
+
+
+class Signals:
+    """Running sums of some signals, by phase, for ``width`` independent runs at once.
+
+    Keeps per signal, phase and run n, sum, sum of squares and max |x|, the total
+    variation of the signals listed in ``tv``, and the first sample outside ``limits``
+    (earliest in time; ties go to the signal listed first). Two ways in, one reduction:
+    ``add(t, columns, mask)`` takes a block of rows for all runs (the batched engine,
+    ``score_result``); ``append(row)``/``flush()`` buffer rows (sec, nanosec, x1, x2, ...)
+    of one run and reduce them every BLOCK rows (the bag scorer).
+    """
+
+    def __init__(self, t_u: float, names: tuple, tv: tuple = (), limits: dict | None = None, width: int = 1):
+        self.t_u, self.names, self.tv, self.limits = t_u, names, tv, limits or {}
+        self.width = width
+        self.rows = []
+        self.append = self.rows.append
+        zeros = lambda: np.zeros(width)  # noqa: E731
+        self.acc = {(name, p): [zeros(), zeros(), zeros(), zeros()] for name in names for p in PHASES[:2]}
+        self.tv_sum = {(name, p): zeros() for name in tv for p in PHASES[:2]}
+        self.last = {}
+        self.t_first = np.full(width, np.nan)
+        self.t_last = np.full(width, np.nan)
+        self.v_t = np.full(width, np.inf)      # time of the first sample outside the limits
+        self.v_what = [None] * width           # (name, value) of that sample
+
+    def flush(self) -> None:
+        if not self.rows:
+            return
+        a = np.array(self.rows, dtype=float)
+        self.rows.clear()
+        self.add(a[:, 0] + a[:, 1] * 1e-9, {name: a[:, j, None] for j, name in enumerate(self.names, 2)})
+
+    def add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None = None) -> None:
+        """Fold a block in: ``t`` (n,) times, ``columns`` name -> (n, width) values,
+        ``mask`` (n, width) True where a run has a sample (None: every run at every row)."""
+        n = t.shape[0]
+        if n == 0:
+            return
+        valid = np.ones((n, self.width), dtype=bool) if mask is None else mask
+        seen = valid.any(axis=0)
+        first = np.argmax(valid, axis=0)
+        lastrow = n - 1 - np.argmax(valid[::-1], axis=0)
+        self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
+        self.t_last = np.where(seen, t[lastrow], self.t_last)
+        nominal = (t <= self.t_u)[:, None]
+        masks = [(phase, rows & valid) for phase, rows in (("nominal", nominal), ("uncertain", ~nominal))
+                 if rows.any()]   # a block within one phase reduces once
+        v_idx, v_name = np.full(self.width, n), [None] * self.width
+        for name in self.names:
+            x = columns[name]
+            for phase, sel in masks:
+                acc = self.acc[name, phase]
+                xs = np.where(sel, x, 0.0)
+                acc[0] += sel.sum(axis=0)
+                acc[1] += xs.sum(axis=0)
+                acc[2] += (xs * xs).sum(axis=0)
+                acc[3] = _max_abs(acc[3], np.where(sel, np.abs(x), -np.inf).max(axis=0))
+            if name in self.tv:
+                prev = self.last.get(name)
+                prev = x[0] if prev is None else prev
+                d = np.abs(np.diff(x, axis=0, prepend=prev[None, :]))
+                self.last[name] = np.array(x[-1])   # a copy: x may be a view of a reused buffer
+                for phase, sel in masks:
+                    self.tv_sum[name, phase] += np.where(sel, d, 0.0).sum(axis=0)
+            if name in self.limits:
+                lo, hi = self.limits[name]
+                bad = ~((x >= lo) & (x <= hi)) & valid   # NaN is outside too
+                idx = np.where(bad.any(axis=0), np.argmax(bad, axis=0), n)
+                for j in np.flatnonzero(idx < v_idx):
+                    v_idx[j], v_name[j] = idx[j], name
+        for j in np.flatnonzero(v_idx < n):
+            tj = float(t[v_idx[j]])
+            if tj < self.v_t[j]:
+                self.v_t[j] = tj
+                self.v_what[j] = (v_name[j], float(columns[v_name[j]][v_idx[j], j]))
+
+    def violation(self, j: int = 0) -> str:
+        """The first sample of run ``j`` outside the limits, as one line ('' if none)."""
+        if self.v_what[j] is None:
+            return ""
+        name, value = self.v_what[j]
+        lo, hi = self.limits[name]
+        return f"{name} = {value:.6g} outside [{lo:.6g}, {hi:.6g}] at t = {self.v_t[j]:.3f} s"
+
+    def count(self, phase: str = "whole", j: int = 0) -> int:
+        return int(sum(self.acc[self.names[0], p][0][j] for p in PHASES[:2] if phase in (p, "whole")))
+
+    def period(self, j: int = 0) -> float:
+        """Mean sample spacing of run ``j`` (0 with fewer than two samples)."""
+        n = self.count(j=j)
+        return float(self.t_last[j] - self.t_first[j]) / (n - 1) if n > 1 else 0.0
+
+    def stat(self, name: str, what: str, j: int = 0) -> dict:
+        """{phase: rms | mean | peak | sum | tv} of one signal of run ``j`` (None for an empty phase)."""
+        out = {}
+        for phase in PHASES:
+            parts = [[float(v[j]) for v in self.acc[name, p]] for p in PHASES[:2] if phase in (p, "whole")]
+            n = sum(x[0] for x in parts)
+            if not n:
+                out[phase] = None
+            elif what == "rms":
+                out[phase] = math.sqrt(sum(x[2] for x in parts) / n)
+            elif what == "mean":
+                out[phase] = sum(x[1] for x in parts) / n
+            elif what == "sum":
+                out[phase] = sum(x[1] for x in parts)
+            elif what == "tv":
+                out[phase] = sum(float(self.tv_sum[name, p][j]) for p in PHASES[:2] if phase in (p, "whole"))
+            else:
+                peaks = [x[3] for x in parts if x[0]]
+                out[phase] = math.nan if any(v != v for v in peaks) else max(peaks)
+        return out
+
+
+def uncertainty_start(metadata: dict) -> float:
+    """t_u from the bag's metadata (top level or inside a scenario dict), else 50 s."""
+    for source in (metadata, metadata.get("scenario") if isinstance(metadata.get("scenario"), dict) else {}):
+        for key in ("uncertainty_start", "uncertainty_onset"):
+            value = source.get(key)
+            if isinstance(value, (int, float)) and math.isfinite(value):
+                return float(value)
+        unc = source.get("uncertainty")
+        if isinstance(unc, dict) and isinstance(unc.get("start"), (int, float)):
+            return float(unc["start"])
+    return DEFAULT_UNCERTAINTY_START
+
+
+def new_signals(t_u: float, width: int = 1) -> tuple:
+    """(states, errors, commands) accumulators of one score, for ``width`` runs: the signals
+    and column names that ``summarize`` reads (errors: channel -> 'error'; commands:
+    channel -> (command field, 'saturated', 'tracking_error'))."""
+    states = Signals(t_u, STATE_FIELDS[2:], limits=ENVELOPE, width=width)
+    errors = {channel: Signals(t_u, ("error",), width=width) for channel in CHANNELS}
+    commands = {channel: Signals(t_u, (command, "saturated", "tracking_error"), tv=(command,), width=width)
+                for channel, (_, command, _, _) in CHANNELS.items()}
+    return states, errors, commands
+
+
+def summarize(t_u: float, states: Signals, errors: dict, commands: dict, laws: dict, events: dict,
+              use_refs: bool = True, j: int = 0) -> dict:
+    """The score of run ``j`` from its accumulators (``new_signals``): every key of
+    score_bag's result but bag, metadata and label."""
+    n_states = states.count(j=j)
+    result = {"uncertainty_start": t_u, "states": n_states, "events": dict(events)}
+    violation = states.violation(j)
+    for channel, (unit, command, _, _) in CHANNELS.items():
+        result[channel] = {"unit": unit, "rms_error": errors[channel].stat("error", "rms", j),
+                           "max_abs_error": errors[channel].stat("error", "peak", j),
+                           "error_source": "state - reference" if use_refs else "command tracking_error"}
+        c = commands[channel]
+        period = c.period(j)
+        tv = c.stat(command, "tv", j)
+        result[command] = {
+            "law": laws.get(channel, ""), "count": c.count(j=j), "rms": c.stat(command, "rms", j),
+            "mean": c.stat(command, "mean", j), "total_variation": tv["whole"], "total_variation_by_phase": tv,
+            "time_saturated": {p: (v * period if v is not None else None)
+                               for p, v in c.stat("saturated", "sum", j).items()},
+        }
+        peak = c.stat(command, "peak", j)["whole"]
+        if not violation and peak is not None and not math.isfinite(peak):
+            violation = f"{command} command not finite"
+    result["flexible"] = {name: states.stat(name, "peak", j) for name in ("eta1", "eta2")}
+    if not violation and any(v is not None and not math.isfinite(v)
+                             for f in result["flexible"].values() for v in f.values()):
+        violation = "flexible state not finite"
+    result["bounded"] = {"ok": n_states > 0 and not violation,
+                         "reason": violation or ("" if n_states else "no states in the bag"),
+                         "envelope": {k: list(v) for k, v in ENVELOPE.items()}}
+    return result
+
+
+def score_result(res, metadata: dict | None = None) -> dict:
+    """The score of an in-memory run (hfv_control.simulator.SimResult): the dict score_bag
+    gives for that run's bag, with ``bag`` None and ``metadata`` the given one (default:
+    the run's laws, swaps and uncertainty onset, which is what the label is made from)."""
+    t_u = float(res.scenario.uncertainty.start)
+    meta = metadata if metadata is not None else {
+        "laws": dict(res.laws), "uncertainty_start": t_u, "diverged": res.diverged,
+        "swaps": [f"{e['t']:g}:{e['channel']}={e['to_law']}" for e in res.events]}
+    states, errors, commands = new_signals(t_u)
+    ns = len(res.t)
+    t = stamp_time(np.arange(ns), res.dt)
+    col = lambda v: np.asarray(v, dtype=float).reshape(-1, 1)  # noqa: E731
+    x = res.x
+    states.add(t, {"step": col(np.arange(ns)), "velocity": col(x[:, 0]), "altitude": col(x[:, 1]),
+                   "eta1": col(x[:, 5]), "eta2": col(x[:, 7]), "flight_path_angle": col(x[:, 2]),
+                   "pitch": col(x[:, 3]), "pitch_rate": col(x[:, 4]), "angle_of_attack": col(res.alpha)})
+    errors["velocity"].add(t, {"error": col(res.V_error)})
+    errors["altitude"].add(t, {"error": col(res.h_error)})
+    laws = {}
+    for channel, (_, command, _, _) in CHANNELS.items():
+        nc = len(res.command[channel])
+        commands[channel].add(t[:nc], {command: col(res.command[channel]), "saturated": col(res.saturated[channel]),
+                                       "tracking_error": col(res.diagnostics[channel]["tracking_error"])})
+        laws[channel] = res.law_name[channel][0] if nc else ""
+    events = {"switch": len(res.events)}
+    for e in res.plant_events:      # the loop's 'fault' and 'departure' Events, as a bag holds them
+        events[e.kind] = events.get(e.kind, 0) + 1
+    result = {"bag": None, "metadata": meta}
+    result.update(summarize(t_u, states, errors, commands, laws, events))
+    result["label"] = run_label(meta, fallback=laws)
+    return result
+
+def run_label(metadata: dict, fallback: dict | None = None, path=None) -> str:
+    """Short name of a run for legends and tables, from its `laws` metadata.
+
+    `laws` may be a {channel: law} dict or a string; without it, the laws named in the
+    commands (fallback), else the bag's directory name. A run with swaps gets "+swap".
+    """
+    laws = metadata.get("laws") or {k: v for k, v in (fallback or {}).items() if v}
+    if isinstance(laws, dict) and laws:
+        names = {str(v) for v in laws.values()}
+        label = names.pop() if len(names) == 1 else " ".join(
+            f"{'V' if k == 'velocity' else 'h' if k == 'altitude' else k}:{v}" for k, v in sorted(laws.items(),
+                                                                                                  reverse=True))
+    elif isinstance(laws, (list, tuple)) and laws:
+        label = "/".join(map(str, laws))
+    elif laws:
+        label = str(laws)
+    else:
+        label = Path(str(path)).name if path else "run"
+    return label + (" +swap" if metadata.get("swaps") else "")
