@@ -65,6 +65,7 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     require_ros()
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step
 
     g = fly_with_foreign(tmp_path, "foreign_commands.py", 5.0)
@@ -74,7 +75,7 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     bad = [e for e in bag_messages(g.bag)["/hfv/events"] if e.kind == "bad_message"]
     assert sorted(e.detail.split()[0] for e in bad) == ["future", "stale"]
     assert all(e.source == "plant" and e.channel == "altitude" for e in bad)
-    simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
+    write_bag(simulate(load_scenario(), duration=40.0), str(tmp_path / "sim"))
     assert by_step(g.bag)["/hfv/state"] == by_step(tmp_path / "sim")["/hfv/state"]  # nothing of them integrated
 
 
@@ -82,6 +83,7 @@ def test_foreign_bad_states_and_references_are_rejected_by_both_controllers_and_
     require_ros()
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
+    from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step, differences
 
     g = fly_with_foreign(tmp_path, "foreign_inputs.py", 5.0)
@@ -96,6 +98,6 @@ def test_foreign_bad_states_and_references_are_rejected_by_both_controllers_and_
     assert sorted((e.source, e.step, e.detail.split()[0]) for e in bad) == sorted(
         (f"{ch}_controller", step, kind) for ch in ("velocity", "altitude")
         for step, kind in ((3900, "non_finite"), (3901, "out_of_range"), (3902, "non_finite")))
-    simulate(load_scenario(), duration=40.0, bag=str(tmp_path / "sim"))
+    write_bag(simulate(load_scenario(), duration=40.0), str(tmp_path / "sim"))
     # the foreign messages are in the bag too (all traffic); the real ones of their steps came later
     assert differences(by_step(g.bag), by_step(tmp_path / "sim")) == []

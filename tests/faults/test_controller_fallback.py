@@ -68,7 +68,7 @@ def test_the_states_equal_the_offline_simulator_with_the_same_fallback(fallen):
     step flies the same states, bit for bit."""
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
-    from hfv_tools.contract import STATE_X_FIELDS
+    from hfv_runtime.contract import STATE_X_FIELDS
 
     g, _, _ = fallen
     msgs = bag_messages(g.bag)
