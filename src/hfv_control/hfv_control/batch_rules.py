@@ -13,7 +13,7 @@ import numpy as np
 
 from hfv_plant.actuators import ActuatorLimits
 
-from .simulator import ENVELOPE_DEG
+from hfv_plant.rules import ENVELOPE_DEG
 
 
 def clip_commands(Phi, delta_e, limits: ActuatorLimits):
