@@ -15,9 +15,9 @@ import pytest
 from hfv_control.batch import RunSpec, run_batch
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
 from hfv_control.simulator import simulate
-from hfv_plant.backend import NUMPY, SCALAR
-from hfv_plant.params import load_params
-from hfv_plant.uncertainty import Uncertainty, eq60_factor
+from hfv_plant.backend import NUMPY
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
+from hfv_plant.uncertainty import Uncertainty, sine_factor
 from hfv_tools.score import score_result
 
 SC = load_scenario()
@@ -93,14 +93,74 @@ def test_rigid_plant_and_uncertainty_objects():
     _check(out[1], simulate(sc, "tbc", "tbc", duration=T))
 
 
-def test_eq60_factor_is_one_formula_for_floats_and_arrays():
-    t = np.array([10.0, 50.0, 50.01, 75.0])
-    start = np.array([50.0, 50.0, 50.0, 80.0])
-    got = eq60_factor(t, start, 0.4, 0.1 * math.pi, np.array([True, True, True, True]), NUMPY)
-    want = [eq60_factor(float(a), float(b), 0.4, 0.1 * math.pi, True, SCALAR) for a, b in zip(t, start)]
-    assert got.tolist() == want
-    assert want[2] == 1.0 + 0.4 * math.sin(0.1 * math.pi * 50.01) and want[0] == want[1] == want[3] == 1.0
-    assert Uncertainty().factor(50.01) == want[2]
+def test_sine_factor_is_one_formula_for_floats_and_arrays():
+    """The array build of the generalised factor (phase, onset ramp) is the float build entry by entry."""
+    t = np.array([49.99, 50.0, 50.01, 50.5, 51.2, 80.0])
+    start, a, w, p, ramp = 50.0, np.linspace(0.0, 0.4, 6), np.linspace(0.1, 1.0, 6), np.linspace(0, 6, 6), 1.0
+    got = sine_factor(t, start, a, w, p, ramp)
+    want = [sine_factor(float(t[j]), start, float(a[j]), float(w[j]), float(p[j]), ramp) for j in range(6)]
+    assert got.tolist() == pytest.approx(want, rel=1e-15) and want[0] == want[1] == 1.0
+    assert want[2] == 1.0 + a[2] * math.sin(w[2] * 50.01 + p[2]) * (0.01 ** 2 * (3 - 2 * 0.01))
+    assert Uncertainty().factor(50.01) == sine_factor(50.01, 50.0, 0.4, 0.1 * math.pi)
+
+
+def _independent(seed, start=1.0, ramp=0.5, coefficients=None):
+    """An Uncertainty with its own (amplitude, frequency, phase) per coefficient, as a campaign draws it."""
+    rng = np.random.default_rng(seed)
+    names = UNCERTAIN_COEFFICIENTS if coefficients is None else coefficients
+    over = tuple((n, float(rng.uniform(0, 0.4)), float(rng.uniform(0.1, 1.0)), float(rng.uniform(0, 6.28)))
+                 for n in names)
+    extra = {} if coefficients is None else {"coefficients": frozenset(coefficients)}
+    return Uncertainty(start=start, ramp=ramp, overrides=over, **extra)
+
+
+def test_generalised_uncertainty_factors_equal_the_plants():
+    """BatchCoefficients (per-coefficient draws, phase, ramp, subsets, off, common mixed in) gives
+    each run the coefficients and the reported factor of the scalar plant's _Coefficients."""
+    from hfv_control.batch import BatchCoefficients
+    from hfv_plant.plant import _Coefficients
+
+    p = load_params()
+    uncs = [_independent(1), _independent(2, coefficients=("CL_0", "CM_alpha", "CD_alpha")),
+            Uncertainty(start=1.0, phase=2.0, ramp=0.3, amplitude=0.3, frequency=0.7),
+            Uncertainty(start=1.0, coefficients=frozenset({"CD_0", "CL_delta_e"})), Uncertainty.off(),
+            Uncertainty(start=1.0, amplitude=0.0)]
+    for group in (uncs, uncs[2:4]):          # with and without per-coefficient runs
+        batch = BatchCoefficients(p, group)
+        scalar = [_Coefficients(p, u) for u in group]
+        for t in (0.5, 1.0, 1.1, 1.25, 1.4, 2.0, 7.3):
+            c = [np.broadcast_to(v, (len(group),)) for v in batch.at(t)]
+            f = np.broadcast_to(batch.factor(t), (len(group),))
+            for j, sc in enumerate(scalar):
+                assert [float(v[j]) for v in c] == pytest.approx(sc.at(t), rel=1e-14)
+                assert float(f[j]) == pytest.approx(sc.factor(t), rel=1e-15)
+
+
+def _carrying(u: Uncertainty):
+    """The paper scenario with ``u`` as its uncertainty (simulate() takes the scenario's)."""
+    names = () if u.coefficients == frozenset(UNCERTAIN_COEFFICIENTS) else tuple(sorted(u.coefficients))
+    return dataclasses.replace(SC, uncertainty=UncertaintySettings(u.enabled, u.start, u.amplitude, u.frequency,
+                                                                   u.phase, u.ramp, names, u.overrides))
+
+
+def test_campaign_uncertainty_and_plants_equal_scalar_runs():
+    """Independent per-coefficient factors with ramp and phase, coefficient subsets, the rigid
+    plant built twice (one group by value), both laws and a departing run, in one call."""
+    T = 4.0
+    rigid = (load_params().rigid(), load_params().rigid())
+    rows = [RunSpec(_carrying(_independent(3)), "hb", "hb", duration=T),
+            RunSpec(_carrying(_independent(4, coefficients=("CL_alpha", "CM_alpha"))), "tbc", "tbc", duration=T),
+            RunSpec(_carrying(_independent(5)), "hb", "hb", plant_params=rigid[0], duration=T),
+            RunSpec(_carrying(Uncertainty(start=1.0, phase=2.5, ramp=0.4, frequency=0.9)), "tbc", "tbc",
+                    plant_params=rigid[1], duration=T),
+            RunSpec(_carrying(Uncertainty(start=1.0, ramp=0.2, amplitude=0.9, frequency=6.0, phase=1.0)), "hb", "hb",
+                    gains={"altitude": {"hb": {"gain_set": "paper"}}}, duration=T)]
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains,
+                       plant_params=spec.plant_params)
+        _check(row, res)
+    assert out[4]["departure"] is not None
 
 
 def test_bad_rows_raise_before_any_run():

@@ -4,7 +4,8 @@ Same equations, not a copy: the plant is hfv_plant.model.ARRAY (eqs. 1-7 and the
 built from the one array-generic source, hfv_plant.backend), the laws are the registered
 law classes built with ``ControlLaw.batched`` (their gains and states become (B,) arrays),
 the loop's rules are hfv_control.batch_rules (the scalar definitions applied elementwise),
-the uncertainty is uncertainty.eq60_factor on per-run parameters, and the score is
+the uncertainty is uncertainty.sine_factor on per-run parameters (a (27, B) matrix of
+factors where runs draw each coefficient's own), and the score is
 hfv_tools.score's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
 
@@ -40,18 +41,18 @@ the score).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
-from types import SimpleNamespace
 
 import numpy as np
 
 from hfv_plant.model import ARRAY
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams
+from hfv_plant.rules import envelope_breach
 from hfv_plant.trim import trim
-from hfv_plant.uncertainty import Uncertainty, eq60_factor
-from hfv_plant.backend import NUMPY
+from hfv_plant.uncertainty import Uncertainty, sine_factor
 from hfv_tools.bag_io import run_label
 from hfv_tools.score import new_signals, stamp_time, summarize
 
@@ -59,7 +60,7 @@ from . import batch_rules
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
 from .scenario import Scenario
-from .simulator import _outside_envelope, default_params, initial_inputs, initial_state
+from .simulator import default_params, initial_inputs, initial_state
 
 #: steps buffered before they are folded into the score's running sums
 BLOCK = 256
@@ -114,8 +115,14 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     if unc is None or isinstance(unc, bool):
         unc = sc.uncertainty.make(unc)
     params = spec.plant_params or default_params()
-    key = (id(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
+    key = (_params_key(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
     return _Run(i, spec, names, gains, structure, unc, params, n, key)
+
+
+def _params_key(p: ModelParams) -> tuple:
+    """Plant data by value (equal data built twice, e.g. two ``rigid()`` calls, is one group)."""
+    return tuple(sorted(p.coefficients.items())) + tuple(
+        getattr(p, f.name) for f in dataclasses.fields(p) if f.name not in ("coefficients", "placeholders"))
 
 
 _STRUCTURES: dict = {}
@@ -150,47 +157,74 @@ def _trim(run: _Run) -> tuple:
 
 
 class BatchCoefficients:
-    """Per-run coefficient vectors c(t) = fixed + factor(t) * scaled (the plant's
-    _Coefficients rule), as 27 rows of a (27, B) array, memoised on t.
+    """Per-run coefficient vectors c(t) = fixed + f(t) * scaled (the plant's _Coefficients
+    rule), as 27 rows of (B,) arrays, memoised on t.
 
-    ``factors(t)`` gives the (B,) eq. 60 factor; a per-coefficient generalisation only has
-    to return a (27, B) matrix instead (broadcasting does the rest)."""
+    f(t) is hfv_plant.uncertainty.sine_factor on per-run parameters: a (B,) vector when no run
+    draws its coefficients independently (one common factor per run, eq. 60's form with its
+    phase and onset ramp), else a (27, B) matrix, one f_i per coefficient and run
+    (``Uncertainty.sines``; 1 for coefficients a run does not perturb). ``factor(t)`` is what
+    the scalar plant reports in State.uncertainty_factor: the common factor, or the mean f_i
+    of a run's perturbed coefficients (``Uncertainty.factor``)."""
 
     def __init__(self, params: ModelParams, uncertainties: list):
         nominal = np.array(params.coefficient_vector())
+        self.active = np.array([u.active for u in uncertainties])
         affected = np.array([[u.active and name in u.coefficients for u in uncertainties]
-                             for name in UNCERTAIN_COEFFICIENTS])
+                             for name in UNCERTAIN_COEFFICIENTS]).reshape(len(nominal), len(uncertainties))
         self.nominal = tuple(float(v) for v in nominal)
         self.fixed = np.where(affected, 0.0, nominal[:, None])
         self.scaled = np.where(affected, nominal[:, None], 0.0)
         self.all_scaled = not self.fixed.any()
-        self.active = np.array([u.active for u in uncertainties])
         self.any_active = bool(self.active.any())
         self.start = np.array([u.start for u in uncertainties])
+        self.ramp = np.array([u.ramp for u in uncertainties])
         self.first_start = float(self.start[self.active].min()) if self.any_active else math.inf
-        self.amplitude = np.array([u.amplitude for u in uncertainties])
-        self.frequency = np.array([u.frequency for u in uncertainties])
-        self.enabled = np.array([u.enabled for u in uncertainties])
+        self.per_coefficient = any(u.overrides for u in uncertainties)
+        if self.per_coefficient:   # (27, B) sine parameters; a = 0 where a run leaves a coefficient alone
+            sines = [{name: (a, w, ph) for name, a, w, ph in u.sines()} for u in uncertainties]
+            table = np.array([[s.get(name, (0.0, 0.0, 0.0)) for s in sines] for name in UNCERTAIN_COEFFICIENTS])
+            self.amplitude, self.frequency, self.phase = np.moveaxis(table, -1, 0)
+            self.affected = affected
+            self.count = np.maximum(affected.sum(axis=0), 1)
+            self.common = np.array([not u.overrides for u in uncertainties])
+        else:
+            self.amplitude = np.array([u.amplitude for u in uncertainties])
+            self.frequency = np.array([u.frequency for u in uncertainties])
+            self.phase = np.array([u.phase for u in uncertainties])
         self._t = None
+        self._f = None
         self._c = self.nominal
 
     def factors(self, t: float) -> np.ndarray:
-        return eq60_factor(t, self.start, self.amplitude, self.frequency, self.enabled, NUMPY)
-
-    def at(self, t: float):
+        """f(t): (B,) common factors, or (27, B) per coefficient (see the class docstring)."""
         if t != self._t:
             self._t = t
-            if t <= self.first_start:
-                self._c = self.nominal
-            elif self.all_scaled:      # 0 + f C0 is f C0: skip the addition
-                self._c = tuple(self.factors(t) * self.scaled)
-            else:
-                self._c = tuple(self.fixed + self.factors(t) * self.scaled)
+            self._f = np.where(self.active, sine_factor(t, self.start, self.amplitude, self.frequency,
+                                                        self.phase, self.ramp), 1.0)
+            self._c = None
+        return self._f
+
+    def at(self, t: float):
+        if t <= self.first_start:
+            return self.nominal
+        f = self.factors(t)
+        if self._c is None:
+            # 0 + f C0 is f C0: skip the addition where every coefficient is perturbed
+            self._c = tuple(f * self.scaled) if self.all_scaled else tuple(self.fixed + f * self.scaled)
         return self._c
 
     def factor(self, t: float):
         """The factor reported in the state (1 where a run's uncertainty is inactive)."""
-        return np.where(self.active, self.factors(t), 1.0) if self.any_active else 1.0
+        if not self.any_active or t <= self.first_start:
+            return 1.0
+        f = self.factors(t)
+        if not self.per_coefficient:
+            return f
+        mean = np.where(self.affected, f, 0.0).sum(axis=0) / self.count
+        # a run without overrides reports its one factor itself (all its f_i are equal)
+        own = f[np.argmax(self.affected, axis=0), np.arange(f.shape[1])]
+        return np.where(self.active, np.where(self.common, own, mean), 1.0)
 
 
 def _references(runs: list, n: int, dt: float):
@@ -345,10 +379,9 @@ def _run_group(runs: list) -> list:
             leaving = batch_rules.outside_envelope(x[3] - x[2], x[2], x[3]) & alive
             for j in np.flatnonzero(leaving):
                 last_x[:, j] = [float(v[j]) for v in x]
-                state = SimpleNamespace(alpha=float(x[3][j] - x[2][j]), x=tuple(float(v[j]) for v in x))
                 departure[j] = {"step": k + 1, "t": (k + 1) * dt, "kind": "envelope",
                                 "reason": f"the vehicle left the model's envelope at t = {(k + 1) * dt:.6g} s "
-                                          f"(step {k + 1}): {_outside_envelope(state)}"}
+                                          f"(step {k + 1}): {envelope_breach(float(x[3][j] - x[2][j]), float(x[2][j]), float(x[3][j]))}"}
             if score.rows == BLOCK:
                 score.flush()
         score.flush()

@@ -25,7 +25,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import SCALAR
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
 
 _INDEX = {name: i for i, name in enumerate(UNCERTAIN_COEFFICIENTS)}
@@ -52,12 +51,6 @@ def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0):
     if isinstance(s, float):
         return 1.0 if s == 0.0 else 1.0 + amplitude * math.sin(frequency * t + phase) * s
     return 1.0 + np.asarray(amplitude) * np.sin(np.asarray(frequency) * t + phase) * s
-
-
-def eq60_factor(t, start, amplitude, frequency, enabled, xp=SCALAR):
-    """Eq. 60's common factor (``sine_factor`` with phase 0 and no ramp) where ``enabled``, else 1:
-    what the batched engine (hfv_control.batch) evaluates on (B,) arrays of per-run parameters."""
-    return xp.where(enabled, sine_factor(t, start, amplitude, frequency), 1.0)
 
 
 def _number(owner: str, name: str, value) -> float:
