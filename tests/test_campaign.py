@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 from hfv_campaign import cli
+from hfv_campaign.engine import run_rows
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
@@ -120,9 +121,33 @@ def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
     assert cli.main(["--rerun", str(out), "3", "--bag", str(bag)]) == 0
     assert "rerun equals the row" in capsys.readouterr().out
     score = score_bag(bag)   # the bag's own score, read independently of the row
-    assert score["altitude"]["rms_error"]["uncertain"] == row["altitude_rms_uncertain"]
-    assert score["velocity"]["max_abs_error"]["nominal"] == row["velocity_max_nominal"]
+    # the row is the batched engine's; the bag the scalar simulator's: equal to rounding
+    assert score["altitude"]["rms_error"]["uncertain"] == pytest.approx(row["altitude_rms_uncertain"], rel=1e-12)
+    assert score["velocity"]["max_abs_error"]["nominal"] == pytest.approx(row["velocity_max_nominal"], rel=1e-12)
     assert json.loads(json.dumps(score["metadata"]))["seed"] == row["seed"]
+
+
+def test_the_batched_engine_gives_the_scalar_rows():
+    """Both laws, independent per-coefficient factors with onset ramp and phase, rigid and flexible
+    plants in one chunk, strong draws that make runs depart mid-batch: the default (batched)
+    engine's rows are the scalar engine's to 1e-12 relative, wall time aside."""
+    spec = parse_spec({**TINY, "duration": 5.0, "samples": 2, "plants": ["flexible", "rigid"],
+                       "vary": {**TINY["vary"], "uncertainty.start": 1.0, "uncertainty.amplitude": {"uniform": [0, 0.9]},
+                                "uncertainty.frequency": {"uniform": [0.1, 8.0]}, "uncertainty.ramp": 0.3}})
+    runs = list(expand(spec))
+    batched, scalar = run_rows(spec, runs), run_rows(spec, runs, "scalar")
+    departed = [r["run_id"] for r in scalar if not r["bounded"]]
+    assert 0 < len(departed) < len(runs) and {r["plant"] for r in scalar} == {"flexible", "rigid"}
+    assert batched[0]["wall_time"] == batched[2]["wall_time"]   # one batch (flexible, both laws): its time per run
+    for b, s in zip(batched, scalar):
+        assert b.keys() == s.keys()
+        for k in b:
+            if k == "wall_time":
+                continue
+            if isinstance(s[k], float):
+                assert (math.isnan(b[k]) and math.isnan(s[k])) or b[k] == pytest.approx(s[k], rel=1e-12, abs=1e-14), k
+            else:
+                assert b[k] == s[k], (k, b[k], s[k])
 
 
 def test_a_run_that_raises_is_a_row_with_its_reason(tmp_path):

@@ -13,9 +13,12 @@ import math
 import sys
 from pathlib import Path
 
+from .engine import DEFAULT_CHUNK, ENGINES
 from .spec import SpecError, load_spec, rescaled, studies
 
 IGNORED_IN_RERUN = ("wall_time",)
+#: a batched row equals the scalar rerun to rounding (hfv_campaign.engine)
+REL = 1e-12
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -26,7 +29,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="N samples (sampled studies) or N points per grid axis (grid studies)")
     p.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask scheduler, e.g. tcp://host:8786")
-    p.add_argument("--chunk", type=int, default=None, metavar="N", help="runs per task and Parquet part (default 2)")
+    p.add_argument("--chunk", type=int, default=None, metavar="N",
+                   help=f"runs per task and Parquet part (default {DEFAULT_CHUNK['batch']}, scalar engine "
+                        f"{DEFAULT_CHUNK['scalar']})")
+    p.add_argument("--engine", choices=ENGINES, default=ENGINES[0],
+                   help="batch: each chunk flown as one batch (hfv_control.batch); scalar: run by run")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", nargs=2, metavar=("DIR", "RUN_ID"), help="re-fly one row of DIR and write its bag")
     p.add_argument("--bag", metavar="PATH", help="with --rerun: the bag to write")
@@ -72,8 +79,10 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
 
 def _same(a, b) -> bool:
-    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
-        return True
+    if isinstance(a, float) and isinstance(b, float):
+        return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=REL, abs_tol=1e-14)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
     return a == b
 
 
@@ -100,16 +109,16 @@ def main(argv=None) -> int:
         spec = load_spec(args.spec)
         if args.runs:
             spec = rescaled(spec, args.runs)
-        from .runner import DEFAULT_CHUNK, Interrupted, prepare, run_campaign
+        from .runner import Interrupted, prepare, run_campaign
 
-        prepare(spec, Path(args.out), args.chunk or DEFAULT_CHUNK)
+        prepare(spec, Path(args.out), args.chunk or DEFAULT_CHUNK[args.engine])
     except (SpecError, ValueError) as exc:
         return _fail(str(exc))
     except OSError as exc:
         return _fail(f"--out {args.out}: {exc.strerror or exc}")
     try:
         table = run_campaign(spec, Path(args.out), workers=args.workers, scheduler=args.scheduler,
-                             chunk=args.chunk or DEFAULT_CHUNK, progress=not args.no_progress)
+                             chunk=args.chunk, progress=not args.no_progress, engine=args.engine)
     except (Interrupted, KeyboardInterrupt) as exc:
         print(f"campaign.py: interrupted ({exc or 'SIGINT'}): finished runs are in {args.out}; "
               f"run the same command again to resume", file=sys.stderr)

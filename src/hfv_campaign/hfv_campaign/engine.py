@@ -1,10 +1,16 @@
-"""The engine: one run spec -> one row (``run_row``), and a chunk of runs -> rows (``run_rows``).
+"""The engine: a chunk of runs -> rows (``run_rows``), batched by default.
 
-``run_rows`` is the interface the runner calls on a worker; today it flies each run with the
-scalar simulator (hfv_control.simulator.simulate). A batched engine plugs in here with the
-same signature. The row's score is hfv_tools.score.score_result, the numbers score_bag gives
-on the run's bag, so ``--rerun`` with ``--bag`` checks the row against the bag it writes.
-A run that raises is a row with its reason, never an exception out of here.
+``run_rows(spec, runs)`` is what the runner calls on a worker. The default engine, "batch",
+flies the whole chunk with hfv_control.batch.run_batch (one batch per plant model and
+uncertainty onset, the laws grouped inside it), so a chunk of hundreds of runs costs a few
+runs' worth of numpy overhead per step. "scalar" flies each run with the simulator
+(``run_row``); it is also the fallback, row by row, for what a batch cannot fly: a scenario
+with scheduled swaps, or a chunk run_batch refuses or cannot start (a bad gain, a failed
+trim: the scalar engine makes each such run a row with its reason). Both give the same rows to 1e-12 relative (numpy's exp/arcsin round
+differently from libm's in the last bit; tests/test_campaign.py), wall time aside: a batched
+row's wall time is its batch's divided by its runs. The score is hfv_tools.score's, the
+numbers score_bag gives on the run's bag, so ``--rerun`` with ``--bag`` checks the row against
+the bag it writes. A run that raises is a row with its reason, never an exception out of here.
 """
 from __future__ import annotations
 
@@ -14,6 +20,9 @@ import time
 import traceback
 from pathlib import Path
 
+from functools import lru_cache
+
+from hfv_control.batch import RunSpec, run_batch
 from hfv_control.simulator import simulate
 from hfv_plant.params import load_params
 from hfv_tools.score import score_result
@@ -25,6 +34,10 @@ SCORE_COLUMNS = (
     "velocity_rms_nominal", "velocity_rms_uncertain", "altitude_rms_nominal", "altitude_rms_uncertain",
     "velocity_max_nominal", "velocity_max_uncertain", "altitude_max_nominal", "altitude_max_uncertain",
     "throttle_tv", "elevator_tv", "throttle_saturated_s", "elevator_saturated_s", "simulated_s", "wall_time")
+#: engines of run_rows, the default first, and the default chunk (runs per task) of each:
+#: a batch pays numpy's per-step overhead once for all its runs, so it wants hundreds
+ENGINES = ("batch", "scalar")
+DEFAULT_CHUNK = {"batch": 500, "scalar": 2}
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 
@@ -65,10 +78,20 @@ def failed_row(run: dict, reason: str) -> dict:
     return row
 
 
+@lru_cache(maxsize=None)
+def _rigid():
+    return load_params().rigid()
+
+
+def plant_params(run: dict):
+    """The plant model data of a run (None: the shipped, flexible data)."""
+    return _rigid() if run["plant"] == "rigid" else None
+
+
 def fly(spec: Spec, run: dict, bag: str | None = None):
     """Simulate one run (and write its bag at ``bag``); returns the SimResult."""
     scenario = scenario_of(spec, run)
-    params = load_params().rigid() if run["plant"] == "rigid" else None
+    params = plant_params(run)
     return simulate(scenario, plant_params=params, bag=bag,
                     bag_metadata={"campaign": spec.name, "run_id": run["run_id"], "seed": run["seed"]})
 
@@ -84,6 +107,34 @@ def run_row(spec: Spec, run: dict) -> dict:
         return failed_row(run, f"error: {type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})")
 
 
-def run_rows(spec: Spec, runs: list) -> list:
-    """The engine interface: a chunk of runs -> their rows, in order."""
-    return [run_row(spec, run) for run in runs]
+def _batch_rows(spec: Spec, runs: list) -> list:
+    """Rows of the runs that fly in a batch; None where a run needs the scalar engine."""
+    rows: list = [None] * len(runs)
+    specs, where = [], []
+    for i, run in enumerate(runs):
+        try:
+            scenario = scenario_of(spec, run)
+        except Exception:   # the scalar engine makes it a row with its reason
+            continue
+        if not scenario.swaps:
+            specs.append(RunSpec(scenario, run["velocity_law"], run["altitude_law"], plant_params=plant_params(run)))
+            where.append(i)
+    if not specs:
+        return rows
+    try:
+        results = run_batch(specs)
+    except Exception:       # a row the batch refuses or cannot trim: the chunk goes scalar, row by row
+        return rows
+    for i, rs, res in zip(where, specs, results):
+        dep = res["departure"]
+        simulated = (res["states"] - 1) * (1.0 / rs.scenario.rate)   # the simulator's t[-1]
+        rows[i] = row_from_score(runs[i], res, dep["reason"] if dep else "", simulated, res["wall_time"])
+    return rows
+
+
+def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0]) -> list:
+    """The engine interface: a chunk of runs -> their rows, in order (see the module docstring)."""
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+    rows = _batch_rows(spec, runs) if engine == "batch" else [None] * len(runs)
+    return [row if row is not None else run_row(spec, run) for row, run in zip(rows, runs)]

@@ -7,7 +7,9 @@ a killed campaign (Ctrl-C, SIGTERM or SIGKILL) leaves only whole parts; started 
 same DIR it skips the chunks whose part exists. DIR/results.parquet is consolidated from
 the parts (again via a temporary name) at the end and on an interruption.
 
-Local cores: a Dask LocalCluster of worker processes (one thread each: the runs are pure
+Each task flies its chunk with the engine's ``run_rows`` (hfv_campaign.engine: batched by
+default, so a chunk is one batch of hundreds of runs per worker; ``engine="scalar"`` runs the
+simulator run by run). Local cores: a Dask LocalCluster of worker processes (one thread each: the runs are pure
 Python). ``scheduler``: the address of a running Dask scheduler; the same tasks go there.
 """
 from __future__ import annotations
@@ -22,13 +24,12 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .engine import SCORE_COLUMNS, failed_row, run_rows
+from .engine import DEFAULT_CHUNK, ENGINES, SCORE_COLUMNS, failed_row, run_rows
 from .spec import Spec, SpecError, expand, parse_spec
 
 MANIFEST = "campaign.json"
 RESULTS = "results.parquet"
 PARTS = "parts"
-DEFAULT_CHUNK = 2
 
 
 def schema(spec: Spec) -> pa.Schema:
@@ -111,13 +112,16 @@ def _client(workers: int | None, scheduler: str | None):
 
 
 def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: str | None = None,
-                 chunk: int = DEFAULT_CHUNK, progress: bool = True) -> pa.Table:
-    """Run (or resume) the campaign into ``out``; returns the consolidated table."""
+                 chunk: int | None = None, progress: bool = True, engine: str = ENGINES[0]) -> pa.Table:
+    """Run (or resume) the campaign into ``out``; returns the consolidated table. ``chunk``
+    (runs per task and part) defaults to DEFAULT_CHUNK[engine]; a resumed campaign keeps its own."""
     from dask.distributed import as_completed
     from tqdm import tqdm
 
     out = Path(out)
-    manifest = prepare(spec, out, chunk)
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+    manifest = prepare(spec, out, chunk or DEFAULT_CHUNK[engine])
     chunk = manifest["chunk"]
     runs = list(expand(spec))
     chunks = [runs[i:i + chunk] for i in range(0, len(runs), chunk)]
@@ -132,7 +136,7 @@ def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: s
     try:
         if todo:
             client, cluster = _client(workers, scheduler)
-            futures = {client.submit(run_rows, spec, chunks[i], key=f"{spec.name}-chunk-{i}", pure=False): i
+            futures = {client.submit(run_rows, spec, chunks[i], engine, key=f"{spec.name}-chunk-{i}", pure=False): i
                        for i in todo}
             for fut in as_completed(futures):
                 i = futures[fut]
