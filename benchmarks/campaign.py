@@ -1,8 +1,11 @@
-"""Campaign throughput (issue 12): runs per second and simulated seconds per wall second of one
-small study, on 1 local worker, on every local core (LocalCluster), and through a Dask
-scheduler and workers started with scripts/dask_scheduler.py and scripts/dask_worker.py;
-parallel efficiency = throughput on N workers / (N x throughput on 1). Wall times include
-starting the cluster and writing the Parquet parts, as a user sees them.
+"""Campaign throughput (issues 12 and 14): runs of the robustness study (100 s paper scenario,
+HB and TBC, per-coefficient uncertainty) flown with the batched engine (the default), on 1
+local worker, on 2 local workers (LocalCluster) and through a Dask scheduler and 2 workers
+started with scripts/dask_scheduler.py and scripts/dask_worker.py. Reported: runs per second
+and simulated seconds per wall second (wall times include starting the cluster and writing
+the Parquet parts, as a user sees them), parallel efficiency = throughput on N workers /
+(N x throughput on 1), and the CPU time of the worker processes (runs per CPU second: what
+the machine's other users do not change). The machine is shared: wall figures are loaded ones.
 """
 from __future__ import annotations
 
@@ -21,25 +24,41 @@ from benchmarks._support import ROOT, use_sources  # noqa: E402
 
 use_sources("hfv_tools", "hfv_plant", "hfv_control", "hfv_campaign")
 
+from hfv_campaign.engine import DEFAULT_CHUNK  # noqa: E402
 from hfv_campaign.runner import run_campaign  # noqa: E402
-from hfv_campaign.spec import parse_spec  # noqa: E402
+from hfv_campaign.spec import load_spec, parse_spec, rescaled  # noqa: E402
+
+WORKERS = 2
 
 
-def _spec(samples: int, duration: float):
-    return parse_spec({"name": "bench", "scenario": "paper", "duration": duration, "seed": 1, "samples": samples,
-                       "uncertainty_mode": "independent", "laws": [{"velocity": "hb", "altitude": "hb"}],
-                       "vary": {"uncertainty.start": duration / 2, "uncertainty.amplitude": {"uniform": [0, 0.4]},
-                                "uncertainty.ramp": 1.0}})
+def _spec(runs: int, duration: float | None):
+    """``runs`` runs of the robustness study (half HB, half TBC), at ``duration`` (None: 100 s)."""
+    spec = rescaled(load_spec("robustness"), runs // 2)
+    return parse_spec({**spec.raw, "name": "bench", "duration": duration, "figures": "none"}
+                      if duration else {**spec.raw, "name": "bench", "figures": "none"}, "bench")
 
 
-def _measure(spec, **where) -> dict:
+def _children_cpu() -> float:
+    t = os.times()
+    return t.children_user + t.children_system
+
+
+def _measure(spec, chunk: int, on_exit=None, **where) -> dict:
+    """One campaign; CPU time of the worker processes from the rusage of reaped children
+    (``on_exit`` stops an external cluster so that its processes are reaped too)."""
+    cpu0 = _children_cpu()
     with tempfile.TemporaryDirectory(prefix="hfv-bench-campaign-") as tmp:
         t0 = time.perf_counter()
-        table = run_campaign(spec, Path(tmp) / "out", progress=False, **where)
+        table = run_campaign(spec, Path(tmp) / "out", progress=False, chunk=chunk, **where)
         wall = time.perf_counter() - t0
+    if on_exit:
+        on_exit()
+    cpu = _children_cpu() - cpu0
     simulated = sum(table.column("simulated_s").to_pylist())
-    return {"runs": len(table), "wall_s": round(wall, 2), "runs_per_s": round(len(table) / wall, 3),
-            "simulated_s_per_wall_s": round(simulated / wall, 2)}
+    n = len(table)
+    return {"runs": n, "bounded": sum(table.column("bounded").to_pylist()), "wall_s": round(wall, 2),
+            "runs_per_s": round(n / wall, 2), "simulated_s_per_wall_s": round(simulated / wall, 1),
+            "worker_cpu_s": round(cpu, 1), "runs_per_cpu_s": round(n / cpu, 2) if cpu > 0 else None}
 
 
 def _cluster(workers: int):
@@ -62,22 +81,31 @@ def _cluster(workers: int):
     return address, procs
 
 
+def _stop(procs):
+    for p in reversed(procs):
+        os.killpg(p.pid, signal.SIGTERM)
+        p.wait(timeout=60)
+
+
 def run(quick: bool = False) -> dict:
-    cores = os.cpu_count() or 1
-    spec = _spec(4 if quick else 4 * cores, 2.0 if quick else 20.0)
-    out = {"cores": cores, "study": {"runs": spec.samples, "simulated_s_per_run": spec.duration}}
-    out["local_1_worker"] = _measure(spec, workers=1)
-    out["local_all_cores"] = _measure(spec, workers=cores)
-    address, procs = _cluster(cores)
+    runs, duration = (40, 5.0) if quick else (2000, None)
+    spec = _spec(runs, duration)
+    chunk = DEFAULT_CHUNK["batch"] if not quick else 10
+    out = {"cores": os.cpu_count(), "load_average": [round(v, 1) for v in os.getloadavg()],
+           "study": {"runs": runs, "simulated_s_per_run": spec.duration or 100.0, "engine": "batch", "chunk": chunk}}
+    out["local_1_worker"] = _measure(spec, chunk, workers=1)
+    out[f"local_{WORKERS}_workers"] = _measure(spec, chunk, workers=WORKERS)
+    address, procs = _cluster(WORKERS)
     try:
-        out["dask_scheduler"] = _measure(spec, scheduler=address)
+        out[f"dask_scheduler_{WORKERS}_workers"] = _measure(spec, chunk, on_exit=lambda: _stop(procs),
+                                                            scheduler=address)
     finally:
-        for p in reversed(procs):
-            os.killpg(p.pid, signal.SIGTERM)
-            p.wait(timeout=60)
+        if any(p.poll() is None for p in procs):
+            _stop(procs)
     one = out["local_1_worker"]["runs_per_s"]
-    for key in ("local_all_cores", "dask_scheduler"):
-        out[key]["parallel_efficiency"] = round(out[key]["runs_per_s"] / (cores * one), 3)
+    for key in (f"local_{WORKERS}_workers", f"dask_scheduler_{WORKERS}_workers"):
+        out[key]["parallel_efficiency"] = round(out[key]["runs_per_s"] / (WORKERS * one), 3)
+    out["load_average_after"] = [round(v, 1) for v in os.getloadavg()]
     return out
 
 

@@ -25,6 +25,7 @@ import copy
 import itertools
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -318,9 +319,15 @@ def _set(d: dict, parts: list, value) -> None:
     d[last] = value
 
 
+@lru_cache(maxsize=8)
+def _scenario_text(path: str, mtime_ns: int) -> dict:
+    return yaml.safe_load(Path(path).read_text())
+
+
 def scenario_of(spec: Spec, run: dict):
-    """The Scenario of one run: the spec's scenario file with the run's values written in."""
-    data = yaml.safe_load(Path(spec.scenario).read_text())
+    """The Scenario of one run: the spec's scenario file with the run's values written in
+    (the file parsed once per process: a batched chunk builds hundreds of scenarios)."""
+    data = copy.deepcopy(_scenario_text(spec.scenario, Path(spec.scenario).stat().st_mtime_ns))
     if spec.duration is not None:
         data["duration"] = spec.duration
     per = {}
