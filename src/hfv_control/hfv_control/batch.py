@@ -28,7 +28,7 @@ kind in {"envelope", "diverged", "command"} and the simulator's reason), ``final
 (the last recorded state, STATE_NAMES order) and ``wall_time`` (the batch's wall time
 divided by its runs). Results come back in the order of ``rows``.
 
-Rows are grouped by what the plant must share: plant data, rate, sub-steps, number of
+Rows are grouped by what the plant must share: plant data (by value), rate, sub-steps, number of
 steps, limits and the uncertainty onset (the score's phase split); each group is stepped
 in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a batch
 each channel's runs are grouped by law (name and structural choices: boolean gains,
