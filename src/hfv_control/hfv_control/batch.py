@@ -170,8 +170,9 @@ class BatchCoefficients:
     def __init__(self, params: ModelParams, uncertainties: list):
         nominal = np.array(params.coefficient_vector())
         self.active = np.array([u.active for u in uncertainties])
-        affected = np.array([[u.active and name in u.coefficients for u in uncertainties]
+        affected = np.array([[name in u.coefficients for u in uncertainties]
                              for name in UNCERTAIN_COEFFICIENTS]).reshape(len(nominal), len(uncertainties))
+        affected &= self.active
         self.nominal = tuple(float(v) for v in nominal)
         self.fixed = np.where(affected, 0.0, nominal[:, None])
         self.scaled = np.where(affected, nominal[:, None], 0.0)
