@@ -6,7 +6,8 @@ law classes built with ``ControlLaw.batched`` (their gains and states become (B,
 the loop's rules are the loop core's own, on arrays (hfv_plant.rules: hold, diverged,
 outside_envelope; ActuatorLimits.limit; the verdict texts of hfv_plant.loop.departure_verdict
 and hfv_plant.plant.divergence_verdict),
-the uncertainty is uncertainty.eq60_factor on per-run parameters, and the score is
+the uncertainty is uncertainty.sine_factor on per-run parameters (a (27, B) matrix of
+factors where runs draw each coefficient's own), and the score is
 hfv_tools.score's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
 
@@ -30,7 +31,7 @@ last state), t, kind in {"envelope", "diverged"} and the simulator's verdict),
 ``final_state`` (the last recorded state, STATE_NAMES order) and ``wall_time`` (the
 batch's wall time divided by its runs). Results come back in the order of ``rows``.
 
-Rows are grouped by what the plant must share: plant data, rate, sub-steps, number of
+Rows are grouped by what the plant must share: plant data (by value), rate, sub-steps, number of
 steps, limits and the uncertainty onset (the score's phase split); each group is stepped
 in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a batch
 each channel's runs are grouped by law (name and structural choices: boolean gains,
@@ -46,6 +47,7 @@ being computed, masked out of the score).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -58,7 +60,7 @@ from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams
 from hfv_plant.plant import DivergenceError, Plant, StepResult, divergence_verdict
 from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
-from hfv_plant.uncertainty import Uncertainty, eq60_factor
+from hfv_plant.uncertainty import Uncertainty, sine_factor
 from hfv_plant.backend import NUMPY
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
@@ -120,8 +122,14 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     if unc is None or isinstance(unc, bool):
         unc = sc.uncertainty.make(unc)
     params = spec.plant_params or default_params()
-    key = (id(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
+    key = (_params_key(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
     return _Run(i, spec, names, gains, structure, unc, params, n, key)
+
+
+def _params_key(p: ModelParams) -> tuple:
+    """Plant data by value (equal data built twice, e.g. two ``rigid()`` calls, is one group)."""
+    return tuple(sorted(p.coefficients.items())) + tuple(
+        getattr(p, f.name) for f in dataclasses.fields(p) if f.name not in ("coefficients", "placeholders"))
 
 
 _STRUCTURES: dict = {}
@@ -156,47 +164,75 @@ def _trim(run: _Run) -> tuple:
 
 
 class BatchCoefficients:
-    """Per-run coefficient vectors c(t) = fixed + factor(t) * scaled (the plant's
-    _Coefficients rule), as 27 rows of a (27, B) array, memoised on t.
+    """Per-run coefficient vectors c(t) = fixed + f(t) * scaled (the plant's _Coefficients
+    rule), as 27 rows of (B,) arrays, memoised on t.
 
-    ``factors(t)`` gives the (B,) eq. 60 factor; a per-coefficient generalisation only has
-    to return a (27, B) matrix instead (broadcasting does the rest)."""
+    f(t) is hfv_plant.uncertainty.sine_factor on per-run parameters: a (B,) vector when no run
+    draws its coefficients independently (one common factor per run, eq. 60's form with its
+    phase and onset ramp), else a (27, B) matrix, one f_i per coefficient and run
+    (``Uncertainty.sines``; 1 for coefficients a run does not perturb). ``factor(t)`` is what
+    the scalar plant reports in State.uncertainty_factor: the common factor, or the mean f_i
+    of a run's perturbed coefficients (``Uncertainty.factor``)."""
 
     def __init__(self, params: ModelParams, uncertainties: list):
         nominal = np.array(params.coefficient_vector())
-        affected = np.array([[u.active and name in u.coefficients for u in uncertainties]
-                             for name in UNCERTAIN_COEFFICIENTS])
+        self.active = np.array([u.active for u in uncertainties])
+        affected = np.array([[name in u.coefficients for u in uncertainties]
+                             for name in UNCERTAIN_COEFFICIENTS]).reshape(len(nominal), len(uncertainties))
+        affected &= self.active
         self.nominal = tuple(float(v) for v in nominal)
         self.fixed = np.where(affected, 0.0, nominal[:, None])
         self.scaled = np.where(affected, nominal[:, None], 0.0)
         self.all_scaled = not self.fixed.any()
-        self.active = np.array([u.active for u in uncertainties])
         self.any_active = bool(self.active.any())
         self.start = np.array([u.start for u in uncertainties])
+        self.ramp = np.array([u.ramp for u in uncertainties])
         self.first_start = float(self.start[self.active].min()) if self.any_active else math.inf
-        self.amplitude = np.array([u.amplitude for u in uncertainties])
-        self.frequency = np.array([u.frequency for u in uncertainties])
-        self.enabled = np.array([u.enabled for u in uncertainties])
+        self.per_coefficient = any(u.overrides for u in uncertainties)
+        if self.per_coefficient:   # (27, B) sine parameters; a = 0 where a run leaves a coefficient alone
+            sines = [{name: (a, w, ph) for name, a, w, ph in u.sines()} for u in uncertainties]
+            table = np.array([[s.get(name, (0.0, 0.0, 0.0)) for s in sines] for name in UNCERTAIN_COEFFICIENTS])
+            self.amplitude, self.frequency, self.phase = np.moveaxis(table, -1, 0)
+            self.affected = affected
+            self.count = np.maximum(affected.sum(axis=0), 1)
+            self.common = np.array([not u.overrides for u in uncertainties])
+        else:
+            self.amplitude = np.array([u.amplitude for u in uncertainties])
+            self.frequency = np.array([u.frequency for u in uncertainties])
+            self.phase = np.array([u.phase for u in uncertainties])
         self._t = None
+        self._f = None
         self._c = self.nominal
 
     def factors(self, t: float) -> np.ndarray:
-        return eq60_factor(t, self.start, self.amplitude, self.frequency, self.enabled, NUMPY)
-
-    def at(self, t: float):
+        """f(t): (B,) common factors, or (27, B) per coefficient (see the class docstring)."""
         if t != self._t:
             self._t = t
-            if t <= self.first_start:
-                self._c = self.nominal
-            elif self.all_scaled:      # 0 + f C0 is f C0: skip the addition
-                self._c = tuple(self.factors(t) * self.scaled)
-            else:
-                self._c = tuple(self.fixed + self.factors(t) * self.scaled)
+            self._f = np.where(self.active, sine_factor(t, self.start, self.amplitude, self.frequency,
+                                                        self.phase, self.ramp), 1.0)
+            self._c = None
+        return self._f
+
+    def at(self, t: float):
+        if t <= self.first_start:
+            return self.nominal
+        f = self.factors(t)
+        if self._c is None:
+            # 0 + f C0 is f C0: skip the addition where every coefficient is perturbed
+            self._c = tuple(f * self.scaled) if self.all_scaled else tuple(self.fixed + f * self.scaled)
         return self._c
 
     def factor(self, t: float):
         """The factor reported in the state (1 where a run's uncertainty is inactive)."""
-        return np.where(self.active, self.factors(t), 1.0) if self.any_active else 1.0
+        if not self.any_active or t <= self.first_start:
+            return 1.0
+        f = self.factors(t)
+        if not self.per_coefficient:
+            return f
+        mean = np.where(self.affected, f, 0.0).sum(axis=0) / self.count
+        # a run without overrides reports its one factor itself (all its f_i are equal)
+        own = f[np.argmax(self.affected, axis=0), np.arange(f.shape[1])]
+        return np.where(self.active, np.where(self.common, own, mean), 1.0)
 
 
 def _references(runs: list, n: int, dt: float):
