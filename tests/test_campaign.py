@@ -135,7 +135,7 @@ def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
 def test_the_batched_engine_gives_the_scalar_rows():
     """Both laws, independent per-coefficient factors with onset ramp and phase, rigid and flexible
     plants in one chunk, strong draws that make runs depart mid-batch: the default (batched)
-    engine's rows are the scalar engine's to 1e-12 relative, wall time aside."""
+    engine's rows are the scalar engine's to 1e-12 relative, wall time and step costs aside."""
     spec = parse_spec({**TINY, "duration": 5.0, "samples": 2, "plants": ["flexible", "rigid"],
                        "vary": {**TINY["vary"], "uncertainty.start": 1.0, "uncertainty.amplitude": {"uniform": [0, 0.9]},
                                 "uncertainty.frequency": {"uniform": [0.1, 8.0]}, "uncertainty.ramp": 0.3}})
@@ -146,8 +146,9 @@ def test_the_batched_engine_gives_the_scalar_rows():
     assert batched[0]["wall_time"] == batched[2]["wall_time"]   # one batch (flexible, both laws): its time per run
     for b, s in zip(batched, scalar):
         assert b.keys() == s.keys()
+        assert math.isnan(b["velocity_step_us"]) and s["velocity_step_us"] > 0   # only the scalar engine times a run
         for k in b:
-            if k == "wall_time":
+            if k in TIMING_COLUMNS:
                 continue
             if isinstance(s[k], float):
                 assert (math.isnan(b[k]) and math.isnan(s[k])) or b[k] == pytest.approx(s[k], rel=1e-12, abs=1e-14), k

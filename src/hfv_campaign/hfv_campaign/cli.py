@@ -31,8 +31,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--chunk", type=int, default=None, metavar="N",
                    help=f"runs per task and Parquet part (default {DEFAULT_CHUNK['batch']}, scalar engine "
                         f"{DEFAULT_CHUNK['scalar']})")
-    p.add_argument("--engine", choices=ENGINES, default=ENGINES[0],
-                   help="batch: each chunk flown as one batch (hfv_control.batch); scalar: run by run")
+    p.add_argument("--engine", choices=ENGINES, default=None,
+                   help="batch: each chunk flown as one batch (hfv_control.batch); scalar: run by run, each "
+                        "run's control-step cost measured (default: the spec's engine key, else batch)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", nargs=2, metavar=("DIR", "RUN_ID"), help="re-fly one row of DIR and write its bag")
     p.add_argument("--bag", metavar="PATH", help="with --rerun: the bag to write")
@@ -110,14 +111,15 @@ def main(argv=None) -> int:
             spec = rescaled(spec, args.runs)
         from .runner import Interrupted, prepare, run_campaign
 
-        prepare(spec, Path(args.out), args.chunk or DEFAULT_CHUNK[args.engine])
+        engine = args.engine or spec.engine
+        prepare(spec, Path(args.out), args.chunk or DEFAULT_CHUNK[engine])
     except (SpecError, ValueError) as exc:
         return _fail(str(exc))
     except OSError as exc:
         return _fail(f"--out {args.out}: {exc.strerror or exc}")
     try:
         table = run_campaign(spec, Path(args.out), workers=args.workers, scheduler=args.scheduler,
-                             chunk=args.chunk, progress=not args.no_progress, engine=args.engine)
+                             chunk=args.chunk, progress=not args.no_progress, engine=engine)
     except (Interrupted, KeyboardInterrupt) as exc:
         print(f"campaign.py: interrupted ({exc or 'SIGINT'}): finished runs are in {args.out}; "
               f"run the same command again to resume", file=sys.stderr)

@@ -30,7 +30,7 @@ from hfv_plant.params import load_params
 from hfv_control.scoring import score_result
 from hfv_tools.sim_bag import write_bag
 
-from .spec import Spec, scenario_of
+from .spec import ENGINES, Spec, scenario_of
 
 #: the score columns of a row, in order (besides run_id, seed, laws, plant and the varied parameters)
 SCORE_COLUMNS = (
@@ -42,7 +42,6 @@ SCORE_COLUMNS = (
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
 #: engines of run_rows, the default first, and the default chunk (runs per task) of each:
 #: a batch pays numpy's per-step overhead once for all its runs, so it wants hundreds
-ENGINES = ("batch", "scalar")
 DEFAULT_CHUNK = {"batch": 500, "scalar": 2}
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 

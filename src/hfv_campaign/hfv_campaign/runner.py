@@ -111,13 +111,14 @@ def _client(workers: int | None, scheduler: str | None):
 
 
 def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: str | None = None,
-                 chunk: int | None = None, progress: bool = True, engine: str = ENGINES[0]) -> pa.Table:
+                 chunk: int | None = None, progress: bool = True, engine: str | None = None) -> pa.Table:
     """Run (or resume) the campaign into ``out``; returns the consolidated table. ``chunk``
     (runs per task and part) defaults to DEFAULT_CHUNK[engine]; a resumed campaign keeps its own."""
     from dask.distributed import as_completed
     from tqdm import tqdm
 
     out = Path(out)
+    engine = engine or spec.engine
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     manifest = prepare(spec, out, chunk or DEFAULT_CHUNK[engine])

@@ -41,11 +41,14 @@ STUDIES_DIR = Path(__file__).with_name("studies")
 PLANTS = ("flexible", "rigid")
 MODES = ("common", "independent")
 KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws", "plants", "vary",
-        "uncertainty_mode", "figures")
+        "uncertainty_mode", "figures", "engine")
 FORMS = ("uniform", "grid", "linspace", "logspace")
 SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
 PER_COEFFICIENT = ("amplitude", "frequency", "phase")
 FIGURES = ("robustness", "stability", "fwnn_size", "none")
+#: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
+#: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
+ENGINES = ("batch", "scalar")
 
 
 class SpecError(ValueError):
@@ -205,6 +208,7 @@ class Spec:
     mode: str
     figures: str
     raw: dict
+    engine: str = ENGINES[0]
 
     def axes(self, pair: Pair) -> tuple:
         """The grid axes (Params) of a pair's runs."""
@@ -239,6 +243,9 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
     figures = data.get("figures", "none")
     if figures not in FIGURES:
         raise SpecError(f"{source}: figures '{figures}' unknown; allowed: {', '.join(FIGURES)}")
+    engine = data.get("engine", ENGINES[0])
+    if engine not in ENGINES:
+        raise SpecError(f"{source}: engine '{engine}' unknown; allowed: {', '.join(ENGINES)}")
     plants = data.get("plants", ["flexible"])
     if not isinstance(plants, list) or not plants or any(p not in PLANTS for p in plants):
         raise SpecError(f"{source}: plants must be a non-empty list of {', '.join(PLANTS)}, got {plants!r}")
@@ -262,7 +269,7 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
                 for ch in (CHANNELS if p.path.split(".")[1] == "*" else (p.path.split(".")[1],))):
             raise SpecError(f"{source}: vary.{p.path}: no law pair flies {p.path.split('.')[2]}")
     spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", "")), str(scen_path),
-                duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data))
+                duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data), engine)
     first = next(expand(spec), None)   # the scenario with the first run's values must parse
     if first is not None:
         try:

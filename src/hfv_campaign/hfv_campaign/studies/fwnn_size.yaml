@@ -2,10 +2,12 @@
 # N rules (the paper's 10) on each centre layout of hfv_control.fwnn (lattice: the default
 # Latin-hypercube lattice; halton: low-discrepancy; random: uniform, five centre seeds),
 # N set alike in both channels (gains.*), paper scenario with eq. 60, flexible plant. The
-# step cost is each run's median control-step wall time (velocity_step_us, altitude_step_us).
+# step cost is each run's median control-step wall time (velocity_step_us, altitude_step_us),
+# which only the scalar engine measures (a batch steps every run's law at once).
 name: fwnn_size
 description: HB's FWNN size N and centre layout against tracking error and control-step cost
 scenario: paper
+engine: scalar
 seed: 0
 samples: 1
 laws:
