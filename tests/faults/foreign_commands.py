@@ -2,8 +2,8 @@
 for a future step and one for a step long integrated (law 'foreign'), then exits.
 
 Usage: foreign_commands.py T   (environment: the graph's ROS_DOMAIN_ID). Prints ``UP`` once
-its participant exists (start the graph after it, so that discovery happens during the
-graph's start-up, not during a lockstep flight that lasts seconds), then ``SENT t``; exits 3
+its participant exists (start the graph after it), ``MATCHED`` once its writers have their
+readers (then let the graph fly: run_graph --start-gate), then ``SENT t``; exits 3
 with ``MISSED`` if the run ended (its /clock writer left) before T.
 """
 import sys
@@ -30,8 +30,12 @@ def wait_until(node: Node, at: float, pubs, readers: int) -> float:
     node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
     print("UP", flush=True)
     seen_clock = False
-    while not (now and now[-1] >= at and all(p.get_subscription_count() >= readers for p in pubs)):
+    matched = False
+    while not (now and now[-1] >= at and matched):
         rclpy.spin_once(node, timeout_sec=0.05)
+        if not matched and all(p.get_subscription_count() >= readers for p in pubs):
+            matched = True
+            print("MATCHED", flush=True)   # the graph may start flying now (run_graph --start-gate)
         writers = node.count_publishers("/clock")
         seen_clock = seen_clock or writers > 0
         if seen_clock and writers == 0:

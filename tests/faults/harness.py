@@ -38,9 +38,15 @@ WAIT = 120.0
 class Graph:
     """One run_graph.py process and what it printed."""
 
-    def __init__(self, tmp: Path, *args: str, bag: str = "bag"):
+    def __init__(self, tmp: Path, *args: str, bag: str = "bag", hold: bool = True):
+        """``hold``: the flight waits (run_graph --start-gate) until a watcher of ``signal_at``
+        has matched /clock, or ``finish()``: a watcher that joins late would miss a lockstep
+        flight of a few seconds of wall time."""
         self.bag = Path(tmp) / bag
-        self.proc = start_script("run_graph.py", "--bag", str(self.bag), *args)
+        self.gate = Path(tmp) / f"{bag}.start-gate"
+        if not hold:
+            self.open_gate()
+        self.proc = start_script("run_graph.py", "--bag", str(self.bag), "--start-gate", str(self.gate), *args)
         self.lines = {"stdout": [], "stderr": []}
         self._cond = threading.Condition()
         self._readers = [threading.Thread(target=self._read, args=(name,), daemon=True) for name in self.lines]
@@ -126,8 +132,13 @@ class Graph:
         self.note_shm()
         return watch.wait()
 
+    def open_gate(self) -> None:
+        """Let the flight start (run_graph --start-gate)."""
+        self.gate.touch()
+
     def finish(self, timeout: float = WAIT) -> int:
         """run_graph's exit status once it has exited (its output read to the end)."""
+        self.open_gate()
         try:
             self.proc.wait(timeout=timeout)
             self.ended_at = time.monotonic()
@@ -173,6 +184,8 @@ class Watch:
         self.proc = subprocess.Popen([sys.executable, str(HERE / "clock_watch.py"), repr(sim_time), str(pid), sig],
                                      env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                      start_new_session=True)
+        self.first = self.proc.stdout.readline()   # WATCHING: its /clock reader has matched the plant's
+        graph.open_gate()
 
     def wait(self) -> tuple[float, float]:
         """(sim time, CLOCK_MONOTONIC time) of the signal, once it was sent."""
@@ -180,6 +193,7 @@ class Watch:
             out, err = self.proc.communicate(timeout=WAIT)
         finally:
             kill_group(self.proc)
+        out = self.first + out
         m = re.search(r"SENT (\S+) (\S+)", out)
         assert self.proc.returncode == 0 and m, f"clock_watch failed (exit {self.proc.returncode}):\n{out}\n{err}"
         return float(m.group(1)), float(m.group(2))

@@ -17,8 +17,8 @@ from ros.support import require_ros
 def fly_with_foreign(tmp_path, script: str, at: float) -> Graph:
     """A 40 s graph with tests/faults/SCRIPT in its domain, sending once sim time reaches ``at``.
 
-    The foreign participant is up before the graph starts: discovered during the graph's
-    start-up, it cannot miss a lockstep flight that lasts a few seconds of wall time."""
+    The foreign participant is up before the graph starts and the flight waits (--start-gate)
+    until its writers have matched: it cannot miss a lockstep flight of a few seconds."""
     from hfv_bringup.domains import pick_domain
 
     domain = pick_domain(None)
@@ -28,6 +28,8 @@ def fly_with_foreign(tmp_path, script: str, at: float) -> Graph:
     try:
         assert foreign.stdout.readline().strip() == "UP", foreign.stderr.read()
         g = Graph(tmp_path, "--duration", "40", "--domain", str(domain))
+        assert foreign.stdout.readline().strip() == "MATCHED", foreign.stderr.read()
+        g.open_gate()
         out, err = foreign.communicate(timeout=WAIT)
     finally:
         kill_group(foreign)

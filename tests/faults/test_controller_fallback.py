@@ -22,7 +22,7 @@ def fallen(tmp_path_factory):
 
 
 def test_the_run_completes_with_the_fallback_status_and_says_so(fallen):
-    from hfv_bringup.graph import EXIT_FALLBACK
+    from hfv_runtime.contract import EXIT_FALLBACK
 
     g, rc, _ = fallen
     assert rc == EXIT_FALLBACK == 4, g.text()

@@ -8,7 +8,7 @@ STEPS = 500
 
 def test_two_graphs_at_once_record_two_complete_distinct_bags(tmp_path):
     require_ros()
-    graphs = {law: Graph(tmp_path, "--duration", "5", "--law", law, "--quiet", bag=law) for law in ("hb", "tbc")}
+    graphs = {law: Graph(tmp_path, "--duration", "5", "--law", law, "--quiet", bag=law, hold=False) for law in ("hb", "tbc")}
     codes = {law: g.finish() for law, g in graphs.items()}
     assert codes == {"hb": 0, "tbc": 0}, {law: g.text() for law, g in graphs.items()}
     assert graphs["hb"].domain != graphs["tbc"].domain

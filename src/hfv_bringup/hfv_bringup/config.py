@@ -93,6 +93,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "the last line names the node), or 'restart' it (lockstep only): it rejoins at the step the "
                         "plant waits for, bumplessly from the current state and the last applied command, and the "
                         "run flies on. A dead recorder is always restarted into a continuation of the bag. Default: stop")
+    p.add_argument("--start-gate", metavar="FILE",
+                   help="once every node is ready, start flying only when FILE exists: an observer of your own "
+                        "(a fault injector, a recorder) joins the domain first, since a lockstep flight lasts "
+                        "seconds of wall time")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -168,6 +172,7 @@ class RunConfig:
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
         self.cpu_pinning = not args.no_cpu_pinning and not self.composed and not self.realtime
         self.record = not args.no_record
+        self.start_gate = Path(args.start_gate) if args.start_gate else None
         self.foxglove = args.foxglove
         self.foxglove_wait = bool(args.foxglove_wait)
         if self.foxglove_wait and self.foxglove is None:

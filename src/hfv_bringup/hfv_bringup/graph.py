@@ -31,7 +31,7 @@ import threading
 import time
 from pathlib import Path
 
-from hfv_runtime.contract import CHANNELS, DONE, EXIT_DEPARTED, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
+from hfv_runtime.contract import CHANNELS, DONE, EXIT_DEPARTED, EXIT_FALLBACK, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
 
 from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file
@@ -43,7 +43,6 @@ from .report import Progress, load_scorer, print_score
 READY_TIMEOUT = 60.0
 CONTROLLERS = tuple(f"{ch}_controller" for ch in CHANNELS)
 #: Exit status of a completed run of which a channel was flown by the plant's fallback
-EXIT_FALLBACK = 4
 #: Seconds a child has after SIGINT (then after SIGTERM) before the next signal, when the
 #: run is interrupted or a node failed.
 STOP_GRACE_SIGINT = 10.0
@@ -181,9 +180,24 @@ class Graph:
             self.wake.clear()
         if self.config.foxglove is not None and not self._start_foxglove(deadline - time.monotonic()):
             return False
+        if self.config.start_gate is not None and not self._wait_gate(self.config.start_gate):
+            return False
         for c in self.children:
             c.remember_shm()
         self.set_priorities()
+        return True
+
+    def _wait_gate(self, gate: Path) -> bool:
+        """--start-gate: every node is ready; fly once ``gate`` exists (False: interrupted)."""
+        while not gate.exists():
+            if self.interrupted:
+                return False
+            dead = [c for c in self.children if not c.alive()]
+            if dead:
+                raise GraphError("node(s) exited before the start: " + ", ".join(
+                    f"{c.name} (exit {c.proc.returncode})\n{c.tail()}" for c in dead))
+            self.wake.wait(0.05)
+            self.wake.clear()
         return True
 
     def _start_foxglove(self, timeout: float) -> bool:

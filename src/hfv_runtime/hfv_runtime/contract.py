@@ -53,3 +53,6 @@ START_WORD = "start"
 #: Exit status of run_graph and simulate when the vehicle departed (left the model's
 #: envelope or domain): the run is complete up to its last state, its verdict says why.
 EXIT_DEPARTED = 3
+#: Exit status of run_graph when the run completed, but a channel was flown by the plant's
+#: fallback (--on-fault fallback): the bag is complete, the run is no result of that law
+EXIT_FALLBACK = 4
