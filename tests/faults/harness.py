@@ -199,6 +199,14 @@ class Watch:
         return float(m.group(1)), float(m.group(2))
 
 
+def fly_with_kill(tmp: Path, node: str, sim_time: float, *args: str) -> tuple:
+    """A 40 s run_graph run (``args`` added) whose ``node`` is SIGKILLed at ``sim_time``:
+    (Graph, exit status, sim time of the kill)."""
+    g = Graph(tmp, "--duration", "40", *args)
+    kill_t, _ = g.fault_at(node, sim_time, "SIGKILL")
+    return g, g.finish(), kill_t
+
+
 def bag_messages(bag: Path) -> dict:
     """topic -> decoded messages of a bag, in bag order."""
     from hfv_tools.bag_io import open_bag

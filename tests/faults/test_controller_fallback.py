@@ -5,7 +5,7 @@ state recorded once, every step's altitude command once (the fallback's marked w
 'fallback'), the fault and the fallback as events, exit status EXIT_FALLBACK (4)."""
 import pytest
 
-from faults.harness import Graph, bag_messages
+from faults.harness import bag_messages, fly_with_kill
 from ros.support import require_ros
 
 STEPS = 4000
@@ -14,11 +14,7 @@ STEPS = 4000
 @pytest.fixture(scope="module")
 def fallen(tmp_path_factory):
     require_ros()
-    tmp = tmp_path_factory.mktemp("controller_fallback")
-    g = Graph(tmp, "--duration", "40", "--on-fault", "fallback")
-    kill_t, _ = g.fault_at("altitude_controller", 20.0, "SIGKILL")
-    rc = g.finish()
-    return g, rc, kill_t
+    return fly_with_kill(tmp_path_factory.mktemp("controller_fallback"), "altitude_controller", 20.0, "--on-fault", "fallback")
 
 
 def test_the_run_completes_with_the_fallback_status_and_says_so(fallen):

@@ -4,7 +4,7 @@
 every state recorded once, the fault and the recovery as events, exit status 0."""
 import pytest
 
-from faults.harness import Graph, bag_messages
+from faults.harness import bag_messages, fly_with_kill
 from ros.support import require_ros
 
 STEPS = 4000
@@ -14,11 +14,7 @@ BUMP_BOUND = 1e-12  # tests/test_switch.py: |u_first - u_last| <= 1e-12 max(1, |
 @pytest.fixture(scope="module")
 def restarted(tmp_path_factory):
     require_ros()
-    tmp = tmp_path_factory.mktemp("controller_restart")
-    g = Graph(tmp, "--duration", "40", "--on-fault", "restart")
-    kill_t, _ = g.fault_at("altitude_controller", 20.0, "SIGKILL")
-    rc = g.finish()
-    return g, rc, kill_t
+    return fly_with_kill(tmp_path_factory.mktemp("controller_restart"), "altitude_controller", 20.0, "--on-fault", "restart")
 
 
 def test_the_run_completes_with_exit_0_and_says_what_happened(restarted):

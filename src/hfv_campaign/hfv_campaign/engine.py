@@ -8,7 +8,7 @@ runs' worth of numpy overhead per step. "scalar" flies each run with the simulat
 with scheduled swaps, or a chunk run_batch refuses or cannot start (a bad gain, a failed
 trim: the scalar engine makes each such run a row with its reason). Both give the same rows to 1e-12 relative (numpy's exp/arcsin round
 differently from libm's in the last bit; tests/test_campaign.py), wall time aside: a batched
-row's wall time is its batch's divided by its runs. The score is hfv_tools.score's, the
+row's wall time is its batch's divided by its runs. The score is hfv_control.scoring's, the
 numbers score_bag gives on the run's bag, so ``--rerun`` with ``--bag`` checks the row against
 the bag it writes. A run that raises is a row with its reason, never an exception out of here.
 """

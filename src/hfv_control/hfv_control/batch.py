@@ -8,7 +8,7 @@ outside_envelope; ActuatorLimits.limit; the verdict texts of hfv_plant.loop.depa
 and hfv_plant.plant.divergence_verdict),
 the uncertainty is uncertainty.sine_factor on per-run parameters (a (27, B) matrix of
 factors where runs draw each coefficient's own), and the score is
-hfv_tools.score's own accumulators (``Signals`` with one column per run), fed every
+hfv_control.scoring's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
 
 API (for campaigns)::
