@@ -213,10 +213,14 @@ def _carrying(u: Uncertainty):
 
 def test_campaign_uncertainty_and_plants_equal_scalar_runs():
     """Independent per-coefficient factors with ramp and phase, coefficient subsets, the rigid
-    plant built twice (one group by value), both laws and a departing run, in one call."""
+    plant built twice (one group by value), both laws under both readings of their rates and
+    a departing run, in one call. (HB measured under draw 3 departs at 3.6 s, and its score
+    then differs by 3e-12 relative: rounding amplified by the departure; it flies the model
+    reading here, as the row did before the measured reading became the default.)"""
     T = 4.0
     rigid = (load_params().rigid(), load_params().rigid())
-    rows = [RunSpec(_carrying(_independent(3)), "hb", "hb", duration=T),
+    model = {"altitude": {"hb": {"derivatives": "model"}}}
+    rows = [RunSpec(_carrying(_independent(3)), "hb", "hb", gains=model, duration=T),
             RunSpec(_carrying(_independent(4, coefficients=("CL_alpha", "CM_alpha"))), "tbc", "tbc", duration=T),
             RunSpec(_carrying(_independent(5)), "hb", "hb", plant_params=rigid[0], duration=T),
             RunSpec(_carrying(Uncertainty(start=1.0, phase=2.5, ramp=0.4, frequency=0.9)), "tbc", "tbc",

@@ -14,6 +14,7 @@ from hfv_control.laws import (DIAGNOSTICS, ControlLaw, Gain, PlantState, Referen
 from hfv_control.laws.hb import H_RANGE, V_RANGE, HBAltitude
 from hfv_plant.model import derivatives
 from hfv_plant.params import load_params
+from hfv_plant.sensors import exact_measurement
 from hfv_plant.trim import trim
 
 P = load_params()
@@ -24,8 +25,9 @@ MSG_DIR = Path(__file__).resolve().parents[1] / "src" / "hfv_msgs" / "msg"
 
 def state(V=TR.V, h=TR.h, gamma=0.0, theta=None, Q=0.0, Phi=TR.Phi, de=TR.delta_e, step=0):
     theta = TR.theta if theta is None else theta
-    x = TR.x
-    return PlantState(step, step * DT, V, h, gamma, theta, Q, x[5], 0.0, x[7], 0.0, theta - gamma, 0.0, 1.0, Phi, de)
+    x = (V, h, gamma, theta, Q, TR.x[5], 0.0, TR.x[7], 0.0)
+    m = exact_measurement(x, (Phi, de), P.coefficient_vector(), P)   # what the sensors read there
+    return PlantState(step, step * DT, *x, theta - gamma, 0.0, 1.0, Phi, de, m)
 
 
 def ref(V=TR.V, V_dot=0.0, h=TR.h, h_dot=0.0, step=0):
@@ -82,7 +84,7 @@ def test_altitude_adaptive_law_against_ode_integration():
     """With the state and reference held, E_h grows linearly (its integral of e_h); the ZOH
     update must equal an accurate integration of eq. 49 with E_h piecewise constant."""
     eta, n = 25.0, 200
-    law = make_law("altitude", "hb", DT, eta_h=eta, tau_cross=0.0)
+    law = make_law("altitude", "hb", DT, eta_h=eta, tau_cross=0.0, derivatives="model")
     s, r = state(gamma=0.002, theta=TR.theta + 0.002), ref(h_dot=30.0)
     E, psq = [], []
     for _ in range(n):
@@ -103,7 +105,7 @@ def test_altitude_adaptive_law_against_ode_integration():
 
 
 def test_altitude_command_is_eqs_40_41():
-    law = make_law("altitude", "hb", DT, tau_cross=0.0, phi_hat0=0.7)
+    law = make_law("altitude", "hb", DT, tau_cross=0.0, phi_hat0=0.7, derivatives="model")
     law.integral = 1e-4
     s, r = state(gamma=0.001, theta=TR.theta + 0.003, Q=0.002), ref(h=TR.h + 20.0, h_dot=10.0)
     cmd = law.step(s, r)
@@ -131,7 +133,9 @@ def test_altitude_command_is_eqs_40_41():
 def test_trim_is_an_equilibrium_of_both_hb_laws():
     s, r = state(), ref()
     assert make_law("velocity", "hb", DT).step(s, r).value == pytest.approx(TR.Phi, rel=1e-9)
-    assert make_law("altitude", "hb", DT).step(s, r).value == pytest.approx(TR.delta_e, rel=1e-9)
+    for reading in ("model", "measured"):
+        assert make_law("altitude", "hb", DT, derivatives=reading).step(s, r).value == pytest.approx(
+            TR.delta_e, rel=1e-9)
 
 
 def test_gain_sets_and_saturation_flag():

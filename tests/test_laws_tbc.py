@@ -55,10 +55,10 @@ def test_textbook_reading_misplaces_the_trim():
 def test_command_filter_is_the_exact_first_order_response():
     """k_i = 0 and a held state: theta_d is constant, so theta_c(t) = theta_d + (theta_c0 - theta_d) e^{-w t}."""
     w = 5.0
-    law = make_law("altitude", "tbc", DT, k_i=0.0, omega_theta=w, tau_cross=0.0)
+    law = make_law("altitude", "tbc", DT, k_i=0.0, omega_theta=w, tau_cross=0.0, derivatives="model")
     s, r = state(gamma=0.001, theta=TR.theta + 0.004), ref(h_dot=20.0)
     law.step(s, r)
-    theta_d = law._front(s, r)[2]
+    theta_d = law._front(s, r)[3]
     theta_c1 = law.theta_c
     n = 40
     for _ in range(n):
@@ -67,7 +67,7 @@ def test_command_filter_is_the_exact_first_order_response():
 
 
 def test_backstepping_chain_by_hand():
-    g = dict(k1=1.0, k2=1.0, k3=2.0, k_i=2.0, omega_theta=5.0, omega_Q=20.0, tau_cross=0.0)
+    g = dict(k1=1.0, k2=1.0, k3=2.0, k_i=2.0, omega_theta=5.0, omega_Q=20.0, tau_cross=0.0, derivatives="model")
     law = make_law("altitude", "tbc", DT, **g)
     s, r = state(gamma=0.002, theta=TR.theta + 0.001, Q=0.003), ref(h=TR.h - 15.0, h_dot=12.0)
     law.integral, law.theta_c, law.Q_c = 1e-3, TR.theta, 0.001

@@ -144,7 +144,8 @@ def test_channel_runner_swaps_at_the_first_step_with_t_at_least_T_bumplessly():
     from hfv_control.channel import ChannelRunner
     from hfv_control.laws import PlantState, ReferenceSample
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import initial_inputs, law_factory, simulate
+    from hfv_control.simulator import default_params, initial_inputs, law_factory, simulate
+    from hfv_plant.sensors import measurement
 
     sc = load_scenario()
     res = simulate(sc, "hb", "hb", duration=0.1, uncertainty=False)
@@ -155,7 +156,8 @@ def test_channel_runner_swaps_at_the_first_step_with_t_at_least_T_bumplessly():
     for k in range(10):
         x = res.x[k]
         s = PlantState(k, k * 0.01, *x, res.alpha[k], res.qbar[k], res.factor[k],
-                       math.nan if k == 0 else res.Phi_applied[k], math.nan if k == 0 else res.de_applied[k])
+                       math.nan if k == 0 else res.Phi_applied[k], math.nan if k == 0 else res.de_applied[k],
+                       measurement(res.sensed[k], default_params().g))
         r = ReferenceSample(k, k * 0.01, *res.ref[k])
         out = runner.step(s, r)
         laws.append(out.law)

@@ -12,6 +12,7 @@ from hfv_tools.simulate_cli import main
 from hfv_control.simulator import initial_inputs, law_factory, simulate
 from hfv_tools.sim_bag import write_bag
 from hfv_plant.plant import Plant
+from hfv_plant.sensors import measurement
 from hfv_plant.uncertainty import Uncertainty
 
 SC = load_scenario()
@@ -54,7 +55,8 @@ def test_timing_convention_x_k_to_u_k_to_x_k1():
     assert (res.Phi_applied[0], res.de_applied[0]) == before  # x_0 carries the trim inputs that held it
     for k in range(len(res.t) - 1):
         Pa, da = res.Phi_applied[k], res.de_applied[k]
-        s = PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da)
+        s = PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da,
+                       measurement(res.sensed[k], plant.params.g))
         r = ReferenceSample(k, res.t[k], *res.ref[k])
         u = (laws["velocity"].step(s, r).value, laws["altitude"].step(s, r).value)
         assert u == (res.command["velocity"][k], res.command["altitude"][k])

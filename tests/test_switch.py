@@ -10,6 +10,8 @@ import pytest
 from hfv_control.laws import PlantState, ReferenceSample, make_law
 from hfv_control.scenario import Swap, load_scenario
 from hfv_control.simulator import simulate
+from hfv_plant.params import load_params
+from hfv_plant.sensors import exact_measurement
 
 BOUND = 1e-12
 SC = load_scenario()
@@ -48,7 +50,9 @@ def test_switch_takes_effect_at_first_step_boundary(run):
 @pytest.mark.parametrize("src,dst", [("hb", "tbc"), ("tbc", "hb"), ("hb", "hb"), ("tbc", "tbc")])
 def test_initialize_matches_any_last_command(channel, src, dst):
     """Off-trim state, moving reference, arbitrary last command: the first command matches."""
-    s = PlantState(0, 0.0, 7950.0, 85400.0, 0.004, 0.035, 0.003, 1.4, 0.0, 0.9, 0.0, 0.031, 2000.0, 1.0, 0.4, 0.2)
+    x = (7950.0, 85400.0, 0.004, 0.035, 0.003, 1.4, 0.0, 0.9, 0.0)
+    p = load_params()
+    s = PlantState(0, 0.0, *x, 0.031, 2000.0, 1.0, 0.4, 0.2, exact_measurement(x, (0.4, 0.2), p.coefficient_vector(), p))
     r = ReferenceSample(0, 0.0, 7960.0, 3.0, 0.1, 85420.0, 25.0, 0.5, 0.01, 0.0)
     for last in ((0.33, 0.9, 0.05) if channel == "velocity" else (0.15, 0.21, -0.1)):
         law = make_law(channel, dst, 0.01)

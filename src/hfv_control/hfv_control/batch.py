@@ -62,6 +62,7 @@ from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty, sine_factor
 from hfv_plant.backend import NUMPY
+from hfv_plant.sensors import Measurement, measurement, true_readings
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
@@ -106,6 +107,7 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     sc = spec.scenario
     if sc.swaps:
         raise ValueError(f"run {i}: the batched engine does not fly scheduled swaps; use simulate()")
+    _check_sensors(i, sc)
     rate = sc.rate
     T = sc.duration if spec.duration is None else float(spec.duration)
     if not (T > 0 and math.isfinite(T)) or round(T * rate) < 1:
@@ -325,11 +327,32 @@ def _commands(groups: list, s: PlantState, r: ReferenceSample, B: int, gathered:
     value, sat, err = np.empty(B), np.empty(B, dtype=bool), np.empty(B)
     for law, idx in groups:
         if id(idx) not in gathered:
-            gathered[id(idx)] = (PlantState(s.step, s.t, *[v[idx] if np.ndim(v) else v for v in s[2:]]),
+            gathered[id(idx)] = (_take_state(s, idx),
                                  ReferenceSample(r.step, r.t, *[v[idx] if np.ndim(v) else v for v in r[2:]]))
         c = law.step(*gathered[id(idx)])
         value[idx], sat[idx], err[idx] = c.value, c.saturated, c.diagnostics["tracking_error"]
     return value, sat, err
+
+
+# ---- the sensors' readings of every run (the measured readings of the laws need them) ----
+def _check_sensors(i: int, sc: Scenario) -> None:
+    """Sensor errors draw per run and step from the run's own streams: the scalar engine's."""
+    if not sc.sensors.exact:
+        raise ValueError(f"run {i}: the batched engine reads noise-free sensors only; fly sensor errors "
+                         "(the scenario's sensors section) with simulate()")
+
+
+def _sensed(x, Pa, da, c, p: ModelParams) -> Measurement:
+    """What the sensors read at x_k under the held inputs and coefficients in force (the plant's
+    StepResult.measurement, noise-free, on (B,) arrays)."""
+    return measurement(true_readings(x, (Pa, da), c, p, ARRAY), p.g)
+
+
+def _take_state(s: PlantState, idx) -> PlantState:
+    """The PlantState of the runs ``idx`` (their entries of every array, the measurement's too)."""
+    pick = lambda v: v[idx] if np.ndim(v) else v   # noqa: E731
+    return PlantState(s.step, s.t, *[pick(v) for v in s[2:-1]], Measurement(*[pick(v) for v in s.measurement]))
+# ---- end of the sensors' block ----
 
 
 def _plant_verdict(run: _Run, k: int, x_k: tuple, u: tuple) -> str:
@@ -390,7 +413,8 @@ def _run_group(runs: list) -> list:
             alive &= ~leaving            # the last state gets no command
             if k == n or not alive.any():
                 break
-            s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da)
+            s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da,
+                           _sensed(x, Pa, da, coeffs.at(t), p))
             r = ReferenceSample(k, t, *R)
             gathered: dict = {}
             cmds = {ch: _commands(laws[ch], s, r, B, gathered) for ch in CHANNELS}

@@ -1,10 +1,10 @@
-"""HB's error derivatives, model-predicted or measured: the evidence (issue 13, first step).
+"""The altitude laws' rates, model-predicted or measured: the evidence (issue 13).
 
 ``python scripts/derivative_study.py`` prints three tables (docs/sensors.md quotes them):
 
-1. the paper scenario flown with eq. 60 on and off by HB with today's model-predicted
-   derivatives, by the prototype ``hb_measured`` (sensors + observer) and by TBC: altitude RMS
-   per phase, the uncertain phase's max |h error|, velocity RMS, the elevator's total variation;
+1. the paper scenario flown with eq. 60 on and off by HB and TBC under both readings
+   (gain ``derivatives``: model, measured): altitude RMS per phase, the uncertain phase's
+   max |h error|, velocity RMS, the elevator's total variation;
 2. the linearised sampled loop on the flexible plant (``stability.closed_loop_modes``, the
    estimator's states included) with eq. 60's coefficients frozen at factors 0.6, 1 and 1.4;
 3. noise: the sensors' errors (``TYPICAL_ERRORS``) propagated to the measured y_dot, the
@@ -23,19 +23,19 @@ import numpy as np
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
 from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig, Sensors, true_readings
 
-from . import measured_hb
 from .differentiator import Differentiator
+from .laws import make_law
 from .scenario import load_scenario
 from .simulator import default_params, initial_inputs, initial_state, simulate
 from .stability import closed_loop_modes
 
 #: (label, velocity law, altitude law, altitude gains)
 READINGS = (
-    ("HB, model-predicted xi (today)", "hb", "hb", {}),
-    ("HB, measured xi1, model xi2", "hb", "hb_measured", {"xi2_model": True}),
-    ("HB, measured xi (K_h 3)", "hb", "hb_measured", {}),
-    ("HB, measured xi, K_h 2", "hb", "hb_measured", {"K_h": 2.0}),
-    ("TBC (today)", "tbc", "tbc", {}),
+    ("HB, model-predicted rates", "hb", "hb", {"derivatives": "model"}),
+    ("HB, measured rates (K_h 3)", "hb", "hb", {}),
+    ("HB, measured rates, K_h 2", "hb", "hb", {"K_h": 2.0}),
+    ("TBC, model-predicted rates", "tbc", "tbc", {"derivatives": "model"}),
+    ("TBC, measured rates", "tbc", "tbc", {}),
 )
 
 
@@ -46,9 +46,12 @@ def _frozen(factor: float):
                                                 for n, v in p.coefficients.items()})
 
 
-def flight_row(vlaw, alaw, gains, uncertainty=True, duration=None) -> dict:
-    res = simulate(load_scenario(), vlaw, alaw, uncertainty=uncertainty, duration=duration,
-                   gains={"altitude": {alaw: gains}})
+def flight_row(vlaw, alaw, gains, uncertainty=True, duration=None, noise: float = 0.0) -> dict:
+    """One flight's figures; ``noise``: the sensors' errors as a multiple of TYPICAL_ERRORS."""
+    sc = load_scenario()
+    if noise:
+        sc = dataclasses.replace(sc, sensors=SensorConfig(TYPICAL_ERRORS).scaled(noise))
+    res = simulate(sc, vlaw, alaw, uncertainty=uncertainty, duration=duration, gains={"altitude": {alaw: gains}})
     s = res.summary()
     t = res.t[:-1]
     de = res.command["altitude"]
@@ -62,13 +65,7 @@ def flight_row(vlaw, alaw, gains, uncertainty=True, duration=None) -> dict:
 
 def modes_at(vlaw, alaw, gains, factor: float) -> complex:
     """The least stable mode of the sampled loop with eq. 60 frozen at ``factor``."""
-    pp = _frozen(factor)
-    old = measured_hb.HBAltitudeMeasured.plant_params
-    measured_hb.HBAltitudeMeasured.plant_params = pp
-    try:
-        m = closed_loop_modes(vlaw, alaw, altitude_gains=gains, plant_params=pp)
-    finally:
-        measured_hb.HBAltitudeMeasured.plant_params = old
+    m = closed_loop_modes(vlaw, alaw, altitude_gains=gains, plant_params=_frozen(factor))
     return complex(m[np.argmax(m.real)])
 
 
@@ -78,7 +75,7 @@ def measured_ydot_noise(n: int = 4000, seed: int = 0) -> float:
     p = default_params()
     x, u = initial_state(sc), initial_inputs(sc)
     true = true_readings(x, u, p.coefficient_vector(), p)
-    k = measured_hb.HBAltitudeMeasured(0.01).geo.model.synthetic_gain(x[0])
+    k = make_law("altitude", "hb", 0.01).geo.model.synthetic_gain(x[0])
     sens = Sensors(SensorConfig(TYPICAL_ERRORS, seed))
     y = np.array([(m.gamma_dot - k * m.Q_dot) for m in (sens.measure(true, p.g) for _ in range(n))])
     return float(y.std())
@@ -130,8 +127,7 @@ def main(argv=None) -> int:
               f"(noise-free {e0c:.2g}), y_ddot {e1:.3g} rad/s^2 (noise-free {e1c:.2g})")
     if not args.quick:
         for scale in (0.1, 1.0):
-            g = {"K_h": 2.0, "sensor_noise": scale}
-            r = flight_row("hb", "hb_measured", g, True)
+            r = flight_row("hb", "hb", {"K_h": 2.0}, True, noise=scale)
             tail = f"  diverged: {r['diverged'][:60]}" if r["diverged"] else ""
             print(f"   HB measured, K_h 2, {scale:g} x TYPICAL_ERRORS, eq. 60: h RMS {r['h_nom']:.3f} / {r['h_unc']:.3f} ft, "
                   f"TV de (50-100 s) {r['tv_de_unc']:.2f} rad{tail}", flush=True)

@@ -1,6 +1,11 @@
 """Scenarios: one YAML file fixes a run (initial trim, rate, duration, uncertainty, limits,
 reference profile, default laws and their gains, scheduled swaps).
 
+``sensors`` (optional): the sensors' errors, ``{seed: N, typical: F, errors: {NAME: {noise:,
+bias:, bias_std:}}}`` (NAME one of hfv_plant.sensors.SENSORS, in the sensor's unit; ``typical``:
+hfv_plant.sensors.TYPICAL_ERRORS times F, which ``errors`` then override per sensor);
+noise-free by default.
+
 ``load_scenario(path=None)`` reads the file (default: the paper's, ``scenarios/paper.yaml``
 shipped as package data) and checks it; every problem is a ``ScenarioError`` (a
 ValueError) naming the file and the key.
@@ -14,6 +19,7 @@ from pathlib import Path
 import yaml
 
 from hfv_plant.actuators import ActuatorLimits
+from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig, SensorError
 from hfv_plant.uncertainty import Uncertainty
 
 from .laws.base import CHANNELS, law_class
@@ -138,6 +144,8 @@ class Scenario:
     gains: dict = field(default_factory=dict)
     swaps: tuple = ()
     source: str = ""
+    #: the sensors' errors (hfv_plant.sensors; default noise-free)
+    sensors: SensorConfig = field(default_factory=SensorConfig)
 
 
 def _num(d: dict, key: str, where: str, default=None, positive=False, nonneg=False) -> float:
@@ -153,6 +161,35 @@ def _num(d: dict, key: str, where: str, default=None, positive=False, nonneg=Fal
     if nonneg and v < 0:
         raise ScenarioError(f"{where}: '{key}' must be >= 0, got {v}")
     return float(v)
+
+
+#: keys of a scenario's ``sensors`` section and of one sensor's errors
+SENSOR_KEYS = ("seed", "typical", "errors")
+SENSOR_ERROR_KEYS = ("noise", "bias", "bias_std")
+
+
+def _sensors(d: dict, where: str) -> SensorConfig:
+    unknown = sorted(set(d) - set(SENSOR_KEYS))
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(SENSOR_KEYS)}")
+    seed = d.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ScenarioError(f"{where}.seed must be an integer >= 0, got {seed!r}")
+    typical = _num(d, "typical", where, default=0.0, nonneg=True)
+    errors = {n: SensorError(e.noise * typical, e.bias * typical, e.bias_std * typical)
+              for n, e in TYPICAL_ERRORS.items()} if typical else {}
+    for name, e in _section(d, "errors", where, required=False).items():
+        w = f"{where}.errors.{name}"
+        if not isinstance(e, dict):
+            raise ScenarioError(f"{w} must be a mapping with {', '.join(SENSOR_ERROR_KEYS)}")
+        bad = sorted(set(e) - set(SENSOR_ERROR_KEYS))
+        if bad:
+            raise ScenarioError(f"{w}: unknown key(s) {', '.join(bad)}; known: {', '.join(SENSOR_ERROR_KEYS)}")
+        errors[name] = {k: _num(e, k, w, default=0.0, nonneg=k != "bias") for k in SENSOR_ERROR_KEYS}
+    try:
+        return SensorConfig(errors, seed)
+    except ValueError as exc:
+        raise ScenarioError(f"{where}: {exc}") from None
 
 
 def _section(d: dict, key: str, where: str, required=True) -> dict:
@@ -191,7 +228,7 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: the file must hold a mapping")
     known = {"name", "description", "initial", "rate", "duration", "substeps", "uncertainty",
-             "limits", "reference", "laws", "gains", "swaps"}
+             "limits", "reference", "laws", "gains", "swaps", "sensors"}
     unknown = set(data) - known
     if unknown:
         raise ScenarioError(f"{source}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(known))}")
@@ -276,8 +313,9 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
             raise ScenarioError(f"{w}: {exc}") from None
         swaps.append(Swap(_num(s, "t", w, nonneg=True), s["channel"], s["law"]))
     name = str(data.get("name", Path(source).stem))
+    sensors = _sensors(_section(data, "sensors", source, required=False), f"{source}: sensors")
     return Scenario(name, str(data.get("description", "")), initial, rate, duration, substeps, unc, limits,
-                    reference, laws, gains, tuple(sorted(swaps, key=lambda s: s.t)), source)
+                    reference, laws, gains, tuple(sorted(swaps, key=lambda s: s.t)), source, sensors)
 
 
 def load_scenario(path: str | Path | None = None) -> Scenario:

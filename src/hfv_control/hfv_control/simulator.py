@@ -24,6 +24,7 @@ import numpy as np
 from hfv_plant.loop import FALLBACK_LAW, PlantLoop
 from hfv_plant.params import load_params
 from hfv_plant.plant import Plant
+from hfv_plant.sensors import SENSORS
 from hfv_plant.trim import trim
 
 from .channel import ChannelRunner, ChannelStep, Switch
@@ -75,12 +76,13 @@ def initial_condition(scenario: Scenario, plant_params=None) -> tuple:
 def make_plant(scenario: Scenario, uncertainty: bool | None = None, plant_params=None, rate: float | None = None,
                coefficients=None) -> Plant:
     """The scenario's plant: its eq. 60 (on/off: ``uncertainty``, default the scenario's;
-    ``coefficients``: the names it scales, default all), limits, rate and sub-steps."""
+    ``coefficients``: the names it scales, default all), limits, rate, sub-steps and sensors."""
     unc = scenario.uncertainty.make(uncertainty)
     if coefficients:
         unc = dataclasses.replace(unc, coefficients=frozenset(coefficients))
     return Plant(plant_params or default_params(), uncertainty=unc, limits=scenario.limits,
-                 rate=scenario.rate if rate is None else rate, substeps=scenario.substeps)
+                 rate=scenario.rate if rate is None else rate, substeps=scenario.substeps,
+                 sensors=scenario.sensors)
 
 
 def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None):
@@ -113,6 +115,7 @@ class SimResult:
     Phi_clipped: np.ndarray
     de_clipped: np.ndarray
     ref: np.ndarray               # (N+1, 8): V, V', V'', h, h', h'', h''', h''''
+    sensed: np.ndarray            # (N+1, 9): the sensors' readings (hfv_plant.sensors.SENSORS order)
     command: dict                 # channel -> (N,) values before limits
     saturated: dict               # channel -> (N,) bool
     law_name: dict                # channel -> list of N names
@@ -204,6 +207,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
 
     X = np.full((n + 1, 9), np.nan)
     aux = np.full((n + 1, 5), np.nan)          # alpha, qbar, factor, Phi_applied, de_applied
+    sensed = np.full((n + 1, len(SENSORS)), np.nan)
     clip = np.zeros((n + 1, 2), dtype=bool)
     ref = np.full((n + 1, 8), np.nan)
     cmd = {ch: np.full(n, np.nan) for ch in CHANNELS}
@@ -220,6 +224,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         X[k] = r.x
         aux[k] = (r.alpha, r.qbar, r.factor, r.Phi_applied, r.de_applied)
         clip[k] = (r.Phi_clipped, r.de_clipped)
+        sensed[k] = r.measurement[:len(SENSORS)]
         s = PlantState.from_step_result(r)
         rk = refgen.sample(k, r.t)
         ref[k] = rk[2:]
@@ -255,7 +260,7 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
         scenario=scenario, laws={ch: law_name[ch][0] if law_name[ch] else names[ch] for ch in CHANNELS},
         uncertainty=unc_on, dt=dt, t=np.arange(m) * dt, x=X[:m], alpha=aux[:m, 0], qbar=aux[:m, 1],
         factor=aux[:m, 2], Phi_applied=aux[:m, 3], de_applied=aux[:m, 4], Phi_clipped=clip[:m, 0],
-        de_clipped=clip[:m, 1], ref=ref[:m],
+        de_clipped=clip[:m, 1], ref=ref[:m], sensed=sensed[:m],
         command={ch: cmd[ch][:n_cmd] for ch in CHANNELS}, saturated={ch: sat[ch][:n_cmd] for ch in CHANNELS},
         law_name={ch: law_name[ch][:n_cmd] for ch in CHANNELS},
         diagnostics={ch: {k: v[:n_cmd] for k, v in diag[ch].items()} for ch in CHANNELS},

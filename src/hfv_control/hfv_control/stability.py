@@ -42,12 +42,12 @@ def closed_loop_modes(velocity_law: str = "hb", altitude_law: str = "hb", veloci
     ref = ReferenceSample(0, 0.0, V, 0.0, 0.0, h, 0.0, 0.0, 0.0, 0.0)
     laws = [make_law("velocity", velocity_law, dt, params=default_params(), **(velocity_gains or {})),
             make_law("altitude", altitude_law, dt, params=default_params(), **(altitude_gains or {}))]
-    s0 = PlantState(0, 0.0, *tr.x, tr.alpha, 0.0, 1.0, tr.Phi, tr.delta_e)
+    plant = Plant(p, uncertainty=Uncertainty.off(), rate=rate, substeps=substeps)
+    s0 = PlantState.from_step_result(plant.reset(tr.x, held=(tr.Phi, tr.delta_e)))
     laws[0].initialize(s0, ref, tr.Phi)
     laws[1].initialize(s0, ref, tr.delta_e)
     names = [[a for a in law.STATE if math.isfinite(getattr(law, a))] for law in laws]
     z0 = np.array(list(tr.x) + [tr.Phi, tr.delta_e] + [getattr(law, a) for law, ns in zip(laws, names) for a in ns])
-    plant = Plant(p, uncertainty=Uncertainty.off(), rate=rate, substeps=substeps)
 
     def step(z):
         ls = [copy.deepcopy(law) for law in laws]
@@ -56,8 +56,8 @@ def closed_loop_modes(velocity_law: str = "hb", altitude_law: str = "hb", veloci
             for a in ns:
                 setattr(law, a, z[i])
                 i += 1
-        r = plant.reset(z[:9])
-        s = PlantState.from_step_result(r, (z[9], z[10]))
+        r = plant.reset(z[:9], held=(z[9], z[10]))    # the sensors read x under the held inputs
+        s = PlantState.from_step_result(r)
         u = [law.step(s, ref).value for law in ls]
         r = plant.step(*u)
         return np.array(list(r.x) + [r.Phi_applied, r.de_applied] +
@@ -78,12 +78,15 @@ def max_real(modes: np.ndarray) -> float:
     return float(np.max(modes.real))
 
 
-#: the readings compared at the paper's gains (K_h = 50, mu_h = 7)
+#: the readings compared at the paper's gains (K_h = 50, mu_h = 7), all with the rates the
+#: model predicts (the analysis that chose the synthetic output; the measured reading's
+#: margins: docs/sensors.md)
+_MODEL = {"derivatives": "model"}
 READINGS = {
-    "gamma, C_L^de in model, held inputs": dict(synthetic_output=False, elevator_lift=True, tau_cross=0.0),
-    "gamma, C_L^de neglected, held inputs": dict(synthetic_output=False, elevator_lift=False, tau_cross=0.0),
-    "synthetic y, held inputs": dict(synthetic_output=True, elevator_lift=True, tau_cross=0.0),
-    "synthetic y, cross inputs low-passed": dict(synthetic_output=True, elevator_lift=True, tau_cross=0.5),
+    "gamma, C_L^de in model, held inputs": dict(_MODEL, synthetic_output=False, elevator_lift=True, tau_cross=0.0),
+    "gamma, C_L^de neglected, held inputs": dict(_MODEL, synthetic_output=False, elevator_lift=False, tau_cross=0.0),
+    "synthetic y, held inputs": dict(_MODEL, synthetic_output=True, elevator_lift=True, tau_cross=0.0),
+    "synthetic y, cross inputs low-passed": dict(_MODEL, synthetic_output=True, elevator_lift=True, tau_cross=0.5),
 }
 
 
@@ -153,7 +156,7 @@ def main(argv=None) -> int:
             ("synthetic output, cross inputs low-passed, flexible plant", READINGS["synthetic y, cross inputs low-passed"], False),
             ("synthetic output, cross inputs low-passed, rigid plant", READINGS["synthetic y, cross inputs low-passed"], True),
             ("gamma output, C_L^de neglected, cross inputs low-passed, flexible plant",
-             dict(READINGS["gamma, C_L^de neglected, held inputs"], tau_cross=0.5), False)):
+             dict(READINGS["gamma, C_L^de neglected, held inputs"], tau_cross=0.5, derivatives="model"), False)):
         _print_sweep(title, K_values, mu_values, gain_sweep(K_values, mu_values, opts, rigid))
     return 0
 

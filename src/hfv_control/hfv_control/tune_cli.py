@@ -6,7 +6,6 @@ import json
 import math
 import sys
 
-from . import measured_hb  # noqa: F401  (registers hb_measured)
 from .tuning import BOUNDS, Protocol, sampled_loop_margin, simulate_objective, training_realisations, tune
 
 

@@ -168,7 +168,7 @@ def tune(channel: str, law: str, bounds: dict, evaluate: Callable, stability: Ca
 
 # ------------------------------------------------------------------ default callbacks
 #: the law flown on the other channel while one is tuned (its own family's default)
-PARTNER = {"hb": "hb", "hb_measured": "hb", "tbc": "tbc"}
+PARTNER = {"hb": "hb", "tbc": "tbc"}
 
 
 def simulate_objective(scenario=None, duration: float | None = None) -> Callable:
@@ -222,7 +222,6 @@ BOUNDS = {
     ("velocity", "hb"): {"K_V1": Bound(0.1, 3.0, log=True), "K_V2": Bound(0.1, 3.0, log=True)},
     ("velocity", "tbc"): {"k_P": Bound(0.1, 3.0, log=True), "k_I": Bound(0.1, 3.0, log=True)},
     ("altitude", "hb"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
-    ("altitude", "hb_measured"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
     ("altitude", "tbc"): {"k1": Bound(0.25, 4.0, log=True), "k_i": Bound(0.1, 5.0, log=True),
                           "k2": Bound(0.25, 4.0, log=True), "k3": Bound(0.5, 8.0, log=True)},
 }

@@ -27,6 +27,7 @@ import numpy as np
 
 from .actuators import ActuatorLimits, CommandError
 from .model import N_STATES, derivatives, dynamic_pressure, rk4_period
+from .sensors import Measurement, SensorConfig, Sensors, true_readings
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams, load_params
 from .rules import diverged
 from .uncertainty import Uncertainty
@@ -52,7 +53,9 @@ class StepResult(NamedTuple):
     ``Phi_applied``/``de_applied`` and the clip flags describe the command held over
     [t_{k-1}, t_k] (after ``reset``: the inputs that held x_0, e.g. the trim's, NaN if
     unknown; not clipped); ``factor``, ``qbar`` and ``alpha`` are
-    evaluated at (t_k, x_k).
+    evaluated at (t_k, x_k). ``measurement``: what the vehicle's sensors read at x_k
+    (hfv_plant.sensors), from the true forces under the inputs held over the step that led
+    to x_k and the coefficients in force at t_k, with the plant's sensor errors.
     """
 
     step: int
@@ -65,6 +68,7 @@ class StepResult(NamedTuple):
     de_clipped: bool
     qbar: float
     alpha: float
+    measurement: Measurement | None = None
 
 
 class _Coefficients:
@@ -121,7 +125,8 @@ class Plant:
     """Fixed-step RK4 plant with ZOH input, actuator limits and the eq. 60 uncertainty."""
 
     def __init__(self, params: ModelParams | None = None, uncertainty: Uncertainty = Uncertainty(),
-                 limits: ActuatorLimits = ActuatorLimits(), rate: float = 100.0, substeps: int = 2):
+                 limits: ActuatorLimits = ActuatorLimits(), rate: float = 100.0, substeps: int = 2,
+                 sensors: SensorConfig | None = None):
         if not (isinstance(rate, (int, float)) and math.isfinite(rate) and rate > 0):
             raise ValueError(f"Plant: rate must be a positive finite number of Hz, got {rate!r}")
         if not (isinstance(substeps, int) and substeps >= 1):
@@ -133,6 +138,8 @@ class Plant:
         self.dt = 1.0 / self.rate
         self.substeps = substeps
         self._coeffs = _Coefficients(self.params, uncertainty)
+        #: the sensors (errors drawn once per published state, in step order: reproducible)
+        self.sensors = Sensors(sensors)
         self.k = 0
         self.x = None
 
@@ -158,9 +165,11 @@ class Plant:
             raise ValueError(f"Plant.reset: state outside the model's domain (density overflows): {x}") from None
 
     def _result(self, Pa, da, Pc, dc) -> StepResult:
-        t, x = self.t, self.x
+        t, x, p = self.t, self.x, self.params
+        c = self._coeffs.at(t)
+        m = self.sensors.measure(true_readings(x, (Pa, da), c, p), p.g)
         return StepResult(self.k, t, x, self._coeffs.factor(t), Pa, da, Pc, dc,
-                          dynamic_pressure(x[0], x[1], self.params), x[3] - x[2])
+                          dynamic_pressure(x[0], x[1], p), x[3] - x[2], m)
 
     def step(self, Phi: float, delta_e: float) -> StepResult:
         """Advance one period under the held command (Phi, delta_e [rad]); returns x_{k+1}."""

@@ -52,7 +52,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .model import forces, modal_accelerations
+from .model import SCALAR_EQUATIONS
 from .params import ModelParams
 
 #: the measured quantities, in the order of ``Measurement`` (units in UNITS)
@@ -97,12 +97,13 @@ def flight_path_rates(a_x, a_n, alpha, gamma, V, g: float):
             (a_x * sa + a_n * ca - g * xp.cos(gamma)) / V)
 
 
-def true_readings(x, u, c, p: ModelParams) -> tuple:
+def true_readings(x, u, c, p: ModelParams, eqs=SCALAR_EQUATIONS) -> tuple:
     """The error-free sensor values (SENSORS order) at state ``x`` under input ``u`` = (Phi, de)
-    held at that instant and coefficients ``c`` (scalar: uses hfv_plant.model.forces)."""
-    f = forces(x, u, c, p)
+    held at that instant and coefficients ``c``; ``eqs``: hfv_plant.model's equations on floats
+    (default) or on (B,) arrays (``model.ARRAY``, the batched engine)."""
+    f = eqs.forces(x, u, c, p)
     a_x, a_n = specific_force(f.T, f.D, f.L, f.alpha, p.m)
-    return a_x, a_n, x[4], modal_accelerations(x, f, p)[0], f.alpha, x[0], x[1], x[2], x[3]
+    return a_x, a_n, x[4], eqs.modal_accelerations(x, f, p)[0], f.alpha, x[0], x[1], x[2], x[3]
 
 
 @dataclass(frozen=True)
@@ -195,12 +196,25 @@ class Sensors:
                 self._noisy.append((name, rng, e.noise))
 
     def measure(self, true, g: float) -> Measurement:
+        if not self._bias and not self._noisy:
+            return measurement(true, g)
         values = dict(zip(SENSORS, true))
         for name, b in self._bias.items():
             values[name] = values[name] + b
         for name, rng, sd in self._noisy:
             n = sd * rng.standard_normal(self.shape)
             values[name] = values[name] + (float(n) if self.shape == () else n)
-        V_dot, gamma_dot = flight_path_rates(values["a_x"], values["a_n"], values["alpha"],
-                                             values["gamma"], values["V"], g)
-        return Measurement(*(values[n] for n in SENSORS), V_dot, gamma_dot)
+        return measurement([values[n] for n in SENSORS], g)
+
+
+def exact_measurement(x, u, c, p: ModelParams) -> Measurement:
+    """The error-free Measurement at state ``x`` under held input ``u`` and coefficients ``c``
+    (scalar; the plant's reading without sensor errors, for analyses and tests)."""
+    return measurement(true_readings(x, u, c, p), p.g)
+
+
+def measurement(readings, g: float) -> Measurement:
+    """The Measurement of sensor readings (SENSORS order), with the rates derived from them:
+    what the vehicle's computer (or a controller node receiving the readings) computes."""
+    a_x, a_n, _, _, alpha, V, _, gamma, _ = readings
+    return Measurement(*readings, *flight_path_rates(a_x, a_n, alpha, gamma, V, g))

@@ -27,6 +27,7 @@ import numpy as np
 from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import ModelParams, load_params
+from hfv_plant.sensors import Measurement
 
 CHANNELS = ("velocity", "altitude")
 
@@ -44,7 +45,9 @@ class PlantState(NamedTuple):
 
     ``Phi_applied``/``delta_e_applied`` are the inputs held over the step that led to x_k;
     the nominal models evaluate drag and lift at them. At the first step (no input held
-    yet) the caller passes the trim inputs the vehicle was flying with.
+    yet) the caller passes the trim inputs the vehicle was flying with. ``measurement``:
+    what the sensors read at x_k (hfv_plant.sensors.Measurement: the plant's StepResult, or
+    the State message's sensor fields); a law reading ``derivatives: measured`` needs it.
     """
 
     step: int
@@ -63,13 +66,14 @@ class PlantState(NamedTuple):
     factor: float
     Phi_applied: float
     delta_e_applied: float
+    measurement: Measurement | None = None
 
     @classmethod
     def from_step_result(cls, r, inputs_before=(math.nan, math.nan)) -> "PlantState":
         """From hfv_plant.plant.StepResult; NaN applied inputs are replaced by ``inputs_before``."""
         Pa = r.Phi_applied if math.isfinite(r.Phi_applied) else inputs_before[0]
         da = r.de_applied if math.isfinite(r.de_applied) else inputs_before[1]
-        return cls(r.step, r.t, *r.x, r.alpha, r.qbar, r.factor, Pa, da)
+        return cls(r.step, r.t, *r.x, r.alpha, r.qbar, r.factor, Pa, da, r.measurement)
 
 
 class ReferenceSample(NamedTuple):

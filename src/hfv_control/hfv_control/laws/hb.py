@@ -11,9 +11,16 @@ Readings of the printed text that are ours (each is also a gain/option of the la
 * gamma_d = arcsin((h_ref_dot - h_tilde/kappa_h)/V) (see the paper notes); its argument is
   clipped at sin(``gamma_d_max``) (default 5 deg, the FWNN's gamma range), reported in the
   command's ``flight_path_command_clipped``.
-* e_h_dot, e_h_ddot and gamma_d's derivatives come from the nominal rigid model at the
-  measured state with the inputs held over the last step (``nominal.NominalModel``), and
-  from the reference's analytic derivatives: no numerical differentiation.
+* ``derivatives`` (``MeasuredRates``): where xi1 = e_h_dot, xi2 = e_h_ddot and gamma_d's
+  derivatives come from. ``measured`` (default): from the sensors (PlantState.measurement):
+  y_dot_m = gamma_dot_m - k Q_dot_m (specific force and angular accelerometer, read at one
+  instant), notched at the bending frequencies, into an observer driven by F_hat_h at the
+  command; xi1 and xi2 are its y_dot and y_ddot, h'' and V_dot are measured, h''' and
+  V'', V''' come from observers on them, and the states the law uses are the sensors'
+  readings. ``model``: the nominal rigid model's prediction at the state with the inputs
+  held over the last step (``nominal.NominalModel``); under eq. 60 it is wrong and the law
+  feeds that error back with a weight of ~20 (docs/sensors.md). Either way the reference's
+  derivatives are analytic (no numerical differentiation of the reference).
 * ``synthetic_output``: the altitude law regulates y = gamma - k(V) Q, k = C_L^de Iyy /
   (m V cbar c_e), instead of gamma. This is where the reproduction departs from the paper:
   with gamma itself the law diverges within seconds on this plant at any gain that gives it
@@ -43,6 +50,7 @@ import math
 
 from hfv_plant.backend import SCALAR
 
+from ..differentiator import Differentiator, Notch
 from ..fwnn import FWNN, LAYOUTS, centre_layout
 from ..nominal import NominalModel
 from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law
@@ -197,8 +205,148 @@ class AltitudeGeometry:
         return d, k, s.gamma - k * s.Q, y1, y2, y3, b, gd
 
 
+#: the readings of an altitude law's rates (gain ``derivatives``)
+DERIVATIVES = ("measured", "model")
+#: the signals a measured reading may observe (keys of a law's OBSERVERS)
+OBSERVED = {"y": "y_dot_m = gamma_dot_m - k Q_dot_m (notched)", "V": "V_dot_m", "h": "h_ddot_m"}
+MAX_ORDER = 5
+
+
+def rate_gains(notch_zeta: float) -> dict:
+    """The gains of ``MeasuredRates``: the reading and its estimator (docs/sensors.md §2-3);
+    the notches' damping is the law's own (each law's margins on the flexible plant chose it)."""
+    return {
+        "derivatives": Gain(DERIVATIVES[0], "choice", "where the law's rates come from: the sensors "
+                            "(measured) or the nominal model's prediction (model)", choices=DERIVATIVES),
+        "omega_d": Gain(10.0, "positive", "measured: bandwidth of the derivative observers, rad/s"),
+        "order_d": Gain(3, "integer", f"measured: states of each observer (value and order_d - 1 "
+                        f"derivatives), 2..{MAX_ORDER}", low=2),
+        "notch_zeta": Gain(notch_zeta, "nonnegative", "measured: damping of the notches at the two bending "
+                           "frequencies on y_dot_m (0: none)"),
+    }
+
+
+def rate_states(observers: tuple) -> tuple:
+    """The STATE attributes of ``MeasuredRates`` with ``observers`` (keys of OBSERVED)."""
+    return tuple(f"obs_{o}{j}" for o in observers for j in range(MAX_ORDER)) + ("n1_1", "n1_2", "n2_1", "n2_2")
+
+
+def _batch_value(law, name: str) -> float:
+    """A gain the estimator's constants are built from: one value for all runs of a batch."""
+    v = law.gains[name]
+    if law.xp is SCALAR:
+        return v
+    if not (v == v.flat[0]).all():
+        raise ValueError(f"{law.channel} law '{law.name}': gain '{name}' differs between runs of one batch; "
+                         "group the runs by it")
+    return float(v.flat[0])
+
+
+class MeasuredRates:
+    """Mixin of the altitude laws: their rates from the sensors (``derivatives: measured``).
+
+    Per step: the measurement of x_k (PlantState.measurement) gives y_dot_m, V_dot_m and
+    h_ddot_m; y_dot_m passes two notches (the bending modes, which the angular
+    accelerometer senses), then each observed signal's observer (hfv_control.differentiator)
+    corrects its prior with the sample; after the command, ``_advance_rates(u)`` predicts
+    the priors of step k+1, the y observer driven by u = F_hat_h(x_k, delta_e_k), the
+    model's third derivative of y at the command (an extended state observer: its top
+    state is the model's error). Priors and notch states are float attributes
+    (``rate_states``), NaN until first used or seeded by ``initialize`` (value measured,
+    derivatives the model's), so a bumpless switch and stability.closed_loop_modes see
+    them. ``OBSERVERS``: the signals a law observes.
+    """
+
+    OBSERVERS: tuple = ()
+
+    def _configure_rates(self) -> None:
+        g = self.gains
+        self._measured = g["derivatives"] == "measured"
+        order = g["order_d"]
+        self._obs = Differentiator(order, _batch_value(self, "omega_d"), self.dt)
+        zeta = _batch_value(self, "notch_zeta")
+        p = self.params
+        self._notches = (Notch(p.omega1, zeta, self.dt), Notch(p.omega2, zeta, self.dt)) if zeta else ()
+        self._obs_names = {o: tuple(f"obs_{o}{j}" for j in range(order)) for o in self.OBSERVERS}
+
+    def _validate_rates(self) -> None:
+        if self.gains["order_d"] > MAX_ORDER:
+            raise ValueError(f"altitude law '{self.name}': order_d must be an integer in 2..{MAX_ORDER}, "
+                             f"got {self.gains['order_d']}")
+
+    def _reset_rates(self) -> None:
+        for name in rate_states(self.OBSERVERS):
+            setattr(self, name, math.nan)
+        self._posts = None
+        self._notch_states = None
+
+    def _sensed(self, s: PlantState):
+        m = s.measurement
+        if m is None:
+            raise ValueError(f"altitude law '{self.name}' (derivatives: measured) needs the sensors' readings, "
+                             "and this state has none (PlantState.measurement is None): fly it through the "
+                             "plant (simulate, run_batch, the graph) or set derivatives: model")
+        return m
+
+    def _model_at(self, m, Phi, de0):
+        """The nominal model's derivatives and k at the measured state."""
+        model = self.geo.model
+        d = model.altitude_derivatives(m.V, m.h, m.gamma, m.alpha, m.Q, Phi, de0)
+        return d, (model.synthetic_gain(m.V) if self.geo.synthetic else 0.0)
+
+    def _rate_inputs(self, m, d, k) -> dict:
+        """signal -> (its sample, the model's derivatives to seed its observer with); y notched."""
+        xp = self.xp
+        y1 = m.gamma_dot - k * m.Q_dot
+        states = []
+        for i, nf in enumerate(self._notches, 1):
+            st = (getattr(self, f"n{i}_1"), getattr(self, f"n{i}_2"))
+            st = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(st, nf.seed(y1)))
+            st, y1 = nf.update(st, y1)
+            states.append(st)
+        self._notch_states = states
+        signals = {"y": (y1, (d.g2 - k * d.Q2, 0.0)), "V": (m.V_dot, (d.V2, d.V3)),
+                   "h": (m.V_dot * xp.sin(m.gamma) + m.V * xp.cos(m.gamma) * m.gamma_dot, (d.h3,))}
+        return {o: signals[o] for o in self.OBSERVERS}
+
+    def _observe(self, inputs: dict) -> dict:
+        """Posteriors of step k (kept for ``_advance_rates``); a NaN prior is seeded first."""
+        xp, obs = self.xp, self._obs
+        post = {}
+        for o, (y, derivs) in inputs.items():
+            prior = tuple(getattr(self, n) for n in self._obs_names[o])
+            prior = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(prior, obs.seed(y, derivs)))
+            post[o] = obs.correct(prior, y)
+        self._posts = post
+        return post
+
+    def _set_notches(self) -> None:
+        for i, st in enumerate(self._notch_states, 1):
+            setattr(self, f"n{i}_1", st[0])
+            setattr(self, f"n{i}_2", st[1])
+
+    def _seed_rates(self, s: PlantState, Phi) -> None:
+        """Bumpless start: this step's priors and notch states as the first step would seed them."""
+        m = self._sensed(s)
+        d, k = self._model_at(m, Phi, s.delta_e_applied)
+        inputs = self._rate_inputs(m, d, k)
+        self._set_notches()
+        for o, (y, derivs) in inputs.items():
+            for n, v in zip(self._obs_names[o], self._obs.seed(y, derivs)):
+                setattr(self, n, v)
+        self._posts = self._notch_states = None
+
+    def _advance_rates(self, u_y) -> None:
+        """After the command: the priors of step k+1 (the y observer driven by ``u_y``), notches."""
+        for o, post in self._posts.items():
+            for n, v in zip(self._obs_names[o], self._obs.predict(post, u_y if o == "y" else None)):
+                setattr(self, n, v)
+        self._set_notches()
+        self._posts = self._notch_states = None
+
+
 @register_law
-class HBAltitude(CrossInput, ControlLaw):
+class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
     """Eqs. 35-52: E_h = (d/dt + mu)^3 int e_h and
     v_h = gd''' - K_h E_h - (3 mu xi2 + 3 mu^2 xi1 + mu^3 e_h) - 1/2 E_h phi psi'psi - E_h/(2 rho^2),
     delta_e = F_hat_h^-1(x, v_h)."""
@@ -216,22 +364,27 @@ class HBAltitude(CrossInput, ControlLaw):
         "synthetic_output": Gain(True, "bool", "regulate y = gamma - k(V) Q instead of gamma"),
         "elevator_lift": Gain(True, "bool", "keep C_L^de in the controller's nominal model"),
         "tau_cross": tau_cross_gain("Phi"),
+        **rate_gains(notch_zeta=0.5),   # 0.7 departs under eq. 60
         **fwnn_gains(),
     }
     GAIN_SETS = {
-        # section 4's gains with the textbook reading (gamma output, C_L^de neglected, held inputs)
+        # section 4's gains with the textbook reading (gamma output, C_L^de neglected, held
+        # inputs, rates predicted by the model)
         "paper": {"kappa_h": 12.0, "mu_h": 7.0, "K_h": 50.0, "eta_h": 25.0, "rho_h": SQRT2,
-                  "synthetic_output": False, "elevator_lift": False, "tau_cross": 0.0},
-        # section 4's gains with this project's readings: flies on the rigid plant only
+                  "synthetic_output": False, "elevator_lift": False, "tau_cross": 0.0, "derivatives": "model"},
+        # section 4's gains with this project's readings: flies on the rigid plant only, with
+        # the model's rates (measured: +5.0 1/s on the rigid plant, docs/sensors.md)
         "paper_synthetic": {"kappa_h": 12.0, "mu_h": 7.0, "K_h": 50.0, "eta_h": 25.0, "rho_h": SQRT2},
     }
-    STATE = ("integral", "phi_hat", "cross")
+    OBSERVERS = ("y", "V", "h")
+    STATE = ("integral", "phi_hat", "cross") + rate_states(OBSERVERS)
 
     def _validate(self):
         g = self.gains
         if g["synthetic_output"] and not g["elevator_lift"]:
             raise ValueError("altitude law 'hb': synthetic_output needs elevator_lift (the output "
                              "cancels the lift that the model would otherwise neglect)")
+        self._validate_rates()
 
     def _configure(self):
         g = self.gains
@@ -243,19 +396,37 @@ class HBAltitude(CrossInput, ControlLaw):
         self._c1, self._c2, self._c3 = 3.0 * mu, 3.0 * mu * mu, mu ** 3
         self._k_rob = 1.0 / (2.0 * g["rho_h"] ** 2)
         self._configure_cross()
+        self._configure_rates()
 
     def reset(self):
         self.integral = 0.0
         self.phi_hat = self.gains["phi_hat0"]
         self.cross = math.nan
+        self._reset_rates()
+
+    def initialize(self, state, ref, last_command):
+        super().initialize(state, ref, last_command)
+        if self._measured:
+            self._seed_rates(state, self._cross_value(state.Phi_applied))
 
     def _terms(self, s, r):
-        d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, self._cross_value(s.Phi_applied))
-        e = y - gd.value
-        xi1 = y1 - gd.d1
-        xi2 = y2 - gd.d2
-        psq = self.net.psi_sq((s.gamma, s.theta, s.Q))
-        return e, xi1, xi2, y3, b, gd, psq
+        """(e, xi1, xi2, y''' at the held delta_e, b, gamma_d, psi'psi) under the law's reading."""
+        Phi = self._cross_value(s.Phi_applied)
+        if not self._measured:
+            d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, Phi)
+            return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((s.gamma, s.theta, s.Q))
+        m = self._sensed(s)
+        d, k = self._model_at(m, Phi, s.delta_e_applied)
+        inputs = self._rate_inputs(m, d, k)
+        post = self._observe(inputs)
+        model, xp = self.geo.model, self.xp
+        _, _, y3, b = model.output_derivatives(d, k)
+        h_jet = (m.h, m.V * xp.sin(m.gamma), inputs["h"][0], post["h"][1])
+        V_jet = (m.V, m.V_dot, post["V"][1], post["V"][2] if self._obs.order > 2 else 0.0)
+        gd = model.gamma_demand(h_jet, V_jet, (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot),
+                                self.geo.kappa, self.geo.arg_limit, xp)
+        e = m.gamma - k * m.Q - gd.value
+        return e, post["y"][0] - gd.d1, post["y"][1] - gd.d2, y3, b, gd, self.net.psi_sq((m.gamma, m.theta, m.Q))
 
     def _pseudo(self, e, xi1, xi2, gd, psq):
         c1, c2, c3 = self._c1, self._c2, self._c3
@@ -281,5 +452,7 @@ class HBAltitude(CrossInput, ControlLaw):
                 "error_function": E, "pseudo_control": v, "adaptive_estimate": self.phi_hat}
         self.integral = self.integral + e * self.dt
         self.phi_hat = _leak_step(self.phi_hat, 0.5 * self.gains["eta_h"] * E * E * psq, self._decay)
+        if self._measured:
+            self._advance_rates(v)     # v = F_hat_h(x_k, delta_e_k): the model's y''' at the command
         self._cross_advance(s.Phi_applied)
         return de, diag

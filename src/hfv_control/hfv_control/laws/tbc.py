@@ -23,6 +23,13 @@ eq. 60 uncertainty leaves a steady flight-path error, and a baseline without int
 action would be a weak one. As in HB, the other channel's input enters each model through
 a 0.5 s low-pass (``tau_cross``; see hb.py). Diagnostics: error_function is z3 (rad/s),
 pseudo_control the commanded Q_dot (rad/s^2).
+
+``derivatives`` (hb.MeasuredRates, as HB): ``measured`` (default) takes stage 1's y_dot
+from the same notches and observer as HB (driven by F_hat_h at TBC's command), gamma_d's
+V_dot from the specific force, and every state from the sensors' readings; ``model``
+predicts y_dot and V_dot with the nominal model (under eq. 60: 6.1 ft uncertain-phase RMS
+against 0.75 ft measured). The raw notched y_dot_m without the observer destabilises the
+sampled loop on the flexible plant (+31 1/s at 99 rad/s): docs/sensors.md.
 """
 from __future__ import annotations
 
@@ -30,7 +37,7 @@ import math
 
 from ..nominal import NominalModel
 from .base import ControlLaw, Gain, register_law
-from .hb import DEG, AltitudeGeometry, CrossInput, tau_cross_gain
+from .hb import DEG, AltitudeGeometry, CrossInput, MeasuredRates, rate_gains, rate_states, tau_cross_gain
 
 
 @register_law
@@ -78,7 +85,7 @@ class TBCVelocity(CrossInput, ControlLaw):
 
 
 @register_law
-class TBCAltitude(CrossInput, ControlLaw):
+class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
     """Command-filtered back-stepping gamma -> theta -> Q -> delta_e."""
 
     channel = "altitude"
@@ -96,13 +103,16 @@ class TBCAltitude(CrossInput, ControlLaw):
         "elevator_lift": Gain(False, "bool",
                               "gamma output only: keep C_L^de (at the held delta_e) in the model of gamma_dot"),
         "tau_cross": tau_cross_gain("Phi"),
+        **rate_gains(notch_zeta=0.7),   # 0.5: mode 2 at -0.046 1/s, 0.3: unstable
     }
     #: the textbook strict-feedback reading: gamma output, elevator lift neglected
     GAIN_SETS = {"textbook": {"synthetic_output": False, "elevator_lift": False}}
-    STATE = ("integral", "theta_c", "Q_c", "cross")
+    OBSERVERS = ("y",)
+    STATE = ("integral", "theta_c", "Q_c", "cross") + rate_states(OBSERVERS)
 
     def _validate(self):
         g = self.gains
+        self._validate_rates()
         if math.isclose(g["k3"], g["omega_Q"]):
             raise ValueError(f"altitude law 'tbc': k3 must differ from omega_Q (bumpless matching), "
                              f"both are {g['k3']}")
@@ -116,61 +126,80 @@ class TBCAltitude(CrossInput, ControlLaw):
         self._configure_cross()
         self._a_theta = 1.0 - self.xp.exp(-g["omega_theta"] * self.dt)
         self._a_Q = 1.0 - self.xp.exp(-g["omega_Q"] * self.dt)
+        self._configure_rates()
 
     def reset(self):
         self.integral = 0.0
         self.theta_c = math.nan
         self.Q_c = math.nan
         self.cross = math.nan
+        self._reset_rates()
+
+    def initialize(self, state, ref, last_command):
+        super().initialize(state, ref, last_command)
+        if self._measured:
+            self._seed_rates(state, self._cross_value(state.Phi_applied))
 
     def _front(self, s, r):
-        """Everything up to Q_d (stages 1-2); initialises the filters on first use."""
+        """Everything up to Q_d (stages 1-2) and the states used (x: the sensors' readings under
+        ``derivatives: measured``, else the PlantState); initialises the filters on first use."""
         g = self.gains
         Phi = self._cross_value(s.Phi_applied)
         m = self.model
-        G, Ga, q, qa, qde = m.strict_feedback_terms(s.V, s.h, s.gamma, s.alpha, Phi, s.delta_e_applied)
-        k = m.synthetic_gain(s.V) if self.geo.synthetic else 0.0
-        Y, Ya = G - k * q, Ga - k * qa   # y_dot and its alpha-slope; no delta_e in y_dot when k cancels
-        a, b = m.velocity_affine(s.V, s.h, s.gamma, s.alpha, s.delta_e_applied)
-        V1 = a + b * Phi
-        h1 = s.V * self.xp.sin(s.gamma)
+        x = self._sensed(s) if self._measured else s
+        G, Ga, q, qa, qde = m.strict_feedback_terms(x.V, x.h, x.gamma, x.alpha, Phi, s.delta_e_applied)
+        k = m.synthetic_gain(x.V) if self.geo.synthetic else 0.0
+        Ya = Ga - k * qa   # y_dot's alpha-slope; no delta_e in y_dot when k cancels
+        if self._measured:   # y_dot and V_dot measured
+            d, _ = self._model_at(x, Phi, s.delta_e_applied)
+            Y = self._observe(self._rate_inputs(x, d, k))["y"][0]
+            self._f_hat = m.output_derivatives(d, k)[2:]
+            V1 = x.V_dot
+        else:                # predicted by the model
+            Y = G - k * q
+            a, b = m.velocity_affine(x.V, x.h, x.gamma, x.alpha, s.delta_e_applied)
+            V1 = a + b * Phi
+        h1 = x.V * self.xp.sin(x.gamma)
         # only gamma_d and its first derivative are used: higher entries of the jets are 0
-        gd = m.gamma_demand((s.h, h1, 0.0, 0.0), (s.V, V1, 0.0, 0.0),
+        gd = m.gamma_demand((x.h, h1, 0.0, 0.0), (x.V, V1, 0.0, 0.0),
                             (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), g["kappa_h"], self.geo.arg_limit,
                             self.xp)
-        z1 = s.gamma - k * s.Q - gd.value
-        alpha_d = s.alpha + (gd.d1 - g["k1"] * z1 - g["k_i"] * self.integral - Y) / Ya
-        theta_d = s.gamma + alpha_d
+        z1 = x.gamma - k * x.Q - gd.value
+        alpha_d = x.alpha + (gd.d1 - g["k1"] * z1 - g["k_i"] * self.integral - Y) / Ya
+        theta_d = x.gamma + alpha_d
         self.theta_c = self.xp.where(self.xp.isnan(self.theta_c), theta_d, self.theta_c)
         theta_c_dot = g["omega_theta"] * (theta_d - self.theta_c)
-        z2 = s.theta - self.theta_c
+        z2 = x.theta - self.theta_c
         Q_d = theta_c_dot - g["k2"] * z2 - Ya * z1
-        return gd, z1, theta_d, z2, Q_d, q, qde
+        return x, gd, z1, theta_d, z2, Q_d, q, qde
 
-    def _back(self, s, z2, Q_d, q, qde):
+    def _back(self, s, x, z2, Q_d, q, qde):
         Q_c_dot = self.gains["omega_Q"] * (Q_d - self.Q_c)
-        z3 = s.Q - self.Q_c
+        z3 = x.Q - self.Q_c
         Qdot_d = Q_c_dot - self.gains["k3"] * z3 - z2
         return z3, Qdot_d, s.delta_e_applied + (Qdot_d - q) / qde
 
     def _match(self, s, r, value):
-        self.theta_c = s.theta   # z2 = 0: no jump from the pitch stage
-        gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
+        self.theta_c = (self._sensed(s) if self._measured else s).theta   # z2 = 0: no jump from the pitch stage
+        x, gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
         # delta_e is affine in Q_c: pick the Q_c that reproduces the last command
         self.Q_c = 0.0
-        _, _, de0 = self._back(s, z2, Q_d, q, qde)
+        _, _, de0 = self._back(s, x, z2, Q_d, q, qde)
         slope = (self.gains["k3"] - self.gains["omega_Q"]) / qde
         self.Q_c = (value - de0) / slope
 
     def _step(self, s, r):
-        gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
+        x, gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
         self.Q_c = self.xp.where(self.xp.isnan(self.Q_c), Q_d, self.Q_c)
-        z3, Qdot_d, de = self._back(s, z2, Q_d, q, qde)
+        z3, Qdot_d, de = self._back(s, x, z2, Q_d, q, qde)
         diag = {"tracking_error": s.h - r.h, "flight_path_error": z1, "flight_path_command": gd.value,
                 "flight_path_command_clipped": gd.clipped, "error_function": z3,
                 "pseudo_control": Qdot_d, "adaptive_estimate": 0.0}
         self.integral = self.integral + z1 * self.dt
         self.theta_c = self.theta_c + self._a_theta * (theta_d - self.theta_c)
         self.Q_c = self.Q_c + self._a_Q * (Q_d - self.Q_c)
+        if self._measured:   # the y observer driven by F_hat_h at the command
+            y3, b = self._f_hat
+            self._advance_rates(y3 + b * (de - s.delta_e_applied))
         self._cross_advance(s.Phi_applied)
         return de, diag
