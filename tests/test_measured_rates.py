@@ -167,3 +167,32 @@ def test_sensor_noise_comes_from_the_scenario_and_reproduces_from_its_seed():
     with pytest.raises(ScenarioError, match="seed"):
         parse_scenario(dict(base, sensors={"seed": -1}))
     assert SensorConfig(TYPICAL_ERRORS).scaled(0.0).exact
+
+
+def test_state_message_carries_the_readings_in_sensor_order(tmp_path):
+    """contract.SENSED_FIELDS names hfv_plant.sensors.SENSORS in order; a run's bag holds each
+    state's readings, and the controller's conversion gives back the plant's Measurement."""
+    from hfv_control.controller_node import plant_state
+    from hfv_plant.sensors import SENSORS
+    from hfv_runtime.contract import SENSED_FIELDS
+    from hfv_tools.bag_io import open_bag
+    from hfv_tools.sim_bag import write_bag
+
+    assert len(SENSED_FIELDS) == len(SENSORS) and SENSED_FIELDS[3] == "sensed_pitch_acceleration"
+    sc = dataclasses.replace(SC, sensors=SensorConfig(TYPICAL_ERRORS, seed=2))
+    res = simulate(sc, duration=0.2)
+    write_bag(res, tmp_path / "run")
+    with open_bag(tmp_path / "run") as bag:
+        read = bag.field_reader("/hfv/state", ("step",) + SENSED_FIELDS).read
+        rows = [read(data) for _, _, data in bag.raw(["/hfv/state"])]
+    assert np.array_equal(np.array([r[1:] for r in rows]), res.sensed) and not np.array_equal(res.sensed[:, 5], res.x[:, 0])
+
+    from types import SimpleNamespace
+    from hfv_runtime.contract import STATE_X_FIELDS
+    k, g = 3, default_params().g
+    msg = SimpleNamespace(step=k, **dict(zip(STATE_X_FIELDS, res.x[k])), angle_of_attack=res.alpha[k],
+                          dynamic_pressure=res.qbar[k], uncertainty_factor=res.factor[k],
+                          throttle_applied=res.Phi_applied[k], elevator_applied=res.de_applied[k],
+                          **dict(zip(SENSED_FIELDS, res.sensed[k])))
+    m = plant_state(msg, res.dt, g).measurement
+    assert tuple(m[:9]) == tuple(res.sensed[k]) and m == measurement(res.sensed[k], g)

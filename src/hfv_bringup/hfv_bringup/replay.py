@@ -17,8 +17,8 @@ import time
 from pathlib import Path
 
 from hfv_tools.bag_io import BagError, open_bag
-from hfv_runtime.contract import (CHANNELS, COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
-                                TOPIC_REFERENCE, TOPIC_STATE, TOPICS)
+from hfv_runtime.contract import (CHANNELS, COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK,
+                                TOPIC_COMMAND, TOPIC_REFERENCE, TOPIC_STATE, TOPICS)
 
 from . import foxglove_live
 
@@ -133,6 +133,8 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
     """
     from hfv_control.channel import ChannelRunner
     from hfv_control.laws import PlantState, ReferenceSample, make_law
+    from hfv_control.simulator import default_params
+    from hfv_plant.sensors import measurement
 
     if channel not in COMMAND:
         raise ValueError(f"unknown channel {channel!r}; channels are {', '.join(COMMAND)}")
@@ -151,7 +153,12 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         else:
             make = None
             inputs_before = lambda: _trim_inputs(first["state"])  # noqa: E731
-        read_state = bag.field_reader(TOPIC_STATE, STATE_FIELDS).read
+        try:   # the sensors' readings (a bag recorded before State carried them has none)
+            read_state = bag.field_reader(TOPIC_STATE, STATE_FIELDS + SENSED_FIELDS).read
+            sensed = len(SENSED_FIELDS)
+        except ValueError:
+            read_state, sensed = bag.field_reader(TOPIC_STATE, STATE_FIELDS).read, 0
+        g = default_params().g
         read_ref = bag.field_reader(TOPIC_REFERENCE, REF_FIELDS).read
         read_cmd = bag.field_reader(topic, ("step", field, "law")).read
         recorded_laws = {read_cmd(data)[2] for _, _, data in bag.raw([topic])}  # a first, cheap pass
@@ -185,7 +192,9 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
             if what_if or c[2] == law_name:
                 if prev_law is not None and prev_law != law_name and not what_if:
                     runner.take_over(prev_law, prev_value)
-                value = runner.step(PlantState(k, t, *s[1:]), ReferenceSample(k, t, *r[1:])).command.value
+                m = measurement(s[-sensed:], g) if sensed else None
+                value = runner.step(PlantState(k, t, *s[1:len(STATE_FIELDS)], m),
+                                    ReferenceSample(k, t, *r[1:])).command.value
                 diff = abs(value - c[1])
                 if diff > max_diff or diff != diff:
                     max_diff, worst = diff, (k, t, value, c[1])

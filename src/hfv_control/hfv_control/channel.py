@@ -44,7 +44,11 @@ def check_input(sample) -> tuple[str, str]:
     ``non_finite`` (NaN or inf in any field), ``out_of_range`` (step < 0, or V <= 0: outside
     the model's domain, hfv_plant.rules.diverged; a speed reference <= 0 likewise)."""
     for name, v in zip(sample._fields, sample):
-        if name not in _MAY_BE_NAN and not is_finite(float(v)):
+        if name == "measurement":   # the sensors' readings, when the state carries them
+            for sensor, r in zip(v._fields if v is not None else (), v or ()):
+                if not is_finite(float(r)):
+                    return "non_finite", f"measurement.{sensor} = {r!r}"
+        elif name not in _MAY_BE_NAN and not is_finite(float(v)):
             return "non_finite", f"{name} = {v!r}"
     if sample.step < 0:
         return "out_of_range", f"step = {sample.step} < 0"

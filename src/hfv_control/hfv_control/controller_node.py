@@ -31,10 +31,11 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityCommand
 from hfv_control.channel import REJECTED_INPUT_KINDS, ChannelRunner, check_input
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
-from hfv_control.simulator import initial_inputs, law_factory
+from hfv_control.simulator import default_params, initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
 from hfv_runtime import node_runtime as rt
-from hfv_runtime.contract import COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS
+from hfv_plant.sensors import measurement
+from hfv_runtime.contract import COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS
 
 COMMAND_TYPE = {"velocity": VelocityCommand, "altitude": AltitudeCommand}
 READY_PERIOD = 0.005
@@ -66,10 +67,12 @@ def parse_swaps(entries, channel: str) -> list:
     return out
 
 
-def plant_state(m: State, dt: float) -> PlantState:
-    """x_k from a State message; t_k = k*dt as the plant computes it."""
+def plant_state(m: State, dt: float, g: float) -> PlantState:
+    """x_k from a State message, with the sensors' readings (their derived rates computed here,
+    with gravity ``g``, as the plant does); t_k = k*dt as the plant computes it."""
     return PlantState(m.step, m.step * dt, *[getattr(m, name) for name in STATE_X_FIELDS], m.angle_of_attack,
-                      m.dynamic_pressure, m.uncertainty_factor, m.throttle_applied, m.elevator_applied)
+                      m.dynamic_pressure, m.uncertainty_factor, m.throttle_applied, m.elevator_applied,
+                      measurement([getattr(m, name) for name in SENSED_FIELDS], g))
 
 
 def reference_sample(m: Reference, dt: float) -> ReferenceSample:
@@ -88,6 +91,8 @@ class ControllerNode(Node):
         run = declare_run(self)
         self.scenario = run.scenario
         self.dt = run.dt
+        #: gravity of the derived rates (the laws' model data, as the simulator's plant by default)
+        self.g = default_params().g
         default_law = self.scenario.laws[ch]
         law_name = self.declare_parameter(
             "law", default_law,
@@ -142,7 +147,7 @@ class ControllerNode(Node):
         if m is None or time.monotonic() - self.newest_at < REJOIN_QUIET or m.step not in self.refs:
             return True
         k = m.step
-        law_name, applied = self.runner.rejoin(plant_state(m, self.dt), reference_sample(self.refs[k], self.dt))
+        law_name, applied = self.runner.rejoin(plant_state(m, self.dt, self.g), reference_sample(self.refs[k], self.dt))
         self.rejoin = False
         for kind, detail in (
                 ("node_fault", self.rejoin_detail or f"{self.get_name()} had died"),
@@ -182,7 +187,7 @@ class ControllerNode(Node):
         return True
 
     def _on_state(self, msg: State):
-        if self._rejected("state", msg, plant_state(msg, self.dt)):
+        if self._rejected("state", msg, plant_state(msg, self.dt, self.g)):
             return
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
             if self.newest is None or msg.step > self.newest.step:
@@ -211,7 +216,7 @@ class ControllerNode(Node):
 
     def _answer(self, m: State, ref_msg: Reference):
         t0 = time.perf_counter()
-        out = self.runner.step(plant_state(m, self.dt), reference_sample(ref_msg, self.dt))
+        out = self.runner.step(plant_state(m, self.dt, self.g), reference_sample(ref_msg, self.dt))
         if out is None:
             return  # the run's last state: no command, as in the offline simulator
         cmd = out.command

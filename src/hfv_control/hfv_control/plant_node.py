@@ -42,7 +42,7 @@ from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import FALLBACK_LAW, CommandGate, PlantLoop
 from hfv_plant.params import load_params
 from hfv_runtime import node_runtime as rt
-from hfv_runtime.contract import STATE_X_FIELDS
+from hfv_runtime.contract import SENSED_FIELDS, STATE_X_FIELDS
 
 #: Wall-clock period of the lockstep watchdog's check (command_timeout).
 WATCHDOG_PERIOD = 0.1
@@ -226,6 +226,8 @@ class PlantNode(Node):
         m.elevator_applied = r.de_applied
         m.throttle_clipped = r.Phi_clipped
         m.elevator_clipped = r.de_clipped
+        for name, value in zip(SENSED_FIELDS, r.measurement):   # the sensors' readings (not the derived rates)
+            setattr(m, name, value)
         self.published_at[r.step] = time.perf_counter()
         self.published_at.pop(r.step - 100, None)
         self.pub_state.publish(m)

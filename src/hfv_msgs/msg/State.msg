@@ -18,3 +18,15 @@ float64 throttle_applied         # Phi held over the step that led here (after l
 float64 elevator_applied         # delta_e held over the step that led here (after limits; at step 0 the trim's), rad
 bool throttle_clipped            # the commanded Phi was outside its limits and was clipped
 bool elevator_clipped            # the commanded delta_e was outside its limits and was clipped
+# What the vehicle's sensors read at x_k (hfv_plant.sensors, docs/sensors.md): the controllers'
+# input under derivatives: measured. Noise-free they equal the true state above (which stays for
+# scoring); with the scenario's sensors section they carry its seeded noise and biases.
+float64 sensed_specific_force_axial  # a_x, IMU at the c.g., body x (along the thrust line), ft/s^2
+float64 sensed_specific_force_normal # a_n, IMU, body normal (up), ft/s^2
+float64 sensed_pitch_rate            # Q, rate gyro, rad/s
+float64 sensed_pitch_acceleration    # Q_dot, angular accelerometer, rad/s^2
+float64 sensed_angle_of_attack       # alpha, air data, rad
+float64 sensed_velocity              # V, air data, ft/s
+float64 sensed_altitude              # h, air data, ft
+float64 sensed_flight_path_angle     # gamma, INS, rad
+float64 sensed_pitch                 # theta, INS, rad

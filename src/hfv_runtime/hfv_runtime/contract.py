@@ -27,6 +27,10 @@ COMMAND_FIELD = {"velocity": "throttle", "altitude": "elevator"}
 #: State fields in the order of the plant's state vector x (model.py)
 STATE_X_FIELDS = ("velocity", "altitude", "flight_path_angle", "pitch", "pitch_rate",
                   "eta1", "eta1_dot", "eta2", "eta2_dot")
+#: State fields of the sensors' readings, in the order of hfv_plant.sensors.SENSORS
+SENSED_FIELDS = ("sensed_specific_force_axial", "sensed_specific_force_normal", "sensed_pitch_rate",
+                 "sensed_pitch_acceleration", "sensed_angle_of_attack", "sensed_velocity", "sensed_altitude",
+                 "sensed_flight_path_angle", "sensed_pitch")
 #: Reference fields in the order of ReferenceSample after (step, t)
 REFERENCE_FIELDS = ("velocity", "velocity_dot", "velocity_ddot", "altitude", "altitude_dot",
                     "altitude_ddot", "altitude_dddot", "altitude_ddddot")

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from hfv_control.channel import Switch
 from hfv_control.simulator import SimResult
-from hfv_runtime.contract import (COMMAND_FIELD, REFERENCE_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK, TOPIC_COMMAND,
-                                  TOPIC_EVENTS, TOPIC_REFERENCE, TOPIC_STATE)
+from hfv_runtime.contract import (COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK,
+                                  TOPIC_COMMAND, TOPIC_EVENTS, TOPIC_REFERENCE, TOPIC_STATE)
 
 from .bag_io import BagWriter
 
@@ -39,7 +39,7 @@ def write_bag(res: SimResult, path, metadata: dict | None = None) -> None:
                 "step": k, **dict(zip(STATE_X_FIELDS, x)), "angle_of_attack": res.alpha[k], "dynamic_pressure": res.qbar[k],
                 "uncertainty_factor": res.factor[k], "throttle_applied": res.Phi_applied[k],
                 "elevator_applied": res.de_applied[k], "throttle_clipped": bool(res.Phi_clipped[k]),
-                "elevator_clipped": bool(res.de_clipped[k])})
+                "elevator_clipped": bool(res.de_clipped[k]), **dict(zip(SENSED_FIELDS, res.sensed[k]))})
             w.write(TOPIC_REFERENCE, t_ns, {"step": k, **dict(zip(REFERENCE_FIELDS, res.ref[k]))})
             for ch, topic in TOPIC_COMMAND.items():
                 if k >= ncmd:  # the last state gets no command
