@@ -2,16 +2,20 @@
 
 ``run(quick=False) -> dict`` times, in microseconds (median and p10/p90 over repeats):
 * one control step of every law of each channel (``law.step(x_k, r_k)``), replayed over the
-  states and references of a 10 s closed-loop run of the paper's scenario;
+  states, sensor readings and references of a 10 s closed-loop run of the paper's scenario;
+  the altitude laws under both readings of their rates (``derivatives``: measured, the
+  default, and model);
 * claim 2 of the paper: one HB step per channel against the *conventional* adaptive FWNN
   controller that tunes all weights W (N), centres c and dilations b (N x n) online with
   Taylor-linearised gradient laws (``hfv_control.fwnn.ConventionalFWNN``), in the same law
-  (HB's inversion, robust term and integral; only the approximator differs), and the ratio;
+  (HB's inversion, robust term and integral, the model's rates; only the approximator
+  differs), and the ratio;
 * the FWNN basis alone: psi'psi fast path vs the numpy basis vector;
 * the 100 s offline closed loop (no bag) per law: wall time of the loop.
 """
 from __future__ import annotations
 
+import dataclasses
 import statistics
 import sys
 import time
@@ -26,7 +30,8 @@ from hfv_control.fwnn import ConventionalFWNN  # noqa: E402
 from hfv_control.laws import PlantState, ReferenceSample, available_laws, make_law  # noqa: E402
 from hfv_control.laws.hb import HBAltitude, HBVelocity  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
-from hfv_control.simulator import initial_inputs, simulate  # noqa: E402
+from hfv_control.simulator import default_params, initial_inputs, simulate  # noqa: E402
+from hfv_plant.sensors import measurement  # noqa: E402
 
 
 class ConventionalVelocity(HBVelocity):
@@ -72,6 +77,8 @@ class ConventionalAltitude(HBAltitude):
             "flight_path_command_clipped": gd.clipped, "error_function": E, "pseudo_control": v,
             "adaptive_estimate": float(self.conv.W @ self.conv.W)}
 
+    GAINS = dict(HBAltitude.GAINS, derivatives=dataclasses.replace(HBAltitude.GAINS["derivatives"], default="model"))
+
     def _terms(self, s, r):
         d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, self._cross_value(s.Phi_applied))
         return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, None
@@ -82,11 +89,13 @@ def _samples(duration: float):
     sc = load_scenario()
     res = simulate(sc, "hb", "hb", duration=duration)
     before = initial_inputs(sc)
+    g = default_params().g
     out = []
     for k in range(len(res.t) - 1):
         Pa = res.Phi_applied[k] if k else before[0]
         da = res.de_applied[k] if k else before[1]
-        out.append((PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da),
+        out.append((PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da,
+                               measurement(res.sensed[k], g)),
                     ReferenceSample(k, res.t[k], *res.ref[k])))
     return sc, out
 
@@ -114,9 +123,12 @@ def run(quick: bool = False) -> dict:
     for ch in ("velocity", "altitude"):
         for name in available_laws(ch):
             out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits), pairs, repeats)
+            if "derivatives" in make_law(ch, name, dt).gains:
+                out["steps"][f"{ch}/{name} (model)"] = _time_law(
+                    lambda: make_law(ch, name, dt, limits=sc.limits, derivatives="model"), pairs, repeats)
     for ch, cls in (("velocity", ConventionalVelocity), ("altitude", ConventionalAltitude)):
         conv = _time_law(lambda: cls(dt, limits=sc.limits), pairs, repeats)
-        hb = out["steps"][f"{ch}/hb"]
+        hb = out["steps"][f"{ch}/hb" + (" (model)" if ch == "altitude" else "")]
         out["claim2"][ch] = {"hb": hb, "conventional": conv, "ratio": conv["median_us"] / hb["median_us"]}
     law_v, law_h = make_law("velocity", "hb", dt), make_law("altitude", "hb", dt)
     for key, net, arg in (("V", law_v.net, (7950.0,)), ("h", law_h.net, (0.01, 0.03, 0.002))):
