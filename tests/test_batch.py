@@ -235,6 +235,30 @@ def test_campaign_uncertainty_and_plants_equal_scalar_runs():
     assert out[4]["departure"] is not None
 
 
+def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
+    """The altitude laws' measured reading (the sensors' readings computed on arrays) and the
+    model's, side by side (structural: two law groups per law), under per-coefficient factors
+    and eq. 60, flexible and rigid plants; a run with sensor errors is refused."""
+    from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig
+    T = 6.0
+    rigid = load_params().rigid()
+    rows = [RunSpec(_carrying(_independent(seed)), law, law, duration=T, plant_params=params,
+                    gains={"altitude": {law: {"derivatives": reading}}})
+            for seed, law, reading, params in [   # draws under which every run stays bounded
+                (4, "hb", "measured", None), (5, "hb", "model", None), (7, "tbc", "measured", None),
+                (4, "tbc", "model", None), (5, "hb", "measured", rigid), (7, "tbc", "measured", rigid)]]
+    rows.append(RunSpec(SC, "hb", "hb", duration=T))
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains,
+                       plant_params=spec.plant_params)
+        _check(row, res)
+    assert all(row["departure"] is None for row in out)
+    noisy = dataclasses.replace(SC, sensors=SensorConfig(TYPICAL_ERRORS))
+    with pytest.raises(ValueError, match=r"run 1: the batched engine reads noise-free sensors only.*simulate\(\)"):
+        run_batch([RunSpec(SC, duration=1.0), RunSpec(noisy, duration=1.0)])
+
+
 def test_bad_rows_raise_before_any_run():
     with pytest.raises(ValueError, match="swaps"):
         run_batch([RunSpec(dataclasses.replace(SC, swaps=(Swap(1.0, "altitude", "tbc"),)))])

@@ -146,19 +146,21 @@ class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
         g = self.gains
         Phi = self._cross_value(s.Phi_applied)
         m = self.model
-        x = self._sensed(s) if self._measured else s
-        G, Ga, q, qa, qde = m.strict_feedback_terms(x.V, x.h, x.gamma, x.alpha, Phi, s.delta_e_applied)
-        k = m.synthetic_gain(x.V) if self.geo.synthetic else 0.0
-        Ya = Ga - k * qa   # y_dot's alpha-slope; no delta_e in y_dot when k cancels
-        if self._measured:   # y_dot and V_dot measured
-            d, _ = self._model_at(x, Phi, s.delta_e_applied)
+        if self._measured:   # y_dot and V_dot measured; the model's derivatives drive the observer
+            x = self._sensed(s)
+            d, k = self._model_at(x, Phi, s.delta_e_applied)
+            Ga, q, qa, qde = d.G_alpha, d.Q1, d.q_alpha, d.q_de
             Y = self._observe(self._rate_inputs(x, d, k))["y"][0]
             self._f_hat = m.output_derivatives(d, k)[2:]
             V1 = x.V_dot
         else:                # predicted by the model
+            x = s
+            G, Ga, q, qa, qde = m.strict_feedback_terms(x.V, x.h, x.gamma, x.alpha, Phi, s.delta_e_applied)
+            k = m.synthetic_gain(x.V) if self.geo.synthetic else 0.0
             Y = G - k * q
             a, b = m.velocity_affine(x.V, x.h, x.gamma, x.alpha, s.delta_e_applied)
             V1 = a + b * Phi
+        Ya = Ga - k * qa   # y_dot's alpha-slope; no delta_e in y_dot when k cancels
         h1 = x.V * self.xp.sin(x.gamma)
         # only gamma_d and its first derivative are used: higher entries of the jets are 0
         gd = m.gamma_demand((x.h, h1, 0.0, 0.0), (x.V, V1, 0.0, 0.0),
