@@ -196,3 +196,16 @@ def test_state_message_carries_the_readings_in_sensor_order(tmp_path):
                           **dict(zip(SENSED_FIELDS, res.sensed[k])))
     m = plant_state(msg, res.dt, g).measurement
     assert tuple(m[:9]) == tuple(res.sensed[k]) and m == measurement(res.sensed[k], g)
+
+
+def test_a_bad_reading_is_rejected_after_the_state_checks():
+    """channel.check_input: the state's own fields first (a foreign State with V = -1 and no
+    readings is out_of_range, as before State carried them), then the readings: a zero
+    airspeed reading has no gamma_dot (NaN, not a ZeroDivisionError in the controller)."""
+    from hfv_control.channel import check_input
+    s = PlantState(3, 0.03, 7846.4, 85000.0, 0.0, 0.03, 0.0, 1.0, 0.0, 1.0, 0.0, 0.03, 2000.0, 1.0, 0.2, 0.1)
+    zero = measurement((0.0,) * 9, default_params().g)
+    assert math.isnan(zero.gamma_dot)
+    assert check_input(s._replace(measurement=zero)) == ("non_finite", "measurement.gamma_dot = nan")
+    assert check_input(s._replace(V=-1.0, measurement=zero)) == ("out_of_range", "V = -1.0 <= 0")
+    assert check_input(s._replace(measurement=zero._replace(V=7846.4, gamma_dot=0.0))) == ("", "")

@@ -42,18 +42,19 @@ _MAY_BE_NAN = frozenset({"Phi_applied", "delta_e_applied"})
 def check_input(sample) -> tuple[str, str]:
     """('', '') for a PlantState or ReferenceSample a law may see, else (kind, why):
     ``non_finite`` (NaN or inf in any field), ``out_of_range`` (step < 0, or V <= 0: outside
-    the model's domain, hfv_plant.rules.diverged; a speed reference <= 0 likewise)."""
+    the model's domain, hfv_plant.rules.diverged; a speed reference <= 0 likewise); then a
+    state's sensor readings and their derived rates (``measurement``): ``non_finite``."""
     for name, v in zip(sample._fields, sample):
-        if name == "measurement":   # the sensors' readings, when the state carries them
-            for sensor, r in zip(v._fields if v is not None else (), v or ()):
-                if not is_finite(float(r)):
-                    return "non_finite", f"measurement.{sensor} = {r!r}"
-        elif name not in _MAY_BE_NAN and not is_finite(float(v)):
+        if name != "measurement" and name not in _MAY_BE_NAN and not is_finite(float(v)):
             return "non_finite", f"{name} = {v!r}"
     if sample.step < 0:
         return "out_of_range", f"step = {sample.step} < 0"
     if not sample.V > 0.0:
         return "out_of_range", f"V = {sample.V!r} <= 0"
+    m = getattr(sample, "measurement", None)
+    for sensor, v in zip(m._fields if m is not None else (), m or ()):
+        if not is_finite(float(v)):
+            return "non_finite", f"measurement.{sensor} = {v!r}"
     return "", ""
 
 

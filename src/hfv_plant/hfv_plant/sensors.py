@@ -90,11 +90,14 @@ def specific_force(T, D, L, alpha, m: float):
 
 
 def flight_path_rates(a_x, a_n, alpha, gamma, V, g: float):
-    """(V_dot, gamma_dot) of eqs. 1 and 3 from the specific force, alpha, gamma and V."""
+    """(V_dot, gamma_dot) of eqs. 1 and 3 from the specific force, alpha, gamma and V
+    (gamma_dot NaN at a reading V = 0, as numpy gives a non-finite value: a bad reading is
+    rejected by its reader, hfv_control.channel.check_input, not raised here)."""
     xp = _lib(alpha)
     sa, ca = xp.sin(alpha), xp.cos(alpha)
+    num = a_x * sa + a_n * ca - g * xp.cos(gamma)
     return (a_x * ca - a_n * sa - g * xp.sin(gamma),
-            (a_x * sa + a_n * ca - g * xp.cos(gamma)) / V)
+            math.nan if isinstance(V, (float, int)) and V == 0 else num / V)
 
 
 def true_readings(x, u, c, p: ModelParams, eqs=SCALAR_EQUATIONS) -> tuple:
