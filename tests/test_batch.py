@@ -28,23 +28,23 @@ SC = load_scenario()
 REL = 1e-12
 
 
-def _close(a, b, path):
+def _close(a, b, path, rel=REL):
     if isinstance(a, dict):
         assert set(a) == set(b), path
         for k in a:
-            _close(a[k], b[k], f"{path}.{k}")
+            _close(a[k], b[k], f"{path}.{k}", rel)
     elif isinstance(a, float) and isinstance(b, float):
-        assert (a != a and b != b) or a == pytest.approx(b, rel=REL, abs=1e-14), f"{path}: {a!r} vs {b!r}"
+        assert (a != a and b != b) or a == pytest.approx(b, rel=rel, abs=1e-14), f"{path}: {a!r} vs {b!r}"
     else:
         assert a == b, f"{path}: {a!r} vs {b!r}"
 
 
-def _check(row, res):
+def _check(row, res, rel=REL):
     expected = score_result(res)
     for key in ("bag", "metadata", "label"):
         expected.pop(key)
     got = {k: v for k, v in row.items() if k in expected}
-    _close(got, expected, "score")
+    _close(got, expected, "score", rel)
     assert row["states"] == len(res.t)
     scale = np.maximum(np.abs(res.x).max(axis=0), 1e-3)
     assert np.all(np.abs(np.array(row["final_state"]) - res.x[-1]) <= 1e-10 * scale), (row["final_state"], res.x[-1])
@@ -238,7 +238,12 @@ def test_campaign_uncertainty_and_plants_equal_scalar_runs():
 def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
     """The altitude laws' measured reading (the sensors' readings computed on arrays) and the
     model's, side by side (structural: two law groups per law), under per-coefficient factors
-    and eq. 60, flexible and rigid plants; a run with sensor errors is refused."""
+    and eq. 60, flexible and rigid plants; runs with sensor errors of their own (noise and
+    bias, seeds, one sensor) beside exact ones. The noisy runs' scores to 1e-10 relative:
+    their states agree to rounding (final state within 9e-13 absolute), but a noisy loop
+    amplifies the last-bit differences more, and a small score such as a nominal-phase
+    velocity RMS of 0.0136 ft/s, a difference of states near 8000 ft/s, differed by 1.1e-11
+    relative (TBC, 0.1x TYPICAL_ERRORS)."""
     from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig
     T = 6.0
     rigid = load_params().rigid()
@@ -248,15 +253,21 @@ def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
                 (4, "hb", "measured", None), (5, "hb", "model", None), (7, "tbc", "measured", None),
                 (4, "tbc", "model", None), (5, "hb", "measured", rigid), (7, "tbc", "measured", rigid)]]
     rows.append(RunSpec(SC, "hb", "hb", duration=T))
+    for seed, cfg in ((1, SensorConfig(TYPICAL_ERRORS, seed=1).scaled(0.1)), (2, SensorConfig(TYPICAL_ERRORS, seed=2)),
+                      (3, SensorConfig({"a_n": {"bias": 0.01}, "Q": {"noise": 1e-4}}, seed=3))):
+        for law in ("hb", "tbc"):
+            rows.append(RunSpec(dataclasses.replace(_carrying(_independent(4 + seed % 2)), sensors=cfg), law, law,
+                                duration=T))
     out = run_batch(rows)
     for spec, row in zip(rows, out):
         res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains,
                        plant_params=spec.plant_params)
-        _check(row, res)
+        _check(row, res, REL if spec.scenario.sensors.exact else 1e-10)
     assert all(row["departure"] is None for row in out)
-    noisy = dataclasses.replace(SC, sensors=SensorConfig(TYPICAL_ERRORS))
-    with pytest.raises(ValueError, match=r"run 1: the batched engine reads noise-free sensors only.*simulate\(\)"):
-        run_batch([RunSpec(SC, duration=1.0), RunSpec(noisy, duration=1.0)])
+    # the noise reaches the commands (the noisy rows differ from the same rows noise-free)
+    clean = run_batch([RunSpec(dataclasses.replace(r.scenario, sensors=SensorConfig()), r.velocity_law,
+                               r.altitude_law, duration=T) for r in rows[-6:]])
+    assert all(a["final_state"] != b["final_state"] for a, b in zip(out[-6:], clean))
 
 
 def test_bad_rows_raise_before_any_run():

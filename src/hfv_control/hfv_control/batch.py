@@ -62,7 +62,7 @@ from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty, sine_factor
 from hfv_plant.backend import NUMPY
-from hfv_plant.sensors import Measurement, measurement, true_readings
+from hfv_plant.sensors import SENSORS, Measurement, Sensors, measurement, true_readings
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
@@ -107,7 +107,6 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     sc = spec.scenario
     if sc.swaps:
         raise ValueError(f"run {i}: the batched engine does not fly scheduled swaps; use simulate()")
-    _check_sensors(i, sc)
     rate = sc.rate
     T = sc.duration if spec.duration is None else float(spec.duration)
     if not (T > 0 and math.isfinite(T)) or round(T * rate) < 1:
@@ -335,17 +334,46 @@ def _commands(groups: list, s: PlantState, r: ReferenceSample, B: int, gathered:
 
 
 # ---- the sensors' readings of every run (the measured readings of the laws need them) ----
-def _check_sensors(i: int, sc: Scenario) -> None:
-    """Sensor errors draw per run and step from the run's own streams: the scalar engine's."""
-    if not sc.sensors.exact:
-        raise ValueError(f"run {i}: the batched engine reads noise-free sensors only; fly sensor errors "
-                         "(the scenario's sensors section) with simulate()")
+class _SensorErrors:
+    """Each run's sensor errors (its scenario's ``sensors``), drawn BLOCK states at a time from
+    the run's own streams: the draws its scalar plant makes one state at a time
+    (hfv_plant.sensors.Sensors.offsets), added in the same order (bias, then noise)."""
+
+    def __init__(self, runs: list):
+        self.active = not all(r.spec.scenario.sensors.exact for r in runs)
+        self.sensors = [Sensors(r.spec.scenario.sensors) for r in runs] if self.active else []
+        self.k0 = None
+        self.bias, self.noise = {}, {}
+
+    def _draw(self, k: int) -> None:
+        per = [s.offsets(BLOCK) for s in self.sensors]
+        self.k0 = k
+        self.bias = {name: np.array([p[name][0] if name in p else 0.0 for p in per])
+                     for name in SENSORS if any(name in p for p in per)}
+        none = np.zeros(BLOCK)
+        self.noise = {name: np.stack([p[name][1] if name in p and p[name][1] is not None else none for p in per],
+                                     axis=1)
+                      for name in SENSORS if any(name in p and p[name][1] is not None for p in per)}
+
+    def add(self, k: int, readings: tuple) -> tuple:
+        """The readings of state k (SENSORS order, (B,) arrays) with the runs' errors."""
+        if not self.active:
+            return readings
+        if self.k0 is None or k - self.k0 >= BLOCK:
+            self._draw(k)
+        out = list(readings)
+        for j, name in enumerate(SENSORS):
+            if name in self.bias:
+                out[j] = out[j] + self.bias[name]
+            if name in self.noise:
+                out[j] = out[j] + self.noise[name][k - self.k0]
+        return tuple(out)
 
 
-def _sensed(x, Pa, da, c, p: ModelParams) -> Measurement:
-    """What the sensors read at x_k under the held inputs and coefficients in force (the plant's
-    StepResult.measurement, noise-free, on (B,) arrays)."""
-    return measurement(true_readings(x, (Pa, da), c, p, ARRAY), p.g)
+def _sensed(k: int, errors: _SensorErrors, x, Pa, da, c, p: ModelParams) -> Measurement:
+    """What the sensors read at x_k under the held inputs and coefficients in force, with each
+    run's errors (the plant's StepResult.measurement, on (B,) arrays)."""
+    return measurement(errors.add(k, true_readings(x, (Pa, da), c, p, ARRAY)), p.g)
 
 
 def _take_state(s: PlantState, idx) -> PlantState:
@@ -382,6 +410,7 @@ def _run_group(runs: list) -> list:
     Pa = np.array([tr[1][0] for tr in trims], dtype=float)
     da = np.array([tr[1][1] for tr in trims], dtype=float)
     coeffs = BatchCoefficients(p, [r.uncertainty for r in runs])
+    sensor_errors = _SensorErrors(runs)
     tables, which = _references(runs, n, dt)
     shared = tables[0].tolist() if tables.shape[0] == 1 else None   # one profile: Python floats broadcast
     # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
@@ -414,7 +443,7 @@ def _run_group(runs: list) -> list:
             if k == n or not alive.any():
                 break
             s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da,
-                           _sensed(x, Pa, da, coeffs.at(t), p))
+                           _sensed(k, sensor_errors, x, Pa, da, coeffs.at(t), p))
             r = ReferenceSample(k, t, *R)
             gathered: dict = {}
             cmds = {ch: _commands(laws[ch], s, r, B, gathered) for ch in CHANNELS}

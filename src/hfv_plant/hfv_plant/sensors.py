@@ -198,6 +198,15 @@ class Sensors:
             if e.noise:
                 self._noisy.append((name, rng, e.noise))
 
+    def offsets(self, steps: int) -> dict:
+        """name -> (bias, noise of the next ``steps`` samples: (steps,) + shape, or None): the
+        errors that ``steps`` calls of ``measure`` would add, drawn alike (a block of draws
+        from a stream equals as many single draws), for the batched engine."""
+        out = {name: (b, None) for name, b in self._bias.items()}
+        for name, rng, sd in self._noisy:
+            out[name] = (out[name][0], sd * rng.standard_normal((steps,) + self.shape))
+        return out
+
     def measure(self, true, g: float) -> Measurement:
         if not self._bias and not self._noisy:
             return measurement(true, g)
