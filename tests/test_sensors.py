@@ -166,3 +166,18 @@ def test_bad_config_is_refused_with_one_line():
     with pytest.raises(ValueError, match="seed"):
         SensorConfig(seed=-1)
     assert set(TYPICAL_ERRORS) == set(SENSORS) and SensorConfig().exact and not SensorConfig(TYPICAL_ERRORS).exact
+
+
+def test_offsets_are_the_errors_measure_would_add():
+    """Sensors.offsets(n) draws what n calls of measure add (the batched engine's errors)."""
+    p = load_params()
+    true = true_readings(X, U, p.coefficient_vector(), p)
+    cfg = SensorConfig(dict(TYPICAL_ERRORS, h={"bias": 3.0}), seed=5)
+    s = Sensors(cfg)
+    live = [s.measure(true, p.g) for _ in range(300)]
+    off = Sensors(cfg).offsets(300)
+    for i, name in enumerate(SENSORS):
+        bias, noise = off[name]
+        expected = [(true[i] + bias) + (noise[k] if noise is not None else 0.0) for k in range(300)]
+        assert [m[i] for m in live] == expected, name
+    assert off["h"] == (3.0, None) and off["V"][1] is not None and Sensors().offsets(3) == {}
