@@ -58,6 +58,8 @@ class Differentiator:
         L = alpha @ np.linalg.solve(obs, e_n)
         self.Phi, self.L, self.pole = Phi, L, pole
         self._phi = tuple(tuple(float(v) for v in row) for row in Phi)
+        #: the upper-triangular rows of Phi with their first index (predict's loop)
+        self._rows = tuple((self._phi[i][i:], i) for i in range(n))
         self._L = tuple(float(v) for v in L)
         #: how a known input u (the rate of state order-2, besides the top, lumped state) enters
         self._gamma = tuple(dt ** (n - 1 - i) / math.factorial(n - 1 - i) for i in range(n - 1)) + (0.0,)
@@ -77,17 +79,21 @@ class Differentiator:
     def correct(self, prior: tuple, y) -> tuple:
         """Posterior at step k (value and derivatives) from the prior and the sample y_k."""
         r = y - prior[0]
-        return tuple(p + l * r for p, l in zip(prior, self._L))
+        return tuple([p + l * r for p, l in zip(prior, self._L)])
 
     def predict(self, post: tuple, u=None) -> tuple:
         """Prior of step k+1 from the posterior of step k. With a known input ``u`` (extended
         state observer), the signal model is z_{n-2}' = u + z_{n-1}: the top state is then the
         unknown part of that rate, and the input's effect is predicted instead of lagged."""
-        n = self.order
-        prior = tuple(sum(self._phi[i][j] * post[j] for j in range(i, n)) for i in range(n))
+        prior = []
+        for row, i in self._rows:      # sum_j>=i Phi_ij post_j, in that order
+            acc = row[0] * post[i]
+            for phi, p in zip(row[1:], post[i + 1:]):
+                acc = acc + phi * p
+            prior.append(acc)
         if u is None:
-            return prior
-        return tuple(p + g * u for p, g in zip(prior, self._gamma))
+            return tuple(prior)
+        return tuple([p + g * u for p, g in zip(prior, self._gamma)])
 
     def run(self, samples, derivatives=()) -> np.ndarray:
         """Posteriors (len(samples), order) of a whole sampled signal, seeded at its first sample."""

@@ -226,9 +226,21 @@ def rate_gains(notch_zeta: float) -> dict:
     }
 
 
+#: the two notches' state attributes
+NOTCH_STATES = (("n1_1", "n1_2"), ("n2_1", "n2_2"))
+
+
 def rate_states(observers: tuple) -> tuple:
     """The STATE attributes of ``MeasuredRates`` with ``observers`` (keys of OBSERVED)."""
-    return tuple(f"obs_{o}{j}" for o in observers for j in range(MAX_ORDER)) + ("n1_1", "n1_2", "n2_1", "n2_2")
+    return tuple(f"obs_{o}{j}" for o in observers for j in range(MAX_ORDER)) + NOTCH_STATES[0] + NOTCH_STATES[1]
+
+
+def _seeded(xp, state: tuple, seed, *args) -> tuple:
+    """``state``, or where it is NaN (a law not yet started) ``seed(*args)``: checked on the
+    first entry, so a running law pays one isnan (all entries of a filter start together)."""
+    if not xp.any(xp.isnan(state[0])):
+        return state
+    return tuple([xp.where(xp.isnan(a), b, a) for a, b in zip(state, seed(*args))])
 
 
 def _batch_value(law, name: str) -> float:
@@ -299,9 +311,8 @@ class MeasuredRates:
         xp = self.xp
         y1 = m.gamma_dot - k * m.Q_dot
         states = []
-        for i, nf in enumerate(self._notches, 1):
-            st = (getattr(self, f"n{i}_1"), getattr(self, f"n{i}_2"))
-            st = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(st, nf.seed(y1)))
+        for nf, names in zip(self._notches, NOTCH_STATES):
+            st = _seeded(xp, tuple([getattr(self, n) for n in names]), nf.seed, y1)
             st, y1 = nf.update(st, y1)
             states.append(st)
         self._notch_states = states
@@ -314,16 +325,15 @@ class MeasuredRates:
         xp, obs = self.xp, self._obs
         post = {}
         for o, (y, derivs) in inputs.items():
-            prior = tuple(getattr(self, n) for n in self._obs_names[o])
-            prior = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(prior, obs.seed(y, derivs)))
+            prior = _seeded(xp, tuple([getattr(self, n) for n in self._obs_names[o]]), obs.seed, y, derivs)
             post[o] = obs.correct(prior, y)
         self._posts = post
         return post
 
     def _set_notches(self) -> None:
-        for i, st in enumerate(self._notch_states, 1):
-            setattr(self, f"n{i}_1", st[0])
-            setattr(self, f"n{i}_2", st[1])
+        for st, (a, b) in zip(self._notch_states, NOTCH_STATES):
+            setattr(self, a, st[0])
+            setattr(self, b, st[1])
 
     def _seed_rates(self, s: PlantState, Phi) -> None:
         """Bumpless start: this step's priors and notch states as the first step would seed them."""
