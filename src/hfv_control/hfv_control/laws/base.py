@@ -76,6 +76,13 @@ class PlantState(NamedTuple):
         return cls(r.step, r.t, *r.x, r.alpha, r.qbar, r.factor, Pa, da, r.measurement)
 
 
+def sensed_state(s: PlantState):
+    """What a law reads of x_k: the sensors' readings when the state carries them (a
+    Measurement has the same V, h, gamma, theta, Q, alpha fields; noise-free they are the
+    state's own values, bit for bit), else the state itself."""
+    return s if s.measurement is None else s.measurement
+
+
 class ReferenceSample(NamedTuple):
     """r_k: V_ref and h_ref with their analytic derivatives (the Reference message)."""
 

@@ -40,6 +40,9 @@ Readings of the printed text that are ours (each is also a gain/option of the la
   kappa_h, eta_h, rho_h); K_h = 3 and mu_h = 1.5 replace 50 and 7, which excite the
   flexible modes of this plant (gain set "paper" keeps them all; docs/controllers.md).
 * ``flight_path_error`` reports e_h of the regulated output, y - gamma_d.
+* Every law reads x_k as the sensors give it (``base.sensed_state``: PlantState.measurement
+  when the state carries one; noise-free, the state itself bit for bit), whatever its reading
+  of the rates.
 * FWNN structure (both laws): ``N`` rules (the paper's 10) on the ``centres`` layout
   (fwnn.LAYOUTS; default the lattice, ``random`` drawn from ``centre_seed``), dilation from
   the layout's spacing (fwnn.overlap_dilation). Structural: a batched law has one of each.
@@ -53,7 +56,7 @@ from hfv_plant.backend import SCALAR
 from ..differentiator import Differentiator, Notch
 from ..fwnn import FWNN, LAYOUTS, centre_layout
 from ..nominal import NominalModel
-from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law
+from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law, sensed_state
 
 DEG = math.pi / 180.0
 SQRT2 = math.sqrt(2.0)
@@ -155,9 +158,10 @@ class HBVelocity(CrossInput, ControlLaw):
         self.cross = math.nan
 
     def _terms(self, s: PlantState, r: ReferenceSample):
-        Vt = s.V - r.V
-        psq = self.net.psi_sq((s.V,))
-        a, b = self.model.velocity_affine(s.V, s.h, s.gamma, s.alpha, self._cross_value(s.delta_e_applied))
+        x = sensed_state(s)
+        Vt = x.V - r.V
+        psq = self.net.psi_sq((x.V,))
+        a, b = self.model.velocity_affine(x.V, x.h, x.gamma, x.alpha, self._cross_value(s.delta_e_applied))
         return Vt, psq, a, b
 
     def _pseudo(self, Vt, psq, r):
@@ -195,14 +199,15 @@ class AltitudeGeometry:
         self.arg_limit = xp.sin(gamma_d_max)
 
     def evaluate(self, s: PlantState, r: ReferenceSample, Phi: float):
-        """(d, k, y, y1, y2, y3_at_de0, b, gd) at x_k, r_k, with the throttle ``Phi``."""
-        m = self.model
-        d = m.altitude_derivatives(s.V, s.h, s.gamma, s.alpha, s.Q, Phi, s.delta_e_applied)
-        k = m.synthetic_gain(s.V) if self.synthetic else 0.0
+        """(d, k, y, y1, y2, y3_at_de0, b, gd) at x_k (as sensed), r_k, with the throttle ``Phi``:
+        the rates the nominal model predicts."""
+        m, x = self.model, sensed_state(s)
+        d = m.altitude_derivatives(x.V, x.h, x.gamma, x.alpha, x.Q, Phi, s.delta_e_applied)
+        k = m.synthetic_gain(x.V) if self.synthetic else 0.0
         y1, y2, y3, b = m.output_derivatives(d, k)
-        gd = m.gamma_demand((s.h, d.h1, d.h2, d.h3), (s.V, d.V1, d.V2, d.V3),
+        gd = m.gamma_demand((x.h, d.h1, d.h2, d.h3), (x.V, d.V1, d.V2, d.V3),
                             (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), self.kappa, self.arg_limit, m.xp)
-        return d, k, s.gamma - k * s.Q, y1, y2, y3, b, gd
+        return d, k, x.gamma - k * x.Q, y1, y2, y3, b, gd
 
 
 #: the readings of an altitude law's rates (gain ``derivatives``)
@@ -424,7 +429,8 @@ class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
         Phi = self._cross_value(s.Phi_applied)
         if not self._measured:
             d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, Phi)
-            return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((s.gamma, s.theta, s.Q))
+            x = sensed_state(s)
+            return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((x.gamma, x.theta, x.Q))
         m = self._sensed(s)
         d, k = self._model_at(m, Phi, s.delta_e_applied)
         inputs = self._rate_inputs(m, d, k)

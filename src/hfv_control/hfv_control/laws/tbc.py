@@ -36,7 +36,7 @@ from __future__ import annotations
 import math
 
 from ..nominal import NominalModel
-from .base import ControlLaw, Gain, register_law
+from .base import ControlLaw, Gain, register_law, sensed_state
 from .hb import DEG, AltitudeGeometry, CrossInput, MeasuredRates, rate_gains, rate_states, tau_cross_gain
 
 
@@ -62,20 +62,21 @@ class TBCVelocity(CrossInput, ControlLaw):
         self.cross = math.nan
 
     def _affine(self, s):
-        return self.model.velocity_affine(s.V, s.h, s.gamma, s.alpha, self._cross_value(s.delta_e_applied))
+        x = sensed_state(s)
+        return self.model.velocity_affine(x.V, x.h, x.gamma, x.alpha, self._cross_value(s.delta_e_applied))
 
     def _pseudo(self, Vt, r):
         return r.V_dot - self.gains["k_P"] * Vt - self.gains["k_I"] * self.integral
 
     def _match(self, s, r, value):
         a, b = self._affine(s)
-        Vt = s.V - r.V
+        Vt = sensed_state(s).V - r.V
         self.integral = 0.0
         self.integral = (self._pseudo(Vt, r) - (a + b * value)) / self.gains["k_I"]
 
     def _step(self, s, r):
         a, b = self._affine(s)
-        Vt = s.V - r.V
+        Vt = sensed_state(s).V - r.V
         v = self._pseudo(Vt, r)
         diag = {"tracking_error": Vt, "integral_error": self.integral, "pseudo_control": v,
                 "adaptive_estimate": 0.0}
@@ -154,7 +155,7 @@ class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
             self._f_hat = m.output_derivatives(d, k)[2:]
             V1 = x.V_dot
         else:                # predicted by the model
-            x = s
+            x = sensed_state(s)
             G, Ga, q, qa, qde = m.strict_feedback_terms(x.V, x.h, x.gamma, x.alpha, Phi, s.delta_e_applied)
             k = m.synthetic_gain(x.V) if self.geo.synthetic else 0.0
             Y = G - k * q
@@ -182,7 +183,7 @@ class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
         return z3, Qdot_d, s.delta_e_applied + (Qdot_d - q) / qde
 
     def _match(self, s, r, value):
-        self.theta_c = (self._sensed(s) if self._measured else s).theta   # z2 = 0: no jump from the pitch stage
+        self.theta_c = (self._sensed(s) if self._measured else sensed_state(s)).theta   # z2 = 0: no jump
         x, gd, z1, theta_d, z2, Q_d, q, qde = self._front(s, r)
         # delta_e is affine in Q_c: pick the Q_c that reproduces the last command
         self.Q_c = 0.0
