@@ -209,3 +209,15 @@ def test_a_bad_reading_is_rejected_after_the_state_checks():
     assert check_input(s._replace(measurement=zero)) == ("non_finite", "measurement.gamma_dot = nan")
     assert check_input(s._replace(V=-1.0, measurement=zero)) == ("out_of_range", "V = -1.0 <= 0")
     assert check_input(s._replace(measurement=zero._replace(V=7846.4, gamma_dot=0.0))) == ("", "")
+
+
+def test_every_law_reads_the_sensed_state():
+    """With noise on the airspeed reading only, the velocity law's (and the model reading's)
+    commands change; noise-free, the sensed state is the state itself (same commands)."""
+    noisy = dataclasses.replace(SC, sensors=SensorConfig({"V": {"noise": 1.0}}, seed=4))
+    g = {"altitude": {"hb": {"derivatives": "model"}}}
+    a, clean = simulate(noisy, duration=1.0, gains=g), simulate(SC, duration=1.0, gains=g)
+    assert np.abs(a.command["velocity"] - clean.command["velocity"]).max() > 1e-4
+    assert np.abs(a.command["altitude"] - clean.command["altitude"]).max() > 0
+    pinned = simulate(dataclasses.replace(SC, sensors=SensorConfig({"V": {"noise": 0.0}})), duration=1.0, gains=g)
+    np.testing.assert_array_equal(pinned.command["velocity"], clean.command["velocity"])
