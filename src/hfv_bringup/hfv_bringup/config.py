@@ -8,7 +8,7 @@ import re
 import time
 from pathlib import Path
 
-from hfv_runtime.contract import CHANNELS, TOPIC_EVENTS, TOPICS
+from hfv_runtime.contract import CHANNELS, TOPIC_EVENTS, TOPICS, command_deadline
 
 from . import foxglove_live
 from .errors import GraphError
@@ -89,10 +89,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --foxglove: start flying only once a Foxglove client has subscribed to /hfv/state "
                         "(a lockstep run is over in seconds)")
     p.add_argument("--on-fault", choices=ON_FAULT, default="stop",
-                   help="when a controller dies while flying: 'stop' the run (within seconds, complete bag, exit 1, "
-                        "the last line names the node), or 'restart' it (lockstep only): it rejoins at the step the "
-                        "plant waits for, bumplessly from the current state and the last applied command, and the "
-                        "run flies on. A dead recorder is always restarted into a continuation of the bag. Default: stop")
+                   help="when a controller dies or goes silent while flying (the plant's watchdog: in lockstep 3 s of "
+                        "wall time without the commands of a step, in realtime the DDS deadline QoS of the command "
+                        "topics, 10 periods and at least 0.1 s): 'stop' the run (within seconds, complete bag, exit 1, "
+                        "the last line names the node); 'fallback': the plant flies the channel by its documented "
+                        "safe command to the end (exit 4); 'restart' it: it rejoins bumplessly from the current state "
+                        "and the last applied command (in lockstep at the step the plant waits for; in realtime the "
+                        "plant bridges with the fallback meanwhile), and the run flies on. A dead recorder is always "
+                        "restarted into a continuation of the bag. Not with --composed (one process). Default: stop")
     p.add_argument("--start-gate", metavar="FILE",
                    help="once every node is ready, start flying only when FILE exists: an observer of your own "
                         "(a fault injector, a recorder) joins the domain first, since a lockstep flight lasts "
@@ -164,9 +168,8 @@ class RunConfig:
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
         self.on_fault = args.on_fault
-        if self.on_fault != "stop" and (self.realtime or self.composed):
-            raise GraphError(f"--on-fault {self.on_fault} needs lockstep process mode (in realtime the plant would have to "
-                             "fly a fallback meanwhile: not built yet; --composed has one process)")
+        if self.on_fault != "stop" and self.composed:
+            raise GraphError(f"--on-fault {self.on_fault} needs process mode (--composed has one process)")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
@@ -219,11 +222,14 @@ class RunConfig:
         # command line overrides is passed beside it
         common_control = {"scenario": self.scenario_path, "rate": self.rate, "duration": self.duration,
                           "expect_recorder": self.record}
+        # realtime watchdog: the command topics' DDS deadline, offered by the controllers, requested by the plant
+        watchdog = {"mode": self.mode, "command_deadline": command_deadline(self.rate, self.rate_factor)}
         params = {
             "plant": {
                 **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
                 "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
                 "autostart": False, "exit_when_done": True, "on_fault": self.on_fault,
+                "command_deadline": watchdog["command_deadline"],
                 # lockstep watchdog (plant_node): with --on-fault restart, long enough for a restart
                 "command_timeout": RESTART_COMMAND_TIMEOUT if self.on_fault == "restart" else COMMAND_TIMEOUT,
             },
@@ -236,7 +242,7 @@ class RunConfig:
         if self.foxglove is not None:
             params[foxglove_live.NODE] = foxglove_live.parameters(self.foxglove, RECORDER_EXPECTS, self.foxglove_wait)
         for ch in CHANNELS:
-            p = dict(common_control, law=self.laws[ch], scenario_swaps=False)
+            p = dict(common_control, law=self.laws[ch], scenario_swaps=False, **watchdog)
             if self.swaps[ch]:
                 p["swaps"] = [f"{t!r}={law}" for t, law in self.swaps[ch]]
             params[f"{ch}_controller"] = p

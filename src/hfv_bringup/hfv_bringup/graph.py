@@ -306,7 +306,9 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
-    failure = failure or stats.get("failure")  # the plant's watchdog: a silent controller
+    watchdog = stats.get("failure")  # the plant's watchdog ended the run: a silent controller
+    if watchdog:  # the plant exited 1 on purpose: its line says why, the plant did not crash
+        failed = [c for c in failed if c.name != "plant" or c.proc.returncode != 1]
     if failed:
         for c in failed:
             print(f"run_graph: node {c.name} failed ({describe_exit(c)}); the end of its stderr:\n{c.tail()}",
@@ -321,6 +323,9 @@ def run(args: argparse.Namespace) -> int:
     for c, how, t in graph.replaced:
         print(f"run_graph: recovered: node {c.name} {how} at t = {t:.2f} s was restarted"
               + ("; the bag was continued" if c.name == "recorder" else " and rejoined"), file=sys.stderr)
+    for b in stats.get("bridged", []):
+        print(f"run_graph: the plant's fallback bridged the {b['channel']} channel over steps {b['first']}..{b['last']} "
+              "until its controller was heard again", file=sys.stderr)
     wall = time.perf_counter() - t_start
     bag_ok = config.record and (config.bag / "metadata.yaml").exists()
     if graph.interrupted:
@@ -355,8 +360,9 @@ def run(args: argparse.Namespace) -> int:
     verdict = stats.get("verdict")
     if verdict:
         print(f"run_graph: DEPARTED: {verdict}", file=sys.stderr)
-    if failed:
-        print("run_graph: stopped on a fault: " + "; ".join(f"node {c.name} {describe_exit(c)}" for c in failed)
+    if failed or watchdog:
+        print("run_graph: stopped on a fault: " + "; ".join([f"node {c.name} {describe_exit(c)}" for c in failed]
+                                                            + ([watchdog] if watchdog else []))
               + f" (t = {(graph.progress or {}).get('sim_time', 0.0):.2f} s)", file=sys.stderr)
     fellback = stats.get("fallback") or {}
     if fellback:
@@ -364,7 +370,7 @@ def run(args: argparse.Namespace) -> int:
         print("run_graph: completed under fallback (exit 4): " + ", ".join(
             f"{ch} flown by the plant's fallback from step {fb['step']} for {fb['steps']} steps"
             for ch, fb in fellback.items()) + f", after {dead}", file=sys.stderr)
-    if failed or failure:
+    if failed or failure or watchdog:
         return 1
     if verdict:
         return EXIT_DEPARTED

@@ -41,8 +41,10 @@ READY_PERIOD = 0.005
 
 
 #: A restarted controller (``rejoin:=true``) takes the state the plant waits for from the
-#: plant's TRANSIENT_LOCAL history: the newest one, once none has come for REJOIN_QUIET s
-#: (the plant waits for this controller's command, so nothing newer can come meanwhile).
+#: plant's TRANSIENT_LOCAL history: in lockstep the newest one, once none has come for
+#: REJOIN_QUIET s (the plant waits for this controller's command, so nothing newer can come
+#: meanwhile); in realtime (the plant flies the channel by its fallback meanwhile) the newest
+#: at once, initialised from the fallback's command the plant applied last.
 REJOIN_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 REJOIN_QUIET = 0.5
@@ -102,6 +104,10 @@ class ControllerNode(Node):
         #: restarted by run_graph after a crash: rejoin at the step the plant waits for
         self.rejoin = bool(self.declare_parameter("rejoin", False).value)
         self.rejoin_detail = str(self.declare_parameter("rejoin_detail", "").value)
+        #: realtime: the plant does not wait, so a rejoin answers the newest state at once
+        self.realtime = self.declare_parameter("mode", "lockstep").value == "realtime"
+        #: realtime: the command writer's deadline (the plant's watchdog, contract.command_deadline)
+        deadline = float(self.declare_parameter("command_deadline", 0.0).value) if self.realtime else 0.0
         self.newest = None
         self.newest_at = 0.0
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
@@ -117,7 +123,7 @@ class ControllerNode(Node):
         self.diag_fields = DIAGNOSTICS[ch]
         self.msg_type = COMMAND_TYPE[ch]
 
-        self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.DATA_QOS)
+        self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
                                                   REJOIN_QOS if self.rejoin else rt.LIVE_QOS)
@@ -139,7 +145,8 @@ class ControllerNode(Node):
     def _try_rejoin(self) -> bool:
         """Rejoin once the newest state has settled: True while still waiting for it."""
         m = self.newest
-        if m is None or time.monotonic() - self.newest_at < REJOIN_QUIET or m.step not in self.refs:
+        quiet = 0.0 if self.realtime else REJOIN_QUIET
+        if m is None or time.monotonic() - self.newest_at < quiet or m.step not in self.refs:
             return True
         k = m.step
         law_name, applied = self.runner.rejoin(plant_state(m, self.dt), reference_sample(self.refs[k], self.dt))
@@ -187,6 +194,8 @@ class ControllerNode(Node):
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
             if self.newest is None or msg.step > self.newest.step:
                 self.newest, self.newest_at = msg, time.monotonic()
+            if self.realtime and self.readiness.ready:
+                self._try_rejoin()
             return
         self.states[msg.step] = msg
         self._compute()

@@ -29,10 +29,12 @@ acknowledged, prints ``HFV_DONE plant {stats}`` and exits.
 """
 from __future__ import annotations
 
+import functools
 import math
 import time
 
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
@@ -77,9 +79,12 @@ class PlantNode(Node):
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
-            ("command_timeout", 0.0), ("on_fault", "stop"))}
-        #: lockstep watchdog: with 'fallback' a silent channel is flown by the loop's Fallback rule
-        self.on_fault_fallback = p["on_fault"] == "fallback"
+            ("command_timeout", 0.0), ("on_fault", "stop"), ("command_deadline", 0.0))}
+        #: 'stop' | 'fallback' | 'restart': what a silent or dead controller does (run_graph --on-fault)
+        self.on_fault = p["on_fault"]
+        #: realtime watchdog: s of wall time without a command on a channel (the DDS deadline
+        #: QoS of the command topics, contract.command_deadline); 0: none
+        self.command_deadline = float(p["command_deadline"]) if p["mode"] == "realtime" else 0.0
         #: lockstep watchdog: s of wall time the plant waits for the commands of a step (0: for ever)
         self.command_timeout = float(p["command_timeout"])
         if p["mode"] not in ("lockstep", "realtime"):
@@ -113,12 +118,14 @@ class PlantNode(Node):
         #: channel -> the plant's publisher of its fallback commands (once it fell back)
         self.fallback_pubs = {}
         self.latest = {"velocity": None, "altitude": None}
-        self.subs = [
-            self.create_subscription(VelocityCommand, rt.TOPIC_COMMAND["velocity"],
-                                     lambda m: self._on_command("velocity", m), rt.LIVE_QOS),
-            self.create_subscription(AltitudeCommand, rt.TOPIC_COMMAND["altitude"],
-                                     lambda m: self._on_command("altitude", m), rt.LIVE_QOS),
-        ]
+        #: channels whose controller has been heard (the realtime watchdog is armed for them)
+        self.heard = set()
+        #: recovered fallbacks (--on-fault restart in realtime): channel, first and last step
+        self.bridged = []
+        qos = rt.command_qos(self.command_deadline, reader=True)
+        self.subs = [self.create_subscription(msg_type, rt.TOPIC_COMMAND[ch], functools.partial(self._on_command, ch),
+                                              qos, event_callbacks=self._watchdog_callbacks(ch))
+                     for ch, msg_type in (("velocity", VelocityCommand), ("altitude", AltitudeCommand))]
         rec = 1 if p["expect_recorder"] else 0
         #: readers each publisher must have again before the run ends (a restarted recorder)
         self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec), (self.pub_events, rec),
@@ -167,6 +174,31 @@ class PlantNode(Node):
         elif self.command_timeout > 0 and not self.done:
             self._step_timer = self.create_timer(WATCHDOG_PERIOD, self._on_watchdog, clock=self.steady)
 
+    def _watchdog_callbacks(self, channel: str):
+        """Realtime: the DDS deadline and liveliness events of ``channel``'s command reader."""
+        if not self.command_deadline:
+            return None
+        return SubscriptionEventCallbacks(deadline=functools.partial(self._on_deadline, channel),
+                                          liveliness=functools.partial(self._on_liveliness, channel))
+
+    def _on_deadline(self, channel: str, status) -> None:
+        """Realtime: no command on ``channel`` for command_deadline s of wall time (DDS deadline
+        QoS), once its controller had been heard: a fault (dead, stopped or silent)."""
+        if not self.started or self.done or channel not in self.heard or channel in self.loop.fallbacks:
+            return
+        last = self.latest[channel].step if self.latest[channel] is not None else -1
+        why = (f"watchdog: no {channel} command within the deadline of {self.command_deadline * 1e3:.0f} ms of wall "
+               f"time (DDS deadline QoS; the last was for step {last}, the plant at step {self.plant.k}): "
+               f"{channel}_controller silent")
+        self._channel_fault([channel], why, self.plant.k)
+
+    def _on_liveliness(self, channel: str, status) -> None:
+        """Realtime: a command writer lost its liveliness (its process, DDS threads included,
+        died or stopped: no assertion within the lease): recorded, the diagnosis of a fault."""
+        if self.started and not self.done and status.not_alive_count_change > 0:
+            self.event("info", f"{channel} command writer not alive (DDS liveliness lease "
+                               f"{rt.LIVELINESS_LEASE:g} s lost: its process died or is stopped)", channel)
+
     def _on_watchdog(self):
         """Lockstep: a controller that has not answered x_k within command_timeout s of wall
         time (alive but silent, or stopped) ends the run as a failure, named."""
@@ -180,11 +212,19 @@ class PlantNode(Node):
         why = (f"watchdog: no {' and no '.join(missing)} command for step {k} (t = {k * self.plant.dt:.6g} s) "
                f"within {self.command_timeout:g} s of wall time: {', '.join(f'{ch}_controller' for ch in missing)} "
                "silent")
-        self.event("node_fault", why, missing[0], step=k)
-        if self.on_fault_fallback:
-            for ch in missing:
+        self._channel_fault(missing, why, k)
+
+    def _channel_fault(self, channels: list, why: str, k: int) -> None:
+        """The watchdog found ``channels`` silent at step k: a 'node_fault' event, then by
+        --on-fault: 'stop' ends the run as a failure, named; 'fallback' flies the channels by
+        the loop's Fallback rule to the end; 'restart' in realtime does so until the restarted
+        controller is heard again (in lockstep the plant waits for it: no time passes)."""
+        self.event("node_fault", why, channels[0], step=k)
+        if self.on_fault == "fallback" or (self.on_fault == "restart" and self.mode == "realtime"):
+            for ch in channels:
                 self._fall_back(ch, why)
-            self._advance_if_complete()
+            if self.mode == "lockstep":
+                self._advance_if_complete()
             return
         self.failure = why
         self.done = True
@@ -196,15 +236,29 @@ class PlantNode(Node):
         silent controller's state reader is not waited for at the end."""
         e = self.loop.fall_back(channel, why)
         self.event(e.kind, e.detail, e.channel, step=e.step)
-        msg_type = VelocityCommand if channel == "velocity" else AltitudeCommand
-        pub = self.fallback_pubs[channel] = self.create_publisher(msg_type, rt.TOPIC_COMMAND[channel], rt.DATA_QOS)
+        if channel not in self.fallback_pubs:
+            msg_type = VelocityCommand if channel == "velocity" else AltitudeCommand
+            pub = self.fallback_pubs[channel] = self.create_publisher(msg_type, rt.TOPIC_COMMAND[channel], rt.DATA_QOS)
+            self.readers_at_end.append((pub, self.readers_at_end[1][1]))
+        self._count_state_reader(-1)
+
+    def _count_state_reader(self, change: int) -> None:
         pub_state, n = self.readers_at_end[0]
-        self.readers_at_end[0] = (pub_state, n - 1)
-        self.readers_at_end.append((pub, self.readers_at_end[1][1]))
+        self.readers_at_end[0] = (pub_state, n + change)
+
+    def _recover(self, channel: str, msg) -> None:
+        """Realtime, --on-fault restart: the restarted controller's first command for the step
+        the plant is at or later ends the channel's fallback (a 'recovery' event)."""
+        first = self.loop.fallbacks[channel].step0
+        e = self.loop.recover(channel, f"{channel}_controller heard again (law '{msg.law}', step {msg.step})")
+        self.bridged.append({"channel": channel, "first": first, "last": e.step - 1})
+        self.event(e.kind, e.detail, e.channel, step=e.step)
+        self._count_state_reader(+1)
 
     def _publish_fallback(self, k: int) -> None:
         """The fallback commands of step k, as the controllers publish theirs."""
-        for channel, pub in self.fallback_pubs.items():
+        for channel in self.loop.fallbacks:
+            pub = self.fallback_pubs[channel]
             m = VelocityCommand() if channel == "velocity" else AltitudeCommand()
             rt.set_step_stamp(m.header.stamp, k, self.plant.dt)
             m.step, m.law = k, FALLBACK_LAW
@@ -278,9 +332,14 @@ class PlantNode(Node):
         if sent is not None:
             self.latency[channel].append(now - sent)
             self.latency_by_step.setdefault(step, []).append(now - sent)
-        if not self.started or channel in self.loop.fallbacks:
-            return  # a fallen channel's controller is not heard again (nor the plant's own fallback)
+        if not self.started or msg.law == FALLBACK_LAW:
+            return  # the plant's own fallback commands
         current = self.plant.k
+        if channel in self.loop.fallbacks:
+            if not (self.on_fault == "restart" and self.mode == "realtime" and step >= current):
+                return  # a fallen channel's controller is not heard again, unless restarted
+            self._recover(channel, msg)
+        self.heard.add(channel)
         bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime")
         if bad:
             self.event("bad_message", f"{bad} {channel} command for step {step} (law '{msg.law}'), the plant at "
@@ -323,7 +382,7 @@ class PlantNode(Node):
         msgs = {}
         for channel in ("velocity", "altitude"):
             msg = self.commands[channel].pop(k, None)
-            if msg is None:
+            if msg is None and channel not in self.loop.fallbacks:
                 self.late[channel] += 1
                 msg = self.latest[channel]
                 got = "none yet" if msg is None else f"holding the command of step {msg.step}"
@@ -386,6 +445,7 @@ class PlantNode(Node):
                 "rejected": dict(self.gate.rejected),
                 "fallback": {ch: {"step": fb.step0, "steps": self.plant.k - fb.step0}
                              for ch, fb in self.loop.fallbacks.items()},
+                "bridged": self.bridged,
                 "verdict": self.loop.verdict,
                 "clock_rate": self.clock_per_step * self.plant.rate, "clock_published": self.clock_published,
                 "latency": {"velocity": percentiles(self.latency["velocity"]),

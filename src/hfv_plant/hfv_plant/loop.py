@@ -33,7 +33,7 @@ class LoopEvent(NamedTuple):
     """What the plant reports about a step (an hfv_msgs/Event's fields)."""
 
     step: int
-    kind: str        # 'fault' | 'departure' | 'fallback'
+    kind: str        # 'fault' | 'departure' | 'fallback' | 'recovery'
     channel: str
     detail: str
 
@@ -93,7 +93,7 @@ class PlantLoop:
         events = []
         if self.over:
             return None, events
-        u = tuple(self.fallbacks[ch].command(k) if ch in self.fallbacks else self._command(ch, v, law, k, events)
+        u = tuple(self._fallback_command(ch, k) if ch in self.fallbacks else self._command(ch, v, law, k, events)
                   for ch, v, law in zip(CHANNELS, (Phi, delta_e), laws))
         try:
             r = self.plant.step(*u)
@@ -103,6 +103,20 @@ class PlantLoop:
             return None, events
         self._check_end(r, events)
         return r, events
+
+    def _fallback_command(self, channel: str, k: int) -> float:
+        """The fallback's command of step k, also the channel's last good one (a restarted
+        controller's rejoin starts from it)."""
+        u = self.last_good[channel] = self.fallbacks[channel].command(k)
+        return u
+
+    def recover(self, channel: str, cause: str) -> LoopEvent:
+        """``channel``'s controller is back (--on-fault restart): from the step the plant is at
+        on, its commands are integrated again; the 'recovery' event that says so."""
+        fb = self.fallbacks.pop(channel)
+        k = self.plant.k
+        return LoopEvent(k, "recovery", channel, f"{cause}: the {channel} fallback of steps {fb.step0}..{k - 1} ended, "
+                                                 f"the controller's commands are integrated again from step {k}")
 
     def fall_back(self, channel: str, cause: str) -> LoopEvent:
         """From the step the plant is at on, ``channel``'s commands are the Fallback rule's

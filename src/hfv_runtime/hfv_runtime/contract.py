@@ -43,6 +43,26 @@ _DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "dur
 #: (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
 QOS = {topic: dict(_DATA) for topic in TOPICS}
 
+#: The realtime watchdog through DDS QoS (hfv_runtime.node_runtime.command_qos), on the
+#: command topics only: in realtime each controller's writer offers, and the plant's reader
+#: requests, a deadline (command_deadline) and AUTOMATIC liveliness with a lease of
+#: LIVELINESS_LEASE s. Offered == requested, so they match (a reader's deadline and lease need
+#: a writer offering <= them, and AUTOMATIC is the weakest liveliness kind); readers that ask
+#: for neither (the recorder, the tools) match any offer. A deadline miss (no command for that
+#: long: dead, stopped or silent) is the fault; a lost liveliness says which (the process, its
+#: DDS threads included, is gone or stopped). WATCHDOG_PERIODS periods and at least
+#: WATCHDOG_MIN s, so that a stall of the machine (tens of ms seen: docs/graph.md) is a late
+#: command, not a fault.
+WATCHDOG_PERIODS = 10
+WATCHDOG_MIN = 0.1
+LIVELINESS_LEASE = 0.5
+
+
+def command_deadline(rate: float, rate_factor: float) -> float:
+    """The command topics' deadline in realtime, s of wall time: WATCHDOG_PERIODS wall-clock
+    periods of the plant (rate*rate_factor Hz), at least WATCHDOG_MIN."""
+    return max(WATCHDOG_PERIODS / (rate * rate_factor), WATCHDOG_MIN)
+
 #: Lines a node prints on stdout for a supervisor (hfv_runtime.node_runtime.report)
 READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"
 #: The Foxglove bridge's line with the address it serves, and its default port

@@ -28,10 +28,10 @@ from typing import Iterable
 import rclpy
 from rclpy.duration import Duration
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from .contract import (DONE, FINISHED, FOXGLOVE_PORT, FOXGLOVE_URL, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
+from .contract import (LIVELINESS_LEASE, DONE, FINISHED, FOXGLOVE_PORT, FOXGLOVE_URL, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
                        TOPIC_REFERENCE, TOPIC_STATE)
 
 _POLICY = {"history": HistoryPolicy, "reliability": ReliabilityPolicy, "durability": DurabilityPolicy}
@@ -51,6 +51,20 @@ CLOCK_QOS = qos_profile(TOPIC_CLOCK)
 #: history (a restarted controller must not answer old states; only a continuing recorder asks).
 LIVE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DATA_QOS.depth, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
+
+
+def command_qos(deadline: float, reader: bool) -> QoSProfile:
+    """A command topic's QoS: the contract's (a reader: LIVE_QOS), plus in realtime
+    (``deadline`` > 0, contract.command_deadline) the watchdog's deadline and AUTOMATIC
+    liveliness with a lease of contract.LIVELINESS_LEASE. Writers and the plant's readers
+    build theirs here from the same numbers, so that they are compatible by construction."""
+    base = LIVE_QOS if reader else DATA_QOS
+    if deadline <= 0:
+        return base
+    return QoSProfile(history=base.history, depth=base.depth, reliability=base.reliability,
+                      durability=base.durability, deadline=Duration(seconds=deadline),
+                      liveliness=LivelinessPolicy.AUTOMATIC,
+                      liveliness_lease_duration=Duration(seconds=LIVELINESS_LEASE))
 
 #: How long a finished node waits for its readers (a lagging recorder) to acknowledge: a
 #: reliable writer that left earlier would take its unacknowledged data with it.

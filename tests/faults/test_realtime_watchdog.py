@@ -1,0 +1,104 @@
+"""The realtime watchdog through DDS QoS (contract.command_deadline, LIVELINESS_LEASE):
+the altitude controller stopped (SIGSTOP) or killed (SIGKILL) 3 s into a 10 s realtime run,
+with each --on-fault. The plant's command reader has a deadline of D = 0.1 s of wall time
+(10 periods at 100 Hz); the fault is detected within D + DETECT_SLACK of the last command
+the plant had (what a loaded machine adds: the executor's wake-up), counted in steps of
+the plant's wall-clock timer."""
+import pytest
+
+from faults.harness import Graph, bag_messages
+from ros.support import require_ros
+
+DURATION = 10.0
+STEPS = 1000
+RATE = 100.0
+#: wall time a loaded 2-core machine may add to the deadline before the event is handled
+DETECT_SLACK = 0.5
+#: the issue's bound for what the user sees: the stop ends within 5 s of the fault
+STOP_BOUND = 5.0
+
+
+def fly(tmp, sig: str, on_fault: str):
+    g = Graph(tmp, "--realtime", "--duration", str(DURATION), "--on-fault", on_fault)
+    _, sent_wall = g.fault_at("altitude_controller", 3.0, sig)
+    return g, g.finish(), sent_wall, bag_messages(g.bag)
+
+
+def detection(msgs) -> tuple:
+    """(the plant's node_fault event, the last step the altitude controller answered)."""
+    from hfv_plant.loop import FALLBACK_LAW
+
+    (fault,) = [e for e in msgs["/hfv/events"] if e.kind == "node_fault" and e.source == "plant"]
+    answered = [m.step for m in msgs["/hfv/altitude/command"] if m.law != FALLBACK_LAW and m.step < fault.step]
+    return fault, answered[-1]
+
+
+def assert_detected_within_the_bound(msgs) -> int:
+    from hfv_runtime.contract import command_deadline
+
+    deadline = command_deadline(RATE, 1.0)
+    assert deadline == pytest.approx(0.1)
+    fault, last = detection(msgs)
+    assert "DDS deadline QoS" in fault.detail and "altitude_controller silent" in fault.detail
+    steps = fault.step - last  # the plant's timer steps at 100 Hz of wall time
+    print(f"detected {steps} steps ({steps / RATE:.2f} s) after the last command")
+    assert deadline * RATE - 1 <= steps <= (deadline + DETECT_SLACK) * RATE, steps
+    return fault.step
+
+
+def test_a_stopped_controller_is_caught_by_the_deadline_and_stops_the_run(tmp_path):
+    require_ros()
+    g, rc, stopped, msgs = fly(tmp_path, "SIGSTOP", "stop")
+    assert rc == 1, g.text()
+    assert g.ended_at - stopped < STOP_BOUND
+    k = assert_detected_within_the_bound(msgs)
+    assert msgs["/hfv/state"][-1].step <= k + 1
+    last = g.last_line()
+    assert last.startswith("run_graph: stopped on a fault: watchdog: no altitude command within the deadline"), last
+    assert g.orphans() == [] and g.shm_leftovers() == []
+
+
+def test_a_killed_controller_is_flown_by_the_fallback_to_the_end(tmp_path):
+    require_ros()
+    from hfv_plant.loop import FALLBACK_LAW
+    from hfv_runtime.contract import EXIT_FALLBACK
+
+    g, rc, _, msgs = fly(tmp_path, "SIGKILL", "fallback")
+    assert rc == EXIT_FALLBACK, g.text()
+    k = assert_detected_within_the_bound(msgs)
+    assert [m.step for m in msgs["/hfv/state"]] == list(range(STEPS + 1))
+    fb = [m.step for m in msgs["/hfv/altitude/command"] if m.law == FALLBACK_LAW]
+    assert fb == list(range(k, STEPS))
+    (e,) = [e for e in msgs["/hfv/events"] if e.kind == "fallback"]
+    assert e.step == k and e.channel == "altitude"
+    assert any(e.kind == "info" and "not alive" in e.detail for e in msgs["/hfv/events"])  # liveliness lost
+    assert g.orphans() == [] and g.shm_leftovers() == []
+
+
+def test_a_killed_controller_is_restarted_and_the_fallback_bridges_meanwhile(tmp_path):
+    require_ros()
+    from hfv_plant.loop import FALLBACK_LAW
+
+    g, rc, _, msgs = fly(tmp_path, "SIGKILL", "restart")
+    assert rc == 0, g.text()
+    k = assert_detected_within_the_bound(msgs)
+    assert [m.step for m in msgs["/hfv/state"]] == list(range(STEPS + 1))
+    events = msgs["/hfv/events"]
+    (fb,) = [e for e in events if e.kind == "fallback"]
+    (rec,) = [e for e in events if e.kind == "recovery" and e.source == "plant"]
+    assert fb.step == k < rec.step < STEPS
+    assert {e.kind for e in events if e.source == "altitude_controller"} >= {"node_fault", "recovery"}
+    elevator = msgs["/hfv/altitude/command"]
+    assert [m.step for m in elevator if m.law == FALLBACK_LAW] == list(range(k, rec.step))
+    # every step has its command, but those between the death and the detection: held (late)
+    _, last = detection(msgs)
+    held = set(range(last + 1, k))
+    assert {m.step for m in elevator} == set(range(STEPS)) - held
+    late = {e.step for e in events if e.kind == "late_command" and e.channel == "altitude"}
+    assert held <= late
+    assert "the plant's fallback bridged the altitude channel over steps" in g.text("stderr")
+    # what the plant integrated after the recovery is the restarted controller's
+    states = msgs["/hfv/state"]
+    ours = {m.step: m.elevator for m in elevator if m.law != FALLBACK_LAW}
+    assert states[rec.step + 1].elevator_applied == ours[rec.step]
+    assert g.orphans() == [] and g.shm_leftovers() == []
