@@ -1,10 +1,17 @@
-"""A foreign publisher in a graph's domain: once sim time reaches T, one altitude command
-for a future step and one for a step long integrated (law 'foreign'), then exits.
+"""A foreign publisher in a graph's domain. Once sim time reaches T:
+
+* it answers the next IN_STEP states it gets with well-formed altitude commands for their
+  steps (the state's own applied elevator, law 'hb', stamped with its own writer's GID, as
+  our controller stamps its own): the plant must reject them by identity ('foreign'), also
+  those that arrive while the plant waits for that very step;
+* then, stamped with the real altitude controller's GID copied from the ROS graph (a
+  deliberate forgery, which the identity check does not guard against), one command for a
+  future step and one for a step long integrated (law 'foreign'): rejected by step.
 
 Usage: foreign_commands.py T   (environment: the graph's ROS_DOMAIN_ID). Prints ``UP`` once
-its participant exists (start the graph after it), ``MATCHED`` once its writers have their
-readers (then let the graph fly: run_graph --start-gate), then ``SENT t``; exits 3
-with ``MISSED`` if the run ended (its /clock writer left) before T.
+its participant exists (start the graph after it), ``MATCHED`` once its endpoints have their
+peers (then let the graph fly: run_graph --start-gate), then ``SENT t n`` (n: in-step
+commands sent); exits 3 with ``MISSED`` if the run ended (its /clock writer left) before T.
 """
 import sys
 
@@ -14,7 +21,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 
-from hfv_msgs.msg import AltitudeCommand
+from hfv_msgs.msg import AltitudeCommand, State
 
 RELIABLE = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
@@ -22,10 +29,13 @@ BEST_EFFORT = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=
                          durability=DurabilityPolicy.VOLATILE)
 FUTURE_STEP = 10**9
 STALE_STEP = 0
+IN_STEP = 50
+TOPIC = "/hfv/altitude/command"
 
 
-def wait_until(node: Node, at: float, pubs, readers: int) -> float:
-    """Spin until sim time reaches ``at`` and each of ``pubs`` has ``readers`` readers; the sim time."""
+def wait_until(node: Node, at: float, pubs, readers: int, subs=()) -> float:
+    """Spin until sim time reaches ``at``, each of ``pubs`` has ``readers`` readers and each of
+    ``subs`` a writer; the sim time."""
     now = []
     node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
     print("UP", flush=True)
@@ -33,7 +43,8 @@ def wait_until(node: Node, at: float, pubs, readers: int) -> float:
     matched = False
     while not (now and now[-1] >= at and matched):
         rclpy.spin_once(node, timeout_sec=0.05)
-        if not matched and all(p.get_subscription_count() >= readers for p in pubs):
+        if not matched and all(p.get_subscription_count() >= readers for p in pubs) and all(
+                s.get_publisher_count() >= 1 for s in subs):
             matched = True
             print("MATCHED", flush=True)   # the graph may start flying now (run_graph --start-gate)
         writers = node.count_publishers("/clock")
@@ -44,11 +55,11 @@ def wait_until(node: Node, at: float, pubs, readers: int) -> float:
     return now[-1]
 
 
-def sent(node: Node, pubs, t: float) -> int:
-    """Once every reader has acknowledged: ``SENT t`` and the node's end."""
+def sent(node: Node, pubs, t: float, n: int = 0) -> int:
+    """Once every reader has acknowledged: ``SENT t n`` and the node's end."""
     for p in pubs:
         p.wait_for_all_acked(Duration(seconds=30))
-    print(f"SENT {t:.6f}", flush=True)
+    print(f"SENT {t:.6f} {n}", flush=True)
     node.destroy_node()
     rclpy.try_shutdown()
     return 0
@@ -58,13 +69,34 @@ def main() -> int:
     at = float(sys.argv[1])
     rclpy.init()
     node = Node("foreign_commands")
-    pub = node.create_publisher(AltitudeCommand, "/hfv/altitude/command", RELIABLE)
-    t = wait_until(node, at, [pub], 2)  # the plant and the recorder
+    pub = node.create_publisher(AltitudeCommand, TOPIC, RELIABLE)
+    answered = []
+
+    def answer(state: State):
+        if len(answered) < IN_STEP and active:
+            msg = AltitudeCommand()
+            msg.header.stamp = state.header.stamp
+            msg.step, msg.elevator, msg.law, msg.publisher_gid = state.step, state.elevator_applied, "hb", own
+            pub.publish(msg)
+            answered.append(state.step)
+
+    active = False
+    sub = node.create_subscription(State, "/hfv/state", answer, RELIABLE)
+    own = gid_of(node, "foreign_commands")
+    t = wait_until(node, at, [pub], 2, [sub])  # the plant and the recorder; the plant's states
+    active = True
+    while len(answered) < IN_STEP and node.count_publishers("/clock"):
+        rclpy.spin_once(node, timeout_sec=0.05)
     for step in (FUTURE_STEP, STALE_STEP):
         msg = AltitudeCommand()
-        msg.step, msg.elevator, msg.law = step, 0.5, "foreign"
+        msg.step, msg.elevator, msg.law, msg.publisher_gid = step, 0.5, "foreign", gid_of(node, "altitude_controller")
         pub.publish(msg)
-    return sent(node, [pub], t)
+    return sent(node, [pub], t, len(answered))
+
+
+def gid_of(node: Node, name: str) -> str:
+    """The GID (hex) of node ``name``'s writer on the altitude command topic."""
+    return next(bytes(i.endpoint_gid).hex() for i in node.get_publishers_info_by_topic(TOPIC) if i.node_name == name)
 
 
 if __name__ == "__main__":

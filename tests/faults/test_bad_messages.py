@@ -14,7 +14,7 @@ from ros.graph_support import kill_group
 from ros.support import require_ros
 
 
-def fly_with_foreign(tmp_path, script: str, at: float) -> Graph:
+def fly_with_foreign(tmp_path, script: str, at: float) -> tuple:
     """A 40 s graph with tests/faults/SCRIPT in its domain, sending once sim time reaches ``at``.
 
     The foreign participant is up before the graph starts and the flight waits (--start-gate)
@@ -34,7 +34,7 @@ def fly_with_foreign(tmp_path, script: str, at: float) -> Graph:
     finally:
         kill_group(foreign)
     assert "SENT" in out, out + err
-    return g
+    return g, out
 
 
 def test_check_input_rejects_non_finite_and_out_of_domain_states_and_references():
@@ -60,7 +60,9 @@ def test_the_gate_keeps_one_command_per_step_the_plant_waits_for():
     assert gate.check(4, 5, waiting=False) == "stale"
     assert gate.check(6, 5, waiting=False) == "future"
     assert gate.check(4, 5, waiting=False, realtime=True) == ""  # late in realtime: counted late, not bad
-    assert gate.rejected == {"stale": 1, "duplicate": 1, "future": 1}
+    assert gate.check(5, 5, waiting=False, trusted=False) == "foreign"  # in step, but not from the controller
+    assert gate.check(5, 5, waiting=True, trusted=False) == "foreign"  # identity first: never a duplicate
+    assert gate.rejected == {"foreign": 2, "stale": 1, "duplicate": 1, "future": 1}
 
 
 def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_path):
@@ -70,13 +72,21 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
     from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step
 
-    g = fly_with_foreign(tmp_path, "foreign_commands.py", 5.0)
+    import re
+
+    g, out = fly_with_foreign(tmp_path, "foreign_commands.py", 5.0)
+    n = int(out.split()[-1])  # well-formed commands in step, stamped with the foreign writer's own GID
     assert g.finish() == 0, g.text()
     flew = next(line for line in g.text("stdout").splitlines() if line.startswith("run_graph: flew"))
-    assert flew.endswith("rejected commands 1 future, 1 stale"), flew
+    assert flew.endswith(f"rejected commands {n} foreign, 1 future, 1 stale"), flew
     bad = [e for e in bag_messages(g.bag)["/hfv/events"] if e.kind == "bad_message"]
-    assert sorted(e.detail.split()[0] for e in bad) == ["future", "stale"]
+    assert sorted(e.detail.split()[0] for e in bad) == ["foreign"] * n + ["future", "stale"]
     assert all(e.source == "plant" and e.channel == "altitude" for e in bad)
+    # some arrived while the plant waited for their very step: rejected by identity, not by step
+    steps = [re.search(r"for step (\d+) .* at step (\d+)", e.detail).groups() for e in bad if "foreign" in e.detail]
+    in_step = sum(a == b for a, b in steps)
+    print(f"{n} foreign commands, {in_step} of them for the step the plant waited for")
+    assert in_step >= 1
     write_bag(simulate(load_scenario(), duration=40.0), str(tmp_path / "sim"))
     assert by_step(g.bag)["/hfv/state"] == by_step(tmp_path / "sim")["/hfv/state"]  # nothing of them integrated
 
@@ -88,7 +98,7 @@ def test_foreign_bad_states_and_references_are_rejected_by_both_controllers_and_
     from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step, differences
 
-    g = fly_with_foreign(tmp_path, "foreign_inputs.py", 5.0)
+    g, _ = fly_with_foreign(tmp_path, "foreign_inputs.py", 5.0)
     assert g.finish() == 0, g.text()
     out = g.text("stdout")
     assert "rejected commands none" in out  # no law answered a foreign state

@@ -7,7 +7,7 @@ from hfv_tools.bag_io import open_bag
 
 DATA_TOPICS = ("/hfv/state", "/hfv/reference", "/hfv/velocity/command", "/hfv/altitude/command")
 #: wall-clock or origin fields: not part of the computed data
-IGNORED = {"compute_time"}
+IGNORED = {"compute_time", "publisher_gid"}
 SWITCH_FIELDS = ("step", "kind", "channel", "from_law", "to_law", "command_before", "command_after")
 #: the plant's loop events (hfv_plant.loop): compared with their text
 LOOP_KINDS = ("fault", "departure")

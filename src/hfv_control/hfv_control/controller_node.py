@@ -123,6 +123,8 @@ class ControllerNode(Node):
         self.diag_fields = DIAGNOSTICS[ch]
         self.msg_type = COMMAND_TYPE[ch]
 
+        #: this node's command writer's GID (hex), stamped in each command: the plant's identity check
+        self.identity = ""
         self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
@@ -233,6 +235,9 @@ class ControllerNode(Node):
         for name in self.diag_fields:
             setattr(msg, name, cmd.diagnostics[name])
         msg.compute_time = time.perf_counter() - t0
+        if not self.identity:  # our own endpoint is in our graph view as soon as it exists
+            self.identity = min(rt.publisher_gids(self, rt.TOPIC_COMMAND[self.channel], self.get_name()), default="")
+        msg.publisher_gid = self.identity
         self.pub_command.publish(msg)
         if out.switch is not None:
             self._switch_event(m, out.switch)

@@ -120,6 +120,11 @@ class PlantNode(Node):
         self.latest = {"velocity": None, "altitude": None}
         #: channels whose controller has been heard (the realtime watchdog is armed for them)
         self.heard = set()
+        #: identity check: channel -> GIDs of its controller's command writers (the ROS graph's
+        #: view), the plant's own fallback writers' GIDs, the GID of a controller that fell silent
+        self.controller_gids = {ch: set() for ch in self.commands}
+        self.own_gids = set()
+        self.silent_gid = {}
         #: recovered fallbacks (--on-fault restart in realtime): channel, first and last step
         self.bridged = []
         qos = rt.command_qos(self.command_deadline, reader=True)
@@ -154,7 +159,7 @@ class PlantNode(Node):
 
     # -- start ----------------------------------------------------------------------------
     def _poll_start(self):
-        if not self.readiness.check():
+        if not self.readiness.check() or not all(self._trusted(ch, None) for ch in self.commands):
             return
         if self.start_word is not None and not self.start_word.is_set():
             return
@@ -180,6 +185,16 @@ class PlantNode(Node):
             return None
         return SubscriptionEventCallbacks(deadline=functools.partial(self._on_deadline, channel),
                                           liveliness=functools.partial(self._on_liveliness, channel))
+
+    def _trusted(self, channel: str, gid: str | None) -> bool:
+        """Is ``gid`` a command writer of ``channel``'s controller (the node named
+        <channel>_controller in the ROS graph)? None: is any known yet? The graph is asked again
+        only for a GID not seen before (a restarted controller, or a foreign publisher)."""
+        known = self.controller_gids[channel]
+        if gid in known or (gid is None and known):
+            return True
+        known |= rt.publisher_gids(self, rt.TOPIC_COMMAND[channel], f"{channel}_controller")
+        return gid in known if gid is not None else bool(known)
 
     def _on_deadline(self, channel: str, status) -> None:
         """Realtime: no command on ``channel`` for command_deadline s of wall time (DDS deadline
@@ -240,6 +255,9 @@ class PlantNode(Node):
             msg_type = VelocityCommand if channel == "velocity" else AltitudeCommand
             pub = self.fallback_pubs[channel] = self.create_publisher(msg_type, rt.TOPIC_COMMAND[channel], rt.DATA_QOS)
             self.readers_at_end.append((pub, self.readers_at_end[1][1]))
+            self.own_gids |= rt.publisher_gids(self, rt.TOPIC_COMMAND[channel], self.get_name())
+        if self.latest[channel] is not None:
+            self.silent_gid[channel] = self.latest[channel].publisher_gid
         self._count_state_reader(-1)
 
     def _count_state_reader(self, change: int) -> None:
@@ -262,6 +280,7 @@ class PlantNode(Node):
             m = VelocityCommand() if channel == "velocity" else AltitudeCommand()
             rt.set_step_stamp(m.header.stamp, k, self.plant.dt)
             m.step, m.law = k, FALLBACK_LAW
+            m.publisher_gid = min(self.own_gids, default="")
             setattr(m, "throttle" if channel == "velocity" else "elevator", self.loop.fallbacks[channel].command(k))
             pub.publish(m)
 
@@ -332,19 +351,23 @@ class PlantNode(Node):
         if sent is not None:
             self.latency[channel].append(now - sent)
             self.latency_by_step.setdefault(step, []).append(now - sent)
-        if not self.started or msg.law == FALLBACK_LAW:
+        gid = msg.publisher_gid
+        if not self.started or gid in self.own_gids:
             return  # the plant's own fallback commands
         current = self.plant.k
-        if channel in self.loop.fallbacks:
-            if not (self.on_fault == "restart" and self.mode == "realtime" and step >= current):
+        trusted = self._trusted(channel, gid)
+        if trusted and channel in self.loop.fallbacks:
+            if not (self.on_fault == "restart" and self.mode == "realtime" and step >= current
+                    and gid != self.silent_gid.get(channel)):
                 return  # a fallen channel's controller is not heard again, unless restarted
             self._recover(channel, msg)
-        self.heard.add(channel)
-        bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime")
+        bad = self.gate.check(step, current, step in self.commands[channel], self.mode == "realtime", trusted)
         if bad:
-            self.event("bad_message", f"{bad} {channel} command for step {step} (law '{msg.law}'), the plant at "
+            who = "" if trusted else f", publisher {gid or '(none)'}: not {channel}_controller's"
+            self.event("bad_message", f"{bad} {channel} command for step {step} (law '{msg.law}'{who}), the plant at "
                                       f"step {current}: rejected", channel, step=current)
             return
+        self.heard.add(channel)
         if step < current:
             return  # realtime: late, counted at its tick already
         self.commands[channel][step] = msg

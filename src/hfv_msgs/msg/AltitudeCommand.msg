@@ -12,3 +12,4 @@ float64 error_function           # E_h of eq. 35 (HB) or the law's own sliding v
 float64 pseudo_control           # v_h, commanded third derivative of gamma (HB), rad/s^3
 float64 adaptive_estimate        # phi_hat_h, estimate of ||W_h*||^2, - (0 for laws without one)
 float64 compute_time             # wall time of this control step, s
+string publisher_gid             # the publishing endpoint's GID (16 bytes, hex) as the ROS graph shows it: the plant's identity check (docs/graph.md)

@@ -140,7 +140,7 @@ class PlantLoop:
 
 
 #: Kinds of command the plant rejects before they reach the loop (CommandGate)
-REJECTED_KINDS = ("stale", "duplicate", "future")
+REJECTED_KINDS = ("foreign", "stale", "duplicate", "future")
 
 
 class CommandGate:
@@ -148,10 +148,13 @@ class CommandGate:
 
     The rules (lockstep and realtime alike), each rejection counted per kind:
 
+    * ``foreign``: a command whose publisher is not the channel's controller (the node
+      decides who is: plant_node's identity check), whatever its step: checked first, so that
+      a foreign command in step can neither be kept nor make the real one a duplicate;
     * ``stale``: a command for a step already integrated (step < k). In realtime that is a
       command that came late, counted late by the plant already: not a bad message there;
-    * ``duplicate``: a second command for a step that already has one waiting: the first
-      one is kept (a second publisher on the topic must not replace what was sent);
+    * ``duplicate``: a second command from the controller for a step that already has one
+      waiting: the first one is kept;
     * ``future``: a command for a step whose state the plant has not published (step > k):
       no law can have answered it.
 
@@ -161,10 +164,13 @@ class CommandGate:
     def __init__(self):
         self.rejected = {kind: 0 for kind in REJECTED_KINDS}
 
-    def check(self, step: int, current: int, waiting: bool, realtime: bool = False) -> str:
+    def check(self, step: int, current: int, waiting: bool, realtime: bool = False, trusted: bool = True) -> str:
         """'' to keep the command of ``step`` (the plant at ``current``; ``waiting``: this
-        channel has a command for ``step`` already), else the kind of rejection."""
-        if step < current:
+        channel has a command for ``step`` already; ``trusted``: from the channel's
+        controller), else the kind of rejection."""
+        if not trusted:
+            kind = "foreign"
+        elif step < current:
             if realtime:
                 return ""  # late, not bad: the plant counts it and drops it
             kind = "stale"

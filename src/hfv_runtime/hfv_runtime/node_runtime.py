@@ -66,6 +66,13 @@ def command_qos(deadline: float, reader: bool) -> QoSProfile:
                       liveliness=LivelinessPolicy.AUTOMATIC,
                       liveliness_lease_duration=Duration(seconds=LIVELINESS_LEASE))
 
+def publisher_gids(node, topic: str, node_name: str) -> set:
+    """The GIDs (hex, the command messages' publisher_gid) of the publishers on ``topic``
+    that the ROS graph (as ``node`` sees it) attributes to the node ``node_name``."""
+    return {bytes(i.endpoint_gid).hex() for i in node.get_publishers_info_by_topic(topic)
+            if i.node_name == node_name}
+
+
 #: How long a finished node waits for its readers (a lagging recorder) to acknowledge: a
 #: reliable writer that left earlier would take its unacknowledged data with it.
 ACK_TIMEOUT = Duration(seconds=60.0)
