@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hfv_plant.loop import FALLBACK_HOLD, FALLBACK_RAMP, PlantLoop, departure_verdict, is_last
+from hfv_plant.loop import FALLBACK_BLEND, FALLBACK_GAIN, PlantLoop, departure_verdict, is_last
 from hfv_plant.plant import Plant
 from hfv_plant.rules import ENVELOPE_DEG, clip, diverged, envelope_breach, hold, is_finite, outside_envelope
 from hfv_plant.trim import trim
@@ -93,12 +93,11 @@ def test_a_non_finite_or_missing_command_holds_the_last_good_one_and_a_bad_one_i
     assert r3.x == x and loop.faults == 1 and not loop.over
 
 
-def test_the_fallback_holds_the_last_command_then_ramps_to_the_trim_of_the_condition_at_the_fault(trimmed):
-    """The velocity channel falls back at step 3 of a run off trim: its commands are the last
-    one for FALLBACK_HOLD s, a straight line to the trim Phi at x_3's (V, h) over
-    FALLBACK_RAMP s, then that trim; the altitude channel still takes its own commands.
-    (The open-loop vehicle is unstable in pitch: a few steps are integrated, the rest of the
-    schedule is asked of the rule.)"""
+def test_the_fallback_is_bumpless_then_feeds_back_about_the_trim_of_the_condition_at_the_fault(trimmed):
+    """The velocity channel falls back at step 3 of a run off trim: its first command is the
+    last one integrated, then u* - K (x_k - x*) plus an offset fading linearly over
+    FALLBACK_BLEND s, x*, u* the trim at x_3's (V, h) (computed here by a trim of its own);
+    the dead channel's values are ignored, the altitude channel takes its own commands."""
     rate = 100.0
     loop = PlantLoop(Plant(rate=rate), steps=1000)
     loop.reset(trimmed.x, trimmed.u)
@@ -107,20 +106,77 @@ def test_the_fallback_holds_the_last_command_then_ramps_to_the_trim_of_the_condi
     x3 = loop.plant.x
     e = loop.fall_back("velocity", "lost")
     assert (e.step, e.kind, e.channel) == (3, "fallback", "velocity") and e.detail.startswith("lost: ")
-    fb = loop.fallbacks["velocity"]
-    phi_trim = trim(x3[0], x3[1]).Phi  # independent: a trim of its own at the same condition
-    assert abs(phi_trim - 0.3) > 0.01  # the ramp goes somewhere
-    for k in range(3, 8):
-        r, ev = loop.advance(math.nan, trimmed.delta_e + 1e-4)  # the dead channel's value is ignored: no fault
-        assert ev == [] and r.Phi_applied == fb.command(k) == 0.3 and r.de_applied == trimmed.delta_e + 1e-4
+    tp = trim(x3[0], x3[1])  # independent: a trim of its own at the same condition
+    K = FALLBACK_GAIN["velocity"]
+
+    def feedback(x):
+        return tp.Phi - sum(k * (x[i] - tp.x[i]) for i, k in enumerate(K))
+
+    offset = 0.3 - feedback(x3)
+    blend = round(FALLBACK_BLEND * rate)
+    assert abs(offset) > 1e-3  # the blend has something to do
+    for k in range(3, 3 + blend + 20):
+        x = loop.plant.x
+        want = feedback(x) + offset * max(0.0, 1.0 - (k - 3) / blend)
+        assert loop.fallback_command("velocity") == pytest.approx(want, rel=1e-12, abs=1e-15), k
+        r, ev = loop.advance(math.nan, trimmed.delta_e)  # the dead channel's value is ignored: no fault
+        assert ev == [] and r.Phi_applied == pytest.approx(want, rel=1e-12) and r.de_applied == trimmed.delta_e
+        if k == 3:
+            assert r.Phi_applied == 0.3  # bumpless
     assert loop.faults == 0
-    hold, ramp = round(FALLBACK_HOLD * rate), round(FALLBACK_RAMP * rate)
-    u = [fb.command(k) for k in range(3, 3 + hold + ramp + 20)]
-    assert u[:hold + 1] == [0.3] * (hold + 1)
-    mid = hold + ramp // 2
-    assert u[mid] == pytest.approx(0.3 + (phi_trim - 0.3) * (ramp // 2) / ramp, rel=1e-12)
-    assert u[hold + ramp:] == [pytest.approx(phi_trim, rel=1e-12)] * 20
-    assert np.all(np.diff(u) * np.sign(phi_trim - 0.3) >= 0)  # monotone: no overshoot
+
+
+def test_the_fallback_stabilises_the_open_loop_unstable_vehicle(trimmed):
+    """Eigenvalues of the flexible model closed by both channels' fallback feedback, by central
+    differences of the closed-loop vector field f(x, u(x)) itself (so the feedback's signs are
+    checked too): all in the left half plane; the open loop has a pole at +1.7 1/s."""
+    from hfv_plant.loop import Fallback
+    from hfv_plant.model import derivatives
+    from hfv_plant.params import load_params
+
+    p = load_params()
+    c = p.coefficient_vector()
+    x0 = np.array(trimmed.x)
+    fbs = [Fallback(ch, 0, u, trimmed.x, u, 100.0, trimmed.x) for ch, u in zip(("velocity", "altitude"), trimmed.u)]
+
+    def closed(x):
+        return np.array(derivatives(x, tuple(fb.feedback(x) for fb in fbs), c, p))
+
+    def jacobian(f):
+        steps = np.maximum(np.abs(x0) * 1e-6, 1e-7)
+        return np.column_stack([(f(x0 + e) - f(x0 - e)) / (2 * e[j]) for j, e in enumerate(np.diag(steps))])
+
+    def open_loop(x):
+        return np.array(derivatives(x, trimmed.u, c, p))
+
+    assert np.linalg.eigvals(jacobian(open_loop)).real.max() > 1.0  # the pitch instability
+    ev = np.linalg.eigvals(jacobian(closed))
+    print("slowest closed-loop pole real part", ev.real.max())
+    assert ev.real.max() < -0.05
+
+
+@pytest.mark.parametrize("uncertainty", [False, True], ids=["nominal", "eq60"])
+def test_under_fallback_from_mid_flight_the_vehicle_stays_bounded_for_65_s(uncertainty):
+    """The paper's scenario, lost at t = 30 s (in its manoeuvre) and flown to 95 s: both channels
+    fallen, or the altitude channel alone (HB flying the velocity). Numbers (2026-12-16): both
+    fallen, |h - h_30| <= 274 ft, |V - V_30| <= 11.1 ft/s; at 95 s -148 ft, -3.3 ft/s under eq. 60
+    (the nominal trim, a perturbed model), 0.2 ft, 0.0 ft/s nominal. The former rule (hold, then
+    the trim command) went 21 600 ft below the controlled run in 20 s."""
+    from hfv_control.scenario import load_scenario
+    from hfv_control.simulator import simulate
+
+    k0, sc = 3000, load_scenario()
+    for channels, h_bound, v_bound in ((("velocity", "altitude"), 300.0, 12.0), (("altitude",), 400.0, None)):
+        res = simulate(sc, uncertainty=uncertainty, duration=95.0, fallback={ch: k0 for ch in channels})
+        x = res.x[k0:]
+        assert len(res.x) == 9501 and not res.diverged, res.diverged
+        dh, dV = x[:, 1] - x[0, 1], x[:, 0] - x[0, 0]
+        assert np.abs(dh).max() < h_bound, (channels, np.abs(dh).max())
+        if v_bound:
+            assert np.abs(dV).max() < v_bound and abs(dV[-1]) < 5.0, (channels, np.abs(dV).max())
+            assert abs(dh[-1]) < 200.0
+        assert np.degrees(np.abs(x[:, 2])).max() < 1.0 and np.degrees(np.abs(x[:, 4])).max() < 1.0
+        assert set(res.law_name["altitude"][k0:]) == {"fallback"}
 
 
 def test_the_run_ends_at_step_n_or_at_the_first_state_outside_the_envelope(trimmed):

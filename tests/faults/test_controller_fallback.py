@@ -1,6 +1,7 @@
 """SIGKILL of the altitude controller in the middle of a 40 s lockstep run with
 --on-fault fallback: the plant's watchdog finds the channel silent, the plant flies it by
-the loop's Fallback rule (hfv_plant.loop) to the end, and the run completes with every
+the loop's Fallback rule (hfv_plant.loop: feedback about the trim of the condition at the
+fault) to the end, and the run completes with every
 state recorded once, every step's altitude command once (the fallback's marked with law
 'fallback'), the fault and the fallback as events, exit status EXIT_FALLBACK (4)."""
 import pytest
@@ -30,8 +31,9 @@ def test_the_run_completes_with_the_fallback_status_and_says_so(fallen):
 
 
 def test_every_step_recorded_and_the_fallback_steps_marked(fallen):
-    from hfv_plant.loop import FALLBACK_HOLD, FALLBACK_LAW, FALLBACK_RAMP
+    from hfv_plant.loop import FALLBACK_BLEND, FALLBACK_GAIN, FALLBACK_LAW
     from hfv_plant.trim import trim
+    from hfv_runtime.contract import STATE_X_FIELDS
 
     g, _, kill_t = fallen
     msgs = bag_messages(g.bag)
@@ -47,16 +49,23 @@ def test_every_step_recorded_and_the_fallback_steps_marked(fallen):
     elevator = msgs["/hfv/altitude/command"]
     assert {m.law for m in elevator[:k]} == {"hb"} and {m.law for m in elevator[k:]} == {FALLBACK_LAW}
     assert {m.law for m in msgs["/hfv/velocity/command"]} != {FALLBACK_LAW}  # the live channel flies on
-    # the rule, computed independently: hold the last applied command, ramp, trim at x_k's V, h
-    last = elevator[k - 1].elevator
-    u_trim = trim(states[k].velocity, states[k].altitude).delta_e
-    hold, ramp = round(FALLBACK_HOLD * 100), round(FALLBACK_RAMP * 100)
+    # the rule, computed independently from the bag: feedback about the trim at x_k's V, h,
+    # bumpless from the last applied command, the offset fading over FALLBACK_BLEND s
+    tp = trim(states[k].velocity, states[k].altitude)
+    x = [[getattr(m, f) for f in STATE_X_FIELDS] for m in states]
+
+    def feedback(j):
+        return tp.delta_e - sum(g * (x[j][i] - tp.x[i]) for i, g in enumerate(FALLBACK_GAIN["altitude"]))
+
+    offset = elevator[k - 1].elevator - feedback(k)
+    blend = round(FALLBACK_BLEND * 100)
     for j in range(k, STEPS):
-        n = j - k - hold
-        want = last if n <= 0 else u_trim if n >= ramp else last + (u_trim - last) * n / ramp
-        assert elevator[j].elevator == pytest.approx(want, rel=1e-12, abs=1e-15), j
+        want = feedback(j) + offset * max(0.0, 1.0 - (j - k) / blend)
+        assert elevator[j].elevator == pytest.approx(want, rel=1e-9, abs=1e-12), j
     for j in range(k + 1, STEPS + 1):  # what the plant integrated: the fallback's command (in the limits)
         assert states[j].elevator_applied == pytest.approx(elevator[j - 1].elevator, rel=1e-12)
+    h = [m.altitude for m in states[k:]]
+    assert max(abs(v - h[0]) for v in h) < 1000.0  # levelled off near the altitude at the fault: bounded
 
 
 def test_the_states_equal_the_offline_simulator_with_the_same_fallback(fallen):

@@ -281,7 +281,7 @@ class PlantNode(Node):
             rt.set_step_stamp(m.header.stamp, k, self.plant.dt)
             m.step, m.law = k, FALLBACK_LAW
             m.publisher_gid = min(self.own_gids, default="")
-            setattr(m, "throttle" if channel == "velocity" else "elevator", self.loop.fallbacks[channel].command(k))
+            setattr(m, "throttle" if channel == "velocity" else "elevator", self.loop.fallback_command(channel))
             pub.publish(m)
 
     # -- publishing -------------------------------------------------------------------------

@@ -164,7 +164,7 @@ def _fallen(loop: PlantLoop, channel: str, k: int):
     fb = loop.fallbacks.get(channel)
     if fb is None:
         return None
-    return ChannelStep(Command(fb.command(k), False, {}), FALLBACK_LAW, None)
+    return ChannelStep(Command(loop.fallback_command(channel), False, {}), FALLBACK_LAW, None)
 
 
 def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: str | None = None,

@@ -93,7 +93,7 @@ class PlantLoop:
         events = []
         if self.over:
             return None, events
-        u = tuple(self._fallback_command(ch, k) if ch in self.fallbacks else self._command(ch, v, law, k, events)
+        u = tuple(self._fallback_command(ch) if ch in self.fallbacks else self._command(ch, v, law, k, events)
                   for ch, v, law in zip(CHANNELS, (Phi, delta_e), laws))
         try:
             r = self.plant.step(*u)
@@ -104,10 +104,14 @@ class PlantLoop:
         self._check_end(r, events)
         return r, events
 
-    def _fallback_command(self, channel: str, k: int) -> float:
-        """The fallback's command of step k, also the channel's last good one (a restarted
-        controller's rejoin starts from it)."""
-        u = self.last_good[channel] = self.fallbacks[channel].command(k)
+    def fallback_command(self, channel: str) -> float:
+        """The fallback's command of the step the plant is at, at its state x_k."""
+        return self.fallbacks[channel].command(self.plant.k, self.plant.x)
+
+    def _fallback_command(self, channel: str) -> float:
+        """The fallback's command, also the channel's last good one (a restarted controller's
+        rejoin starts from it)."""
+        u = self.last_good[channel] = self.fallback_command(channel)
         return u
 
     def recover(self, channel: str, cause: str) -> LoopEvent:
@@ -120,15 +124,16 @@ class PlantLoop:
 
     def fall_back(self, channel: str, cause: str) -> LoopEvent:
         """From the step the plant is at on, ``channel``'s commands are the Fallback rule's
-        (its trim command at the V, h of the current state, within the actuator limits); the
-        'fallback' event that says so, with ``cause``."""
+        (its feedback about the trim at the V, h of the current state, within the actuator
+        limits); the 'fallback' event that says so, with ``cause``."""
         k, x = self.plant.k, self.plant.x
         try:  # the controllers' nominal model: the plant side knows no better than they do
-            u = trim(float(x[0]), float(x[1]), limits=self.plant.limits).u[CHANNELS.index(channel)]
-            note = ""
-        except TrimError as exc:  # no trim within the limits there: hold the last command
-            u, note = self.last_good[channel], f" (no trim at the fault: {exc}; the last command held instead)"
-        fb = self.fallbacks[channel] = Fallback(channel, k, self.last_good[channel], u, self.plant.rate)
+            tp = trim(float(x[0]), float(x[1]), limits=self.plant.limits)
+            x_trim, u, note = tp.x, tp.u[CHANNELS.index(channel)], ""
+        except TrimError as exc:  # no trim within the limits there: feed back about the state now
+            x_trim, u = tuple(x[:2]) + (0.0, float(x[3]), 0.0), self.last_good[channel]
+            note = f" (no trim at the fault: {exc}; about the state and the last command instead)"
+        fb = self.fallbacks[channel] = Fallback(channel, k, self.last_good[channel], x_trim, u, self.plant.rate, x)
         return LoopEvent(k, "fallback", channel, f"{cause}: {fb.describe()}{note}")
 
     def _check_end(self, r: StepResult, events: list | None = None) -> None:
@@ -187,44 +192,59 @@ class CommandGate:
 
 #: The law name of the fallback's commands (the plant publishes them: the per-step mark)
 FALLBACK_LAW = "fallback"
-#: The fallback rule's times (s of sim time): hold, then ramp (Fallback)
-FALLBACK_HOLD = 1.0
-FALLBACK_RAMP = 5.0
+#: s of sim time over which the fallback's bumpless offset (its first command equals the last
+#: one the plant integrated) decays linearly to zero (Fallback)
+FALLBACK_BLEND = 2.0
+#: The fallback's feedback gains, u = u* - K (x - x*) over (V, h, gamma, theta, Q) per channel
+#: (units ft, rad, s): LQR on the rigid linearisation at the paper's trim (V 7846.4 ft/s,
+#: h 85 000 ft; state weights 1/(10 ft/s, 100 ft, 0.5 deg, 1 deg, 2 deg/s)^2, input weights
+#: 1/(0.1, 2 deg)^2), split so that each channel feeds back what it owns (throttle: V;
+#: elevator: h, gamma, theta, Q) and rounded. Closed-loop poles of the flexible linearisation
+#: with both channels fallen: slowest real part -0.11 1/s (tests/test_loop_rules.py).
+FALLBACK_GAIN = {"velocity": (8.6e-3, 0.0, 0.0, 0.0, 0.0),
+                 "altitude": (0.0, -2.9e-4, -6.7, -7.4, -3.7)}
 
 
 class Fallback:
     """The safe command the plant applies on a channel whose controller died or went silent.
 
-    The rule: hold the last command the plant integrated on that channel (before its limits,
-    which still apply) for FALLBACK_HOLD s,
-    then ramp linearly over FALLBACK_RAMP s to the channel's trim command u_trim of the
-    flight condition at the fault (trim at the V, h of the state then, level flight:
-    hfv_plant.trim, computed once, by the caller), and hold u_trim to the end. Why:
-    the last command answered a state next to the current one, so for a moment it is the
-    best estimate of what keeps the vehicle where it is; held for long without feedback it
-    drives the vehicle off (it was not an equilibrium input), whereas the trim input is the
-    open-loop equilibrium of the condition the vehicle is in. A ramp, not a jump, so the
-    change excites neither the actuator limits nor the flexible modes. The other channel's
-    controller, alive, keeps closing its loop. Only the channel that fell back is affected;
-    it stays in fallback to the end (rejoining is ``--on-fault restart``'s job).
+    The rule: a stabilising state feedback about the trim of the condition at the fault,
+    u_k = u* - K (x_k - x*) + b_k, where x*, u* are the level-flight trim at the V, h of the
+    state then (hfv_plant.trim, computed once, by the caller: the condition the vehicle is in),
+    K = FALLBACK_GAIN[channel] (throttle: a velocity hold; elevator: an altitude hold through a
+    flight-path, pitch-attitude and pitch-rate damper), and b_k a bumpless offset, the last
+    command the plant integrated minus the feedback's first command, decaying linearly to zero
+    over FALLBACK_BLEND s. Why: the open-loop vehicle is unstable in pitch (a real pole at
+    +1.7 1/s at the paper's trim), so no fixed command (neither the last one nor the trim
+    one) keeps it flying; the trim input alone drifted 21 600 ft below the controlled run in
+    20 s. With the feedback the vehicle returns to level flight at the fault's V, h (a
+    small offset remains under eq. 60: the trim is the nominal model's). The other channel's
+    controller, alive, keeps closing its loop (the elevator's feedback alone leaves the
+    velocity free, the throttle's alone the pitch unstable: a channel falls back with its
+    partner alive, or both fall back). A pure function of the step and the state x_k, so
+    every caller (simulator, plant node, twice per step or once) gets the same command.
     """
 
-    def __init__(self, channel: str, step: int, last: float, trim_command: float, rate: float,
-                 hold_s: float = FALLBACK_HOLD, ramp_s: float = FALLBACK_RAMP):
+    def __init__(self, channel: str, step: int, last: float, trim_x, trim_command: float, rate: float,
+                 x, blend_s: float = FALLBACK_BLEND):
         self.channel, self.step0, self.last, self.trim = channel, step, float(last), float(trim_command)
-        self.hold_steps = int(round(hold_s * rate))
-        self.ramp_steps = max(1, int(round(ramp_s * rate)))
-        self.steps = 0
+        self.x_trim = tuple(float(v) for v in trim_x[:5])
+        self.gain = FALLBACK_GAIN[channel]
+        self.blend_steps = max(1, int(round(blend_s * rate)))
+        self.offset = self.last - self.feedback(x)
 
-    def command(self, step: int) -> float:
-        """The fallback command of ``step`` (>= the step the fallback began at)."""
-        n = step - self.step0 - self.hold_steps
-        if n <= 0:
-            return self.last
-        if n >= self.ramp_steps:
-            return self.trim
-        return self.last + (self.trim - self.last) * (n / self.ramp_steps)
+    def feedback(self, x) -> float:
+        """u* - K (x - x*): the stabilising part of the command at state x."""
+        return self.trim - sum(k * (float(xi) - xt) for k, xi, xt in zip(self.gain, x, self.x_trim))
+
+    def command(self, step: int, x) -> float:
+        """The fallback command of ``step`` (>= the step the fallback began at) at state x_step."""
+        n = step - self.step0
+        fade = 1.0 - n / self.blend_steps if n < self.blend_steps else 0.0
+        return self.feedback(x) + self.offset * fade
 
     def describe(self) -> str:
-        return (f"{self.channel} fallback from step {self.step0}: hold {self.last!r} for {self.hold_steps} steps, "
-                f"ramp over {self.ramp_steps} steps to the trim command {self.trim!r}, hold it to the end")
+        V, h = self.x_trim[:2]
+        return (f"{self.channel} fallback from step {self.step0}: state feedback K = {self.gain} on "
+                f"(V, h, gamma, theta, Q) about the trim at V = {V:.6g} ft/s, h = {h:.6g} ft (command "
+                f"{self.trim!r}), from the last command {self.last!r} bumplessly over {self.blend_steps} steps")
