@@ -15,6 +15,12 @@ the test instead of hanging the suite. The pieces:
 * ``finish()``: waits for run_graph's exit; then ``orphans()`` (processes left in the
   domain) and ``shm_leftovers()`` (Fast DDS files of the run's processes still in
   /dev/shm with no process using them).
+
+Time bounds are measured between two events the harness observes where they happen, on
+CLOCK_MONOTONIC (system-wide): the fault, stamped by the process that sends the signal right
+after sending it (clock_watch.py, or the test itself), and run_graph's exit, stamped by a
+thread blocked in waitpid (``Graph.ended_at``), so that neither a slow test thread nor the
+order of the test's waits on a loaded machine adds to them.
 """
 from __future__ import annotations
 
@@ -52,9 +58,16 @@ class Graph:
         self._readers = [threading.Thread(target=self._read, args=(name,), daemon=True) for name in self.lines]
         for t in self._readers:
             t.start()
+        #: CLOCK_MONOTONIC time of run_graph's exit, stamped by a thread blocked in waitpid
+        self.ended_at = None
+        self._waiter = threading.Thread(target=self._wait_exit, daemon=True)
+        self._waiter.start()
         self.domain = int(self.wait_line(r"ROS domain (\d+)", "stdout").group(1))
         self.shm_seen: set = set()
-        self.ended_at = None
+
+    def _wait_exit(self):
+        self.proc.wait()
+        self.ended_at = time.monotonic()
 
     def _read(self, name: str):
         for line in getattr(self.proc, name):
@@ -140,8 +153,8 @@ class Graph:
         """run_graph's exit status once it has exited (its output read to the end)."""
         self.open_gate()
         try:
-            self.proc.wait(timeout=timeout)
-            self.ended_at = time.monotonic()
+            self._waiter.join(timeout)
+            assert not self._waiter.is_alive(), f"run_graph still running after {timeout:.0f} s:\n{self.text()}"
         finally:
             kill_group(self.proc)
         for t in self._readers:

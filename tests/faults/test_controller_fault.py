@@ -55,7 +55,9 @@ def test_a_silent_controller_is_caught_by_the_plant_watchdog(tmp_path):
     _, stopped = g.fault_at("altitude_controller", 20.0, "SIGSTOP")
     rc = g.finish()
     assert rc == 1, g.text()
-    assert COMMAND_TIMEOUT <= g.ended_at - stopped < COMMAND_TIMEOUT + STOP_BOUND
+    # from the stop: the watchdog counts from the state it waits on, published at most a step before
+    print(f"stopped {g.ended_at - stopped:.2f} s after the SIGSTOP")
+    assert COMMAND_TIMEOUT - 0.1 <= g.ended_at - stopped < COMMAND_TIMEOUT + STOP_BOUND
     assert "watchdog: no altitude command for step" in g.text("stderr")
     msgs = bag_messages(g.bag)
     k = msgs["/hfv/state"][-1].step
