@@ -2,8 +2,8 @@
 the altitude controller stopped (SIGSTOP) or killed (SIGKILL) 3 s into a 10 s realtime run,
 with each --on-fault. The plant's command reader has a deadline of D = 0.1 s of wall time
 (10 periods at 100 Hz); the fault is detected within D + DETECT_SLACK of the last command
-the plant had (what a loaded machine adds: the executor's wake-up), counted in steps of
-the plant's wall-clock timer."""
+the plant had (what a loaded machine adds: the executor's wake-up), as the plant measures
+it on its wall clock and writes it in its node_fault event."""
 import pytest
 
 from faults.harness import Graph, bag_messages
@@ -34,15 +34,23 @@ def detection(msgs) -> tuple:
 
 
 def assert_detected_within_the_bound(msgs) -> int:
+    """The plant's own measure, in its event: the wall time from the last command it kept to
+    the deadline event. In steps too: at least one (a live controller is not at fault), at
+    most (D + DETECT_SLACK) * RATE (on a loaded machine the plant's timer may lag the wall,
+    so steps are no lower bound)."""
+    import re
+
     from hfv_runtime.contract import command_deadline
 
     deadline = command_deadline(RATE, 1.0)
     assert deadline == pytest.approx(0.1)
     fault, last = detection(msgs)
     assert "DDS deadline QoS" in fault.detail and "altitude_controller silent" in fault.detail
-    steps = fault.step - last  # the plant's timer steps at 100 Hz of wall time
-    print(f"detected {steps} steps ({steps / RATE:.2f} s) after the last command")
-    assert deadline * RATE - 1 <= steps <= (deadline + DETECT_SLACK) * RATE, steps
+    silent = float(re.search(r"came (\d+) ms ago", fault.detail).group(1)) * 1e-3
+    steps = fault.step - last
+    print(f"detected {silent:.3f} s, {steps} steps after the last command")
+    assert deadline - 0.01 <= silent <= deadline + DETECT_SLACK, fault.detail
+    assert 1 <= steps <= (deadline + DETECT_SLACK) * RATE, steps
     return fault.step
 
 

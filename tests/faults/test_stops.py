@@ -30,6 +30,7 @@ def test_sigkill_of_a_node_while_flying_stops_the_run(tmp_path, node):
     _, kill_wall = g.fault_at(node, 5.0, "SIGKILL")
     rc = g.finish()
     assert rc == 1, g.text()
+    print(f"{node}: stopped {g.ended_at - kill_wall:.2f} s after the kill")
     assert g.ended_at - kill_wall < STOP_BOUND, f"stopped {g.ended_at - kill_wall:.1f} s after the kill"
     assert g.last_line().startswith(f"run_graph: stopped on a fault: node {node} killed by SIGKILL"), g.text()
     states = _check_aftermath(g)
@@ -45,6 +46,7 @@ def test_sigkill_of_a_node_during_start_up_ends_the_run_with_a_clear_error(tmp_p
     killed = time.monotonic()
     rc = g.finish()
     assert rc == 1, g.text()
+    print(f"start-up: stopped {g.ended_at - killed:.2f} s after the kill")
     assert g.ended_at - killed < STOP_BOUND
     assert "node(s) exited before the start: altitude_controller (exit -9)" in g.text("stderr")
     assert g.last_line().startswith("run_graph: stopped on a fault: node altitude_controller killed by SIGKILL")
@@ -60,6 +62,7 @@ def test_sigterm_of_run_graph_while_flying(tmp_path):
     sent = time.monotonic()
     rc = g.finish()
     assert rc == 143, g.text()
+    print(f"SIGTERM: stopped {g.ended_at - sent:.2f} s after it")
     assert g.ended_at - sent < STOP_BOUND
     assert "interrupted by SIGTERM" in g.text("stderr")
     _check_aftermath(g)

@@ -230,7 +230,7 @@ class Graph:
 
     def stop_all(self):
         """Plant first, recorder last: each group exits before the next is told to (after a
-        fault or a signal, plant, reference and controllers together, then the recorder).
+        fault or a signal, plant, reference, controllers and recorder together).
 
         The reference and the controllers leave once the recorder has acknowledged their
         data; the recorder then drains until no publisher is left and its queue is empty.
@@ -242,8 +242,9 @@ class Graph:
             stop_groups(self.children, [["composed"], [foxglove_live.NODE]], grace)
         elif completed:
             stop_groups(self.children, [["plant"], data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
-        else:  # nothing more to fly: one stage less within the 5 s of a fault stop
-            stop_groups(self.children, [["plant"] + data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
+        else:  # nothing more to fly: all at once within the 5 s of a fault stop (the recorder drains
+            # until the others' writers have left, so it still gets everything they sent)
+            stop_groups(self.children, [["plant", "recorder"] + data_nodes, [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         killed += [c for c, _, _ in self.replaced] + self.fallen
@@ -290,7 +291,8 @@ def run(args: argparse.Namespace) -> int:
             graph.ready_time = time.perf_counter() - t_launch
             say(f"run_graph: all nodes matched their peers in {graph.ready_time:.2f} s; flying")
             graph.fly(progress)
-            if config.record:  # while the nodes stop: the scorer's imports, its typestore (0.15 s)
+            completed = graph.done is not None and not graph.done.get("failure") and not graph.interrupted
+            if config.record and completed:  # while the nodes stop: the scorer's imports, its typestore (0.15 s)
                 threading.Thread(target=load_scorer, name="hfv-load-scorer", daemon=True).start()
     except GraphError as exc:
         failure = str(exc)
@@ -352,7 +354,9 @@ def run(args: argparse.Namespace) -> int:
             "clock_rate": config.clock_rate, "record": config.record,
             "bag": config.bag and str(config.bag), "bag_complete": bag_ok, "failed": [c.name for c in failed],
             "interrupted": graph.interrupted, "scheduling": graph.scheduling}, indent=1, sort_keys=True))
-    if bag_ok:
+    if bag_ok and (failed or watchdog or graph.interrupted):  # within the 5 s of a stop: no scoring
+        print(f"run_graph: bag {config.bag} (complete up to the stop; not scored: scripts/score_bag.py scores it)")
+    elif bag_ok:
         print(f"run_graph: bag {config.bag}")
         print_score(config.bag)
     elif config.record:

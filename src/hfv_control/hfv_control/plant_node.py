@@ -120,6 +120,8 @@ class PlantNode(Node):
         self.latest = {"velocity": None, "altitude": None}
         #: channels whose controller has been heard (the realtime watchdog is armed for them)
         self.heard = set()
+        #: channel -> perf_counter time of its controller's last command kept
+        self.heard_at = {}
         #: identity check: channel -> GIDs of its controller's command writers (the ROS graph's
         #: view), the plant's own fallback writers' GIDs, the GID of a controller that fell silent
         self.controller_gids = {ch: set() for ch in self.commands}
@@ -202,9 +204,10 @@ class PlantNode(Node):
         if not self.started or self.done or channel not in self.heard or channel in self.loop.fallbacks:
             return
         last = self.latest[channel].step if self.latest[channel] is not None else -1
+        silent = time.perf_counter() - self.heard_at[channel]
         why = (f"watchdog: no {channel} command within the deadline of {self.command_deadline * 1e3:.0f} ms of wall "
-               f"time (DDS deadline QoS; the last was for step {last}, the plant at step {self.plant.k}): "
-               f"{channel}_controller silent")
+               f"time (DDS deadline QoS; the last, for step {last}, came {silent * 1e3:.0f} ms ago, the plant at step "
+               f"{self.plant.k}): {channel}_controller silent")
         self._channel_fault([channel], why, self.plant.k)
 
     def _on_liveliness(self, channel: str, status) -> None:
@@ -368,6 +371,7 @@ class PlantNode(Node):
                                       f"step {current}: rejected", channel, step=current)
             return
         self.heard.add(channel)
+        self.heard_at[channel] = now
         if step < current:
             return  # realtime: late, counted at its tick already
         self.commands[channel][step] = msg
