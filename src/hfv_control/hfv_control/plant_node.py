@@ -17,6 +17,14 @@ docs/architecture.md.
   zero-order hold of the latest commands; each step whose commands had not arrived is
   reported (Event kind 'late_command') and counted, never hidden.
 
+Faults (docs/faults.md): a command is kept only from the channel's controller (its
+``publisher_gid`` is a writer of the node <channel>_controller in the ROS graph; else
+CommandGate's 'foreign'); the watchdog (lockstep: ``command_timeout`` s of wall time for the
+commands of a step; realtime: the command readers' DDS deadline ``command_deadline``, with
+liveliness events as the diagnosis) acts by ``on_fault``: stop the run, fly the channel by
+the loop's Fallback rule, or (realtime 'restart') fly it so until the restarted controller
+is heard again.
+
 What a bad or missing command does and when the run ends are the loop's rules
 (hfv_plant.loop.PlantLoop): a non-finite command is held at the last good one and reported
 (Event 'fault'); a departure publishes its last state and an Event 'departure' with the
