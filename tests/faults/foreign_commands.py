@@ -1,17 +1,20 @@
 """A foreign publisher in a graph's domain. Once sim time reaches T:
 
-* it answers the next IN_STEP states it gets with well-formed altitude commands for their
-  steps (the state's own applied elevator, law 'hb', stamped with its own writer's GID, as
-  our controller stamps its own): the plant must reject them by identity ('foreign'), also
-  those that arrive while the plant waits for that very step;
-* then, stamped with the real altitude controller's GID copied from the ROS graph (a
-  deliberate forgery, which the identity check does not guard against), one command for a
-  future step and one for a step long integrated (law 'foreign'): rejected by step.
+* stamped with the real altitude controller's GID copied from the ROS graph (a deliberate
+  forgery, which the identity check does not guard against), one command for a future step
+  and one for a step long integrated (law 'foreign'): rejected by step;
+* then it answers the next ANSWERS states it gets (its reader keeps the newest only, so it
+  answers the step being flown, racing the real controller) with well-formed altitude
+  commands for their steps (the state's own applied elevator, law 'hb', stamped with its
+  own writer's GID as our controller stamps its own), all before step ANSWER_BEFORE: the
+  plant must reject every one by identity ('foreign', never 'stale' nor kept), also those
+  that arrive while it waits for that very step.
 
 Usage: foreign_commands.py T   (environment: the graph's ROS_DOMAIN_ID). Prints ``UP`` once
 its participant exists (start the graph after it), ``MATCHED`` once its endpoints have their
-peers (then let the graph fly: run_graph --start-gate), then ``SENT t n`` (n: in-step
-commands sent); exits 3 with ``MISSED`` if the run ended (its /clock writer left) before T.
+peers and the real controller's GID is known (then let the graph fly: run_graph
+--start-gate), then ``SENT t n`` (n: the commands it answered with); exits 3 with
+``MISSED`` if the run ended (its /clock writer left) before T.
 """
 import sys
 
@@ -29,13 +32,15 @@ BEST_EFFORT = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=
                          durability=DurabilityPolicy.VOLATILE)
 FUTURE_STEP = 10**9
 STALE_STEP = 0
-IN_STEP = 50
 TOPIC = "/hfv/altitude/command"
+ANSWERS = 50
+#: well before the end of the 40 s run: the plant still takes every answer in
+ANSWER_BEFORE = 3000
 
 
-def wait_until(node: Node, at: float, pubs, readers: int, subs=()) -> float:
-    """Spin until sim time reaches ``at``, each of ``pubs`` has ``readers`` readers and each of
-    ``subs`` a writer; the sim time."""
+def wait_until(node: Node, at: float, pubs, readers: int, subs=(), ready=lambda: True) -> float:
+    """Spin until sim time reaches ``at``, each of ``pubs`` has ``readers`` readers, each of
+    ``subs`` a writer and ``ready()`` holds; the sim time."""
     now = []
     node.create_subscription(Clock, "/clock", lambda m: now.append(m.clock.sec + m.clock.nanosec * 1e-9), BEST_EFFORT)
     print("UP", flush=True)
@@ -44,7 +49,7 @@ def wait_until(node: Node, at: float, pubs, readers: int, subs=()) -> float:
     while not (now and now[-1] >= at and matched):
         rclpy.spin_once(node, timeout_sec=0.05)
         if not matched and all(p.get_subscription_count() >= readers for p in pubs) and all(
-                s.get_publisher_count() >= 1 for s in subs):
+                s.get_publisher_count() >= 1 for s in subs) and ready():
             matched = True
             print("MATCHED", flush=True)   # the graph may start flying now (run_graph --start-gate)
         writers = node.count_publishers("/clock")
@@ -73,7 +78,7 @@ def main() -> int:
     answered = []
 
     def answer(state: State):
-        if len(answered) < IN_STEP and active:
+        if active and len(answered) < ANSWERS and state.step < ANSWER_BEFORE:
             msg = AltitudeCommand()
             msg.header.stamp = state.header.stamp
             msg.step, msg.elevator, msg.law, msg.publisher_gid = state.step, state.elevator_applied, "hb", own
@@ -81,22 +86,31 @@ def main() -> int:
             answered.append(state.step)
 
     active = False
-    sub = node.create_subscription(State, "/hfv/state", answer, RELIABLE)
+    newest_only = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+    sub = node.create_subscription(State, "/hfv/state", answer, newest_only)
     own = gid_of(node, "foreign_commands")
-    t = wait_until(node, at, [pub], 2, [sub])  # the plant and the recorder; the plant's states
-    active = True
-    while len(answered) < IN_STEP and node.count_publishers("/clock"):
-        rclpy.spin_once(node, timeout_sec=0.05)
+    real = []
+
+    def real_known() -> bool:
+        real[:] = real or [gid for gid in [gid_of(node, "altitude_controller")] if gid]
+        return bool(real)
+
+    t = wait_until(node, at, [pub], 2, [sub], real_known)  # the plant and the recorder; the plant's states
     for step in (FUTURE_STEP, STALE_STEP):
         msg = AltitudeCommand()
-        msg.step, msg.elevator, msg.law, msg.publisher_gid = step, 0.5, "foreign", gid_of(node, "altitude_controller")
+        msg.step, msg.elevator, msg.law, msg.publisher_gid = step, 0.5, "foreign", real[0]
         pub.publish(msg)
+    active = True
+    while len(answered) < ANSWERS and node.count_publishers("/clock"):
+        rclpy.spin_once(node, timeout_sec=0.05)
     return sent(node, [pub], t, len(answered))
 
 
 def gid_of(node: Node, name: str) -> str:
-    """The GID (hex) of node ``name``'s writer on the altitude command topic."""
-    return next(bytes(i.endpoint_gid).hex() for i in node.get_publishers_info_by_topic(TOPIC) if i.node_name == name)
+    """The GID (hex) of node ``name``'s writer on the altitude command topic ('' if unknown yet)."""
+    return next((bytes(i.endpoint_gid).hex() for i in node.get_publishers_info_by_topic(TOPIC) if i.node_name == name),
+                "")
 
 
 if __name__ == "__main__":

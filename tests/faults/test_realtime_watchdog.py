@@ -1,7 +1,7 @@
 """The realtime watchdog through DDS QoS (contract.command_deadline, LIVELINESS_LEASE):
 the altitude controller stopped (SIGSTOP) or killed (SIGKILL) 3 s into a 10 s realtime run,
-with each --on-fault. The plant's command reader has a deadline of D = 0.1 s of wall time
-(10 periods at 100 Hz); the fault is detected within D + DETECT_SLACK of the last command
+with each --on-fault. The plant's command reader has a deadline of D = 0.5 s of wall time
+(at least WATCHDOG_MIN; 10 periods at 100 Hz are less); the fault is detected within D + DETECT_SLACK of the last command
 the plant had (what a loaded machine adds: the executor's wake-up), as the plant measures
 it on its wall clock and writes it in its node_fault event."""
 import pytest
@@ -43,7 +43,7 @@ def assert_detected_within_the_bound(msgs) -> int:
     from hfv_runtime.contract import command_deadline
 
     deadline = command_deadline(RATE, 1.0)
-    assert deadline == pytest.approx(0.1)
+    assert deadline == pytest.approx(0.5)
     fault, last = detection(msgs)
     assert "DDS deadline QoS" in fault.detail and "altitude_controller silent" in fault.detail
     silent = float(re.search(r"came (\d+) ms ago", fault.detail).group(1)) * 1e-3
@@ -80,6 +80,8 @@ def test_a_killed_controller_is_flown_by_the_fallback_to_the_end(tmp_path):
     (e,) = [e for e in msgs["/hfv/events"] if e.kind == "fallback"]
     assert e.step == k and e.channel == "altitude"
     assert any(e.kind == "info" and "not alive" in e.detail for e in msgs["/hfv/events"])  # liveliness lost
+    h = [m.altitude for m in msgs["/hfv/state"][k:]]
+    assert max(abs(v - h[0]) for v in h) < 1000.0  # the fallback's feedback levels off near h at the fault
     assert g.orphans() == [] and g.shm_leftovers() == []
 
 

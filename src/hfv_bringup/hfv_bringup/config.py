@@ -91,7 +91,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--on-fault", choices=ON_FAULT, default="stop",
                    help="when a controller dies or goes silent while flying (the plant's watchdog: in lockstep 3 s of "
                         "wall time without the commands of a step, in realtime the DDS deadline QoS of the command "
-                        "topics, 10 periods and at least 0.1 s): 'stop' the run (within seconds, complete bag, exit 1, "
+                        "topics, 10 periods and at least 0.5 s): 'stop' the run (within seconds, complete bag, exit 1, "
                         "the last line names the node); 'fallback': the plant flies the channel by its documented "
                         "safe command to the end (exit 4); 'restart' it: it rejoins bumplessly from the current state "
                         "and the last applied command (in lockstep at the step the plant waits for; in realtime the "

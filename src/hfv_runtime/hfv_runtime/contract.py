@@ -51,10 +51,11 @@ QOS = {topic: dict(_DATA) for topic in TOPICS}
 #: for neither (the recorder, the tools) match any offer. A deadline miss (no command for that
 #: long: dead, stopped or silent) is the fault; a lost liveliness says which (the process, its
 #: DDS threads included, is gone or stopped). WATCHDOG_PERIODS periods and at least
-#: WATCHDOG_MIN s, so that a stall of the machine (tens of ms seen: docs/graph.md) is a late
-#: command, not a fault.
+#: WATCHDOG_MIN s, so that a stall of the machine is a late command, not a fault: tens of ms
+#: seen with SCHED_FIFO (docs/graph.md), 317 ms without it under a load average of 15 (a
+#: 0.1 s deadline stopped a healthy run there).
 WATCHDOG_PERIODS = 10
-WATCHDOG_MIN = 0.1
+WATCHDOG_MIN = 0.5
 LIVELINESS_LEASE = 0.5
 
 
