@@ -4,7 +4,7 @@ Too long for the test suite (tests/test_graph_run.py checks 2-3 s runs with swap
 each law (default HB and TBC on both channels) the simulator writes its bag, then
 run_graph.py flies the scenario in process and in composed mode (default /clock rate),
 and tests/ros/bag_compare.py compares every field of every state, reference and command
-(but compute_time) and every switch, fault and departure Event. Prints one JSON object;
+(but compute_time and publisher_gid) and every switch, fault and departure Event. Prints one JSON object;
 exit 1 on a difference.
 Run: ``python benchmarks/graph_equality.py [LAW ...]``.
 """
