@@ -230,7 +230,7 @@ class Graph:
 
     def stop_all(self):
         """Plant first, recorder last: each group exits before the next is told to (after a
-        fault or a signal, plant, reference and controllers together, then the recorder).
+        fault or a signal, plant, reference, controllers and recorder together).
 
         The reference and the controllers leave once the recorder has acknowledged their
         data; the recorder then drains until no publisher is left and its queue is empty.
@@ -242,8 +242,9 @@ class Graph:
             stop_groups(self.children, [["composed"], [foxglove_live.NODE]], grace)
         elif completed:
             stop_groups(self.children, [["plant"], data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
-        else:  # nothing more to fly: one stage less within the 5 s of a fault stop
-            stop_groups(self.children, [["plant"] + data_nodes, ["recorder"], [foxglove_live.NODE]], grace)
+        else:  # nothing more to fly: all at once within the 5 s of a fault stop (the recorder drains
+            # until the others' writers have left, so it still gets everything they sent)
+            stop_groups(self.children, [["plant", "recorder"] + data_nodes, [foxglove_live.NODE]], grace)
         killed = [c for c in self.children
                   if c.signalled in ("SIGTERM", "SIGKILL") or (c.proc.returncode or 0) < 0]
         killed += [c for c, _, _ in self.replaced] + self.fallen
@@ -290,7 +291,8 @@ def run(args: argparse.Namespace) -> int:
             graph.ready_time = time.perf_counter() - t_launch
             say(f"run_graph: all nodes matched their peers in {graph.ready_time:.2f} s; flying")
             graph.fly(progress)
-            if config.record:  # while the nodes stop: the scorer's imports, its typestore (0.15 s)
+            completed = graph.done is not None and not graph.done.get("failure") and not graph.interrupted
+            if config.record and completed:  # while the nodes stop: the scorer's imports, its typestore (0.15 s)
                 threading.Thread(target=load_scorer, name="hfv-load-scorer", daemon=True).start()
     except GraphError as exc:
         failure = str(exc)
@@ -306,7 +308,9 @@ def run(args: argparse.Namespace) -> int:
     failed = graph.failed_children()
     failed += [c for c in graph.children if c.signalled in ("SIGTERM", "SIGKILL") and c not in failed]
     stats = graph.done or {}
-    failure = failure or stats.get("failure")  # the plant's watchdog: a silent controller
+    watchdog = stats.get("failure")  # the plant's watchdog ended the run: a silent controller
+    if watchdog:  # the plant exited 1 on purpose: its line says why, the plant did not crash
+        failed = [c for c in failed if c.name != "plant" or c.proc.returncode != 1]
     if failed:
         for c in failed:
             print(f"run_graph: node {c.name} failed ({describe_exit(c)}); the end of its stderr:\n{c.tail()}",
@@ -321,6 +325,9 @@ def run(args: argparse.Namespace) -> int:
     for c, how, t in graph.replaced:
         print(f"run_graph: recovered: node {c.name} {how} at t = {t:.2f} s was restarted"
               + ("; the bag was continued" if c.name == "recorder" else " and rejoined"), file=sys.stderr)
+    for b in stats.get("bridged", []):
+        print(f"run_graph: the plant's fallback bridged the {b['channel']} channel over steps {b['first']}..{b['last']} "
+              "until its controller was heard again", file=sys.stderr)
     wall = time.perf_counter() - t_start
     bag_ok = config.record and (config.bag / "metadata.yaml").exists()
     if graph.interrupted:
@@ -347,7 +354,9 @@ def run(args: argparse.Namespace) -> int:
             "clock_rate": config.clock_rate, "record": config.record,
             "bag": config.bag and str(config.bag), "bag_complete": bag_ok, "failed": [c.name for c in failed],
             "interrupted": graph.interrupted, "scheduling": graph.scheduling}, indent=1, sort_keys=True))
-    if bag_ok:
+    if bag_ok and (failed or watchdog or graph.interrupted):  # within the 5 s of a stop: no scoring
+        print(f"run_graph: bag {config.bag} (complete up to the stop; not scored: scripts/score_bag.py scores it)")
+    elif bag_ok:
         print(f"run_graph: bag {config.bag}")
         print_score(config.bag)
     elif config.record:
@@ -355,8 +364,9 @@ def run(args: argparse.Namespace) -> int:
     verdict = stats.get("verdict")
     if verdict:
         print(f"run_graph: DEPARTED: {verdict}", file=sys.stderr)
-    if failed:
-        print("run_graph: stopped on a fault: " + "; ".join(f"node {c.name} {describe_exit(c)}" for c in failed)
+    if failed or watchdog:
+        print("run_graph: stopped on a fault: " + "; ".join([f"node {c.name} {describe_exit(c)}" for c in failed]
+                                                            + ([watchdog] if watchdog else []))
               + f" (t = {(graph.progress or {}).get('sim_time', 0.0):.2f} s)", file=sys.stderr)
     fellback = stats.get("fallback") or {}
     if fellback:
@@ -364,7 +374,7 @@ def run(args: argparse.Namespace) -> int:
         print("run_graph: completed under fallback (exit 4): " + ", ".join(
             f"{ch} flown by the plant's fallback from step {fb['step']} for {fb['steps']} steps"
             for ch, fb in fellback.items()) + f", after {dead}", file=sys.stderr)
-    if failed or failure:
+    if failed or failure or watchdog:
         return 1
     if verdict:
         return EXIT_DEPARTED

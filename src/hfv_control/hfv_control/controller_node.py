@@ -42,8 +42,10 @@ READY_PERIOD = 0.005
 
 
 #: A restarted controller (``rejoin:=true``) takes the state the plant waits for from the
-#: plant's TRANSIENT_LOCAL history: the newest one, once none has come for REJOIN_QUIET s
-#: (the plant waits for this controller's command, so nothing newer can come meanwhile).
+#: plant's TRANSIENT_LOCAL history: in lockstep the newest one, once none has come for
+#: REJOIN_QUIET s (the plant waits for this controller's command, so nothing newer can come
+#: meanwhile); in realtime (the plant flies the channel by its fallback meanwhile) the newest
+#: at once, initialised from the fallback's command the plant applied last.
 REJOIN_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 REJOIN_QUIET = 0.5
@@ -107,6 +109,10 @@ class ControllerNode(Node):
         #: restarted by run_graph after a crash: rejoin at the step the plant waits for
         self.rejoin = bool(self.declare_parameter("rejoin", False).value)
         self.rejoin_detail = str(self.declare_parameter("rejoin_detail", "").value)
+        #: realtime: the plant does not wait, so a rejoin answers the newest state at once
+        self.realtime = self.declare_parameter("mode", "lockstep").value == "realtime"
+        #: realtime: the command writer's deadline (the plant's watchdog, contract.command_deadline)
+        deadline = float(self.declare_parameter("command_deadline", 0.0).value) if self.realtime else 0.0
         self.newest = None
         self.newest_at = 0.0
         own = [(s.t, s.law) for s in self.scenario.swaps if s.channel == ch] if scenario_swaps else []
@@ -122,7 +128,9 @@ class ControllerNode(Node):
         self.diag_fields = DIAGNOSTICS[ch]
         self.msg_type = COMMAND_TYPE[ch]
 
-        self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.DATA_QOS)
+        #: this node's command writer's GID (hex), stamped in each command: the plant's identity check
+        self.identity = ""
+        self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
                                                   REJOIN_QOS if self.rejoin else rt.LIVE_QOS)
@@ -144,7 +152,8 @@ class ControllerNode(Node):
     def _try_rejoin(self) -> bool:
         """Rejoin once the newest state has settled: True while still waiting for it."""
         m = self.newest
-        if m is None or time.monotonic() - self.newest_at < REJOIN_QUIET or m.step not in self.refs:
+        quiet = 0.0 if self.realtime else REJOIN_QUIET
+        if m is None or time.monotonic() - self.newest_at < quiet or m.step not in self.refs:
             return True
         k = m.step
         law_name, applied = self.runner.rejoin(plant_state(m, self.dt, self.g), reference_sample(self.refs[k], self.dt))
@@ -192,6 +201,8 @@ class ControllerNode(Node):
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
             if self.newest is None or msg.step > self.newest.step:
                 self.newest, self.newest_at = msg, time.monotonic()
+            if self.realtime and self.readiness.ready:
+                self._try_rejoin()
             return
         self.states[msg.step] = msg
         self._compute()
@@ -229,6 +240,9 @@ class ControllerNode(Node):
         for name in self.diag_fields:
             setattr(msg, name, cmd.diagnostics[name])
         msg.compute_time = time.perf_counter() - t0
+        if not self.identity:  # our own endpoint is in our graph view as soon as it exists
+            self.identity = min(rt.publisher_gids(self, rt.TOPIC_COMMAND[self.channel], self.get_name()), default="")
+        msg.publisher_gid = self.identity
         self.pub_command.publish(msg)
         if out.switch is not None:
             self._switch_event(m, out.switch)
