@@ -21,7 +21,7 @@ from hfv_control.simulator import simulate
 from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
-from hfv_plant.uncertainty import Uncertainty, sine_factor
+from hfv_plant.uncertainty import GridFactors, Uncertainty, onset_ramp, sine_factor
 from hfv_control.scoring import score_result
 
 SC = load_scenario()
@@ -172,6 +172,38 @@ def test_sine_factor_is_one_formula_for_floats_and_arrays():
     assert Uncertainty().factor(50.01) == sine_factor(50.01, 50.0, 0.4, 0.1 * math.pi)
 
 
+def _stage_times(t0, dt, substeps):
+    """The times hfv_plant.model's rk4_period asks its coefficients at, in its order and arithmetic."""
+    h = dt / substeps
+    for i in range(substeps):
+        t = t0 + i * h
+        yield from (t, t + 0.5 * h, t + h)
+
+
+@pytest.mark.parametrize("span", [1, 16])
+def test_grid_factors_equal_sine_factor_at_the_stage_times(span):
+    """The batch's angle-addition path equals sine_factor at every RK4 stage time of 100 s
+    (two sub-steps, per-coefficient sines, a ramped onset; to 1e-13, the float rounding of
+    w t + p at t ~ 100 s being ~1e-14), also at times off the grid and going back in time."""
+    rng = np.random.default_rng(7)
+    B = 8
+    a, w, p = rng.uniform(0, 0.4, (27, B)), rng.uniform(0.05, 1.0, (27, B)), rng.uniform(0, 6.3, (27, B))
+    start, ramp = rng.uniform(40.0, 60.0, B), np.where(np.arange(B) % 2, 2.0, 0.0)
+    dt, substeps = 0.01, 2
+    grid = GridFactors(start, a, w, p, ramp, 0.5 * dt / substeps, 2 * substeps, span=span)
+    worst = 0.0
+    for k in range(10000):
+        for t in _stage_times(k * dt, dt, substeps):
+            f = grid.at(t)
+            if k % 3 == 0 or 4000 < k < 4300:      # all of the onsets and ramps, a third elsewhere
+                want = sine_factor(t, start, a, w, p, ramp)
+                worst = max(worst, float(np.max(np.abs(f - want))))
+                assert np.all(f[:, onset_ramp(t, start, ramp) == 0.0] == 1.0)   # before a run's onset: exactly 1
+    assert worst < 1e-13
+    for t in (73.4567, 12.0, 99.99, 99.9925):   # off the grid, backwards, then on it again
+        assert np.max(np.abs(grid.at(t) - sine_factor(t, start, a, w, p, ramp))) < 1e-13
+
+
 def _independent(seed, start=1.0, ramp=0.5, coefficients=None):
     """An Uncertainty with its own (amplitude, frequency, phase) per coefficient, as a campaign draws it."""
     rng = np.random.default_rng(seed)
@@ -194,7 +226,7 @@ def test_generalised_uncertainty_factors_equal_the_plants():
             Uncertainty(start=1.0, coefficients=frozenset({"CD_0", "CL_delta_e"})), Uncertainty.off(),
             Uncertainty(start=1.0, amplitude=0.0)]
     for group in (uncs, uncs[2:4]):          # with and without per-coefficient runs
-        batch = BatchCoefficients(p, group)
+        batch = BatchCoefficients(p, group, 1.0 / SC.rate, SC.substeps)
         scalar = [_Coefficients(p, u) for u in group]
         for t in (0.5, 1.0, 1.1, 1.25, 1.4, 2.0, 7.3):
             c = [np.broadcast_to(v, (len(group),)) for v in batch.at(t)]

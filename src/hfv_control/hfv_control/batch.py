@@ -60,7 +60,7 @@ from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams
 from hfv_plant.plant import DivergenceError, Plant, StepResult, divergence_verdict
 from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
-from hfv_plant.uncertainty import Uncertainty, sine_factor
+from hfv_plant.uncertainty import GridFactors, Uncertainty
 from hfv_plant.backend import NUMPY
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
@@ -170,11 +170,13 @@ class BatchCoefficients:
     f(t) is hfv_plant.uncertainty.sine_factor on per-run parameters: a (B,) vector when no run
     draws its coefficients independently (one common factor per run, eq. 60's form with its
     phase and onset ramp), else a (27, B) matrix, one f_i per coefficient and run
-    (``Uncertainty.sines``; 1 for coefficients a run does not perturb). ``factor(t)`` is what
-    the scalar plant reports in State.uncertainty_factor: the common factor, or the mean f_i
-    of a run's perturbed coefficients (``Uncertainty.factor``)."""
+    (``Uncertainty.sines``; 1 for coefficients a run does not perturb). It is evaluated by
+    ``uncertainty.GridFactors`` on the grid of the RK4 stage times (spacing h/2, ``2 substeps``
+    points per period): angle additions instead of a sine per stage, equal to sine_factor to
+    rounding. ``factor(t)`` is what the scalar plant reports in State.uncertainty_factor: the
+    common factor, or the mean f_i of a run's perturbed coefficients (``Uncertainty.factor``)."""
 
-    def __init__(self, params: ModelParams, uncertainties: list):
+    def __init__(self, params: ModelParams, uncertainties: list, dt: float, substeps: int):
         nominal = np.array(params.coefficient_vector())
         self.active = np.array([u.active for u in uncertainties])
         affected = np.array([[name in u.coefficients for u in uncertainties]
@@ -185,39 +187,36 @@ class BatchCoefficients:
         self.scaled = np.where(affected, nominal[:, None], 0.0)
         self.all_scaled = not self.fixed.any()
         self.any_active = bool(self.active.any())
-        self.start = np.array([u.start for u in uncertainties])
-        self.ramp = np.array([u.ramp for u in uncertainties])
-        self.first_start = float(self.start[self.active].min()) if self.any_active else math.inf
+        start = np.array([u.start for u in uncertainties])
+        self.first_start = float(start[self.active].min()) if self.any_active else math.inf
         self.per_coefficient = any(u.overrides for u in uncertainties)
         if self.per_coefficient:   # (27, B) sine parameters; a = 0 where a run leaves a coefficient alone
             sines = [{name: (a, w, ph) for name, a, w, ph in u.sines()} for u in uncertainties]
             table = np.array([[s.get(name, (0.0, 0.0, 0.0)) for s in sines] for name in UNCERTAIN_COEFFICIENTS])
-            self.amplitude, self.frequency, self.phase = np.moveaxis(table, -1, 0)
+            amplitude, frequency, phase = np.moveaxis(table, -1, 0)
             self.affected = affected
             self.count = np.maximum(affected.sum(axis=0), 1)
             self.common = np.array([not u.overrides for u in uncertainties])
         else:
-            self.amplitude = np.array([u.amplitude for u in uncertainties])
-            self.frequency = np.array([u.frequency for u in uncertainties])
-            self.phase = np.array([u.phase for u in uncertainties])
-        self._t = None
+            amplitude = np.array([u.amplitude for u in uncertainties])
+            frequency = np.array([u.frequency for u in uncertainties])
+            phase = np.array([u.phase for u in uncertainties])
+        # an inactive run's factors are 1: amplitude 0
+        self.grid = GridFactors(start, amplitude * self.active, frequency, phase,
+                                np.array([u.ramp for u in uncertainties]), 0.5 * dt / substeps, 2 * substeps)
         self._f = None
         self._c = self.nominal
 
     def factors(self, t: float) -> np.ndarray:
         """f(t): (B,) common factors, or (27, B) per coefficient (see the class docstring)."""
-        if t != self._t:
-            self._t = t
-            self._f = np.where(self.active, sine_factor(t, self.start, self.amplitude, self.frequency,
-                                                        self.phase, self.ramp), 1.0)
-            self._c = None
-        return self._f
+        return self.grid.at(t)
 
     def at(self, t: float):
         if t <= self.first_start:
             return self.nominal
         f = self.factors(t)
-        if self._c is None:
+        if f is not self._f:
+            self._f = f
             # 0 + f C0 is f C0: skip the addition where every coefficient is perturbed
             self._c = tuple(f * self.scaled) if self.all_scaled else tuple(self.fixed + f * self.scaled)
         return self._c
@@ -358,7 +357,7 @@ def _run_group(runs: list) -> list:
     x = tuple(np.array([tr[0][j] for tr in trims], dtype=float) for j in range(9))
     Pa = np.array([tr[1][0] for tr in trims], dtype=float)
     da = np.array([tr[1][1] for tr in trims], dtype=float)
-    coeffs = BatchCoefficients(p, [r.uncertainty for r in runs])
+    coeffs = BatchCoefficients(p, [r.uncertainty for r in runs], dt, sc.substeps)
     tables, which = _references(runs, n, dt)
     shared = tables[0].tolist() if tables.shape[0] == 1 else None   # one profile: Python floats broadcast
     # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata

@@ -53,6 +53,71 @@ def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0):
     return 1.0 + np.asarray(amplitude) * np.sin(np.asarray(frequency) * t + phase) * s
 
 
+class GridFactors:
+    """``sine_factor`` for a table of sines (numpy arrays, shape (..., B)) at times on a grid
+    t = t_a + j delta, without a sine per time: the batched engine's path (hfv_control.batch).
+
+    An integrator's stage times lie on such a grid (RK4: t0 + i h, + h/2, + h; delta = h/2).
+    ``at(t)`` snaps t - t_a to the grid and uses the angle addition
+    sin(x + w j delta) = sin x cos(w j delta) + cos x sin(w j delta), x = w t_a + p, with
+    a cos(w j delta) and a sin(w j delta) tabulated for j = 0..``per_step`` (one step of the
+    caller). Past the step the base t_a moves on by ``per_step`` points, (sin x, cos x)
+    rotated by the tabulated angle; every ``span`` rotations, or at a time off the grid, they
+    are evaluated afresh (np.sin, np.cos) at the requested t. So the cost is a few
+    element-wise operations per time plus two sines per ``span`` steps (np.sin of float64 costs
+    ~40 multiplications here); it equals sine_factor to rounding (the rotations' error grows at
+    most linearly in ``span``; tested to 1e-13 over 100 s). The onset ramp s(t) is evaluated
+    at t itself (``onset_ramp``). The last result is memoised by grid point.
+    """
+
+    #: a time is on the grid if it is within this fraction of delta of a grid point
+    SNAP = 1e-6
+
+    def __init__(self, start, amplitude, frequency, phase, ramp, delta: float, per_step: int, span: int = 16):
+        self.start, self.ramp = np.asarray(start, float), np.asarray(ramp, float)
+        self.a = np.asarray(amplitude, float)
+        self.w, self.p = np.broadcast_arrays(np.asarray(frequency, float), np.asarray(phase, float))
+        self.delta, self.per_step, self.span = float(delta), int(per_step), int(span)
+        angles = [self.w * (j * self.delta) for j in range(self.per_step + 1)]
+        self.A = [self.a * np.cos(x) for x in angles]
+        self.B = [self.a * np.sin(x) for x in angles]
+        self.rot = (np.cos(angles[-1]), np.sin(angles[-1]))
+        self.ramped = float(np.max(self.start + self.ramp)) if self.start.size else -math.inf
+        self.base = None     # t_a + m per_step delta, the time of (S, C)
+        self.key = None
+        self.f = None
+
+    def _anchor(self, t: float) -> None:
+        x = self.w * t + self.p
+        self.S, self.C = np.sin(x), np.cos(x)
+        self.t_a, self.m, self.base = t, 0, t
+
+    def at(self, t: float) -> np.ndarray:
+        """f(t) of every sine in the table (sine_factor(t, start, amplitude, frequency, phase, ramp))."""
+        if self.base is None:
+            self._anchor(t)
+        d = (t - self.base) / self.delta
+        j = round(d)
+        if j > self.per_step and j <= 2 * self.per_step and self.m < self.span and abs(d - j) <= self.SNAP:
+            cs, sn = self.rot
+            self.S, self.C = self.S * cs + self.C * sn, self.C * cs - self.S * sn
+            self.m += 1
+            self.base = self.t_a + self.m * self.per_step * self.delta
+            d = (t - self.base) / self.delta
+            j = round(d)
+        if not (0 <= j <= self.per_step and abs(d - j) <= self.SNAP):
+            self._anchor(t)
+            j = 0
+        key = (self.t_a, self.m, j)
+        if key != self.key:
+            self.key = key
+            wave = self.S * self.A[j] if j == 0 else self.S * self.A[j] + self.C * self.B[j]
+            if t <= self.ramped:      # some run is before or in its onset ramp
+                wave *= onset_ramp(t, self.start, self.ramp)
+            self.f = wave + 1.0
+        return self.f
+
+
 def _number(owner: str, name: str, value) -> float:
     try:
         value = float(value)
