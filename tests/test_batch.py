@@ -263,6 +263,56 @@ def test_campaign_uncertainty_and_plants_equal_scalar_runs():
     assert out[4]["departure"] is not None
 
 
+def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, monkeypatch):
+    """Runs ending at different steps (diverging at once, kicks that diverge, one that leaves
+    the envelope, before the first score flush and between the first and the second): at each
+    flush the batch drops them from its arrays (laws rebuilt on the kept runs with their
+    states, a law group that lost all its runs gone, per-coefficient factors), and every run,
+    ended or not, still equals its scalar run; a fault after the compactions is counted for
+    the right run; a channel's group that is not contiguous after sorting (tbc/hb among hb/*
+    and tbc/*) flies on index arrays. Unlimited limits: the kicks are not clipped."""
+    from hfv_control import batch
+
+    T = 9.0
+    widths = []
+    compact = batch._Flight._compact
+
+    def spy(self):
+        before = len(self.alive)
+        keep = compact(self)
+        widths.append((before, len(keep)))
+        return keep
+
+    monkeypatch.setattr(batch._Flight, "_compact", spy)
+    unlimited = lambda sc: dataclasses.replace(sc, limits=ActuatorLimits.unlimited())  # noqa: E731
+    sc = unlimited(_scenario())
+    drawn = lambda seed: unlimited(_carrying(_independent(seed, start=2.0)))  # noqa: E731
+    kick = lambda step, size=1e12: {"velocity": {"kick_tbc": {"kick_step": step, "kick": size}}}  # noqa: E731
+    rows = [RunSpec(drawn(11), "hb", "hb", duration=T),
+            RunSpec(sc, "hb", "hb", duration=T, gains={"altitude": {"hb": {"gain_set": "paper"}}}),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(130)),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(300)),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(350, 2e5)),
+            RunSpec(sc, "kick_tbc", "hb", duration=T, gains=kick(420)),
+            RunSpec(drawn(12), "tbc", "tbc", duration=T),
+            RunSpec(drawn(13), "tbc", "hb", duration=T),
+            RunSpec(unlimited(_scenario(V=8000.0, h=86000.0)), "tbc", "tbc", duration=T),   # its own references
+            RunSpec(sc, "nan_tbc", "tbc", duration=T, gains={"velocity": {"nan_tbc": {"nan_step": 700}}})]
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
+    ended = [row["departure"]["step"] for row in out if row["departure"]]
+    assert {row["departure"]["kind"] for row in out if row["departure"]} == {"diverged", "envelope"}
+    expected, width = [], len(rows)
+    for flush in (255, 511, 767):      # a run that ended at step <= k is dropped at the flush after step k
+        dead = sum(step <= flush for step in ended) - (len(rows) - width)
+        if dead:
+            expected.append((width, width - dead))
+            width -= dead
+    assert widths == expected and len(widths) == 2 and min(ended) < 256 < max(ended) < 512
+    assert out[-1]["events"]["fault"] == 1 and out[-1]["departure"] is None
+
+
 def test_bad_rows_raise_before_any_run():
     with pytest.raises(ValueError, match="swaps"):
         run_batch([RunSpec(dataclasses.replace(SC, swaps=(Swap(1.0, "altitude", "tbc"),)))])

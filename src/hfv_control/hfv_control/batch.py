@@ -211,6 +211,15 @@ class BatchCoefficients:
         """f(t): (B,) common factors, or (27, B) per coefficient (see the class docstring)."""
         return self.grid.at(t)
 
+    def take(self, keep: np.ndarray) -> None:
+        """Only the runs ``keep`` (positions) from now on (the batch's compaction)."""
+        for name in ("active", "fixed", "scaled", "affected", "count", "common"):
+            if hasattr(self, name):
+                setattr(self, name, getattr(self, name)[..., keep])
+        self.any_active = bool(self.active.any())
+        self.grid.take(keep)
+        self._f = None
+
     def at(self, t: float):
         if t <= self.first_start:
             return self.nominal
@@ -249,7 +258,8 @@ def _references(runs: list, n: int, dt: float):
 
 
 class _Score:
-    """The score's accumulators for the batch, fed BLOCK steps at a time."""
+    """The score's accumulators for the batch's ``B`` runs, fed BLOCK steps at a time from the
+    active runs' columns (``ids``: their positions among the B, None while all are active)."""
 
     STATE = ("step", "velocity", "altitude", "eta1", "eta2", "flight_path_angle", "pitch", "pitch_rate",
              "angle_of_attack")
@@ -257,14 +267,23 @@ class _Score:
     def __init__(self, t_u: float, B: int, dt: float):
         self.states, self.errors, self.commands = new_signals(t_u, B)
         self.dt, self.B = dt, B
-        z = lambda: np.zeros((BLOCK, B))  # noqa: E731
+        self.ids = None
+        self._buffers(B)
+        self.k0 = 0          # step of the first buffered row
+        self.rows = 0
+
+    def _buffers(self, width: int):
+        z = lambda: np.zeros((BLOCK, width))  # noqa: E731
         self.s = {name: z() for name in self.STATE}
         self.e = {ch: z() for ch in CHANNELS}
         self.c = {ch: (z(), z(), z()) for ch in CHANNELS}
-        self.s_mask = np.zeros((BLOCK, B), dtype=bool)
-        self.c_mask = np.zeros((BLOCK, B), dtype=bool)
-        self.k0 = 0          # step of the first buffered row
-        self.rows = 0
+        self.s_mask = np.zeros((BLOCK, width), dtype=bool)
+        self.c_mask = np.zeros((BLOCK, width), dtype=bool)
+
+    def compact(self, ids: np.ndarray):
+        """After a flush: columns for the runs ``ids`` (positions among the B) from now on."""
+        self.ids = ids
+        self._buffers(len(ids))
 
     def state(self, k: int, x, alpha, ref_V, ref_h, mask):
         i = k - self.k0
@@ -279,7 +298,7 @@ class _Score:
         self.rows = i + 1
 
     def command(self, k: int, cmds: dict, mask):
-        """``cmds``: channel -> (value, saturated, tracking_error) of every run."""
+        """``cmds``: channel -> (value, saturated, tracking_error) of every active run."""
         i = k - self.k0
         for ch, c in cmds.items():
             v, sat, err = self.c[ch]
@@ -290,44 +309,105 @@ class _Score:
         m = self.rows
         if not m:
             return
+        ids = self.ids
+
+        def full(a):   # the block as B columns; the inactive runs' are masked out (False/0)
+            if ids is None:
+                return a[:m]
+            out = np.zeros((m, self.B), dtype=a.dtype)
+            out[:, ids] = a[:m]
+            return out
+
         t = stamp_time(np.arange(self.k0, self.k0 + m), self.dt)
-        sm, cm = self.s_mask[:m], self.c_mask[:m]
-        self.states.add(t, {name: a[:m] for name, a in self.s.items()}, sm)
+        sm, cm = full(self.s_mask), full(self.c_mask)
+        self.states.add(t, {name: full(a) for name, a in self.s.items()}, sm)
         for ch in CHANNELS:
-            self.errors[ch].add(t, {"error": self.e[ch][:m]}, sm)
+            self.errors[ch].add(t, {"error": full(self.e[ch])}, sm)
             v, sat, err = self.c[ch]
-            self.commands[ch].add(t, {COMMAND[ch]: v[:m], "saturated": sat[:m], "tracking_error": err[:m]}, cm)
+            self.commands[ch].add(t, {COMMAND[ch]: full(v), "saturated": full(sat), "tracking_error": full(err)}, cm)
         self.k0 += m
         self.rows = 0
 
 
-def _law_groups(runs: list, channel: str, dt: float, limits, shared: dict) -> list:
-    """[(batched law, indices of its runs or None for all)] of one channel; equal index sets
-    of the two channels are one array (``shared``), so their runs' entries are gathered once."""
+def _selection(positions: np.ndarray, width: int):
+    """Positions in the active arrays as the cheapest index: None (all), a slice (a contiguous
+    run of positions: views, no copies) or the index array."""
+    if len(positions) == width:
+        return None
+    lo = int(positions[0])
+    if positions[-1] - lo + 1 == len(positions):
+        return slice(lo, lo + len(positions))
+    return positions
+
+
+@dataclass
+class _LawGroup:
+    """One batched law of a channel: ``sel`` its runs' positions in the active arrays
+    (``_selection``), ``gains`` their gain dicts (to rebuild it on fewer runs)."""
+
+    law: object
+    sel: object
+    gains: list
+
+    @property
+    def key(self):
+        sel = self.sel
+        return None if sel is None else (sel.start, sel.stop) if isinstance(sel, slice) else sel.tobytes()
+
+
+def _law_groups(runs: list, channel: str, dt: float, limits) -> list:
+    """[_LawGroup] of one channel (runs are ordered by law group: ``_law_order``)."""
     groups: dict = {}
     for j, run in enumerate(runs):
         groups.setdefault(run.structure[channel], []).append(j)
     out = []
     for (name, _), idx in groups.items():
-        law = law_class(channel, name).batched(dt, [runs[j].gains[channel] for j in idx], params=default_params(),
-                                               limits=limits)
-        out.append((law, None if len(idx) == len(runs) else shared.setdefault(tuple(idx), np.array(idx))))
+        gains = [runs[j].gains[channel] for j in idx]
+        law = law_class(channel, name).batched(dt, gains, params=default_params(), limits=limits)
+        out.append(_LawGroup(law, _selection(np.array(idx), len(runs)), gains))
     return out
 
 
-def _commands(groups: list, s: PlantState, r: ReferenceSample, B: int, gathered: dict) -> tuple:
-    """(value, saturated, tracking_error) of every run, each law group on its runs' entries
-    (``gathered``: this step's (state, reference) per index array, shared by the channels)."""
-    if len(groups) == 1 and groups[0][1] is None:
-        c = groups[0][0].step(s, r)
+def _law_order(run: _Run, first_seen: dict) -> tuple:
+    """Sort key that makes each channel's law group a contiguous run of positions (a slice)
+    whenever the two channels' groups nest, as in campaigns' law pairs."""
+    return tuple(first_seen.setdefault((ch, run.structure[ch]), len(first_seen)) for ch in CHANNELS)
+
+
+def _take_law(group: _LawGroup, keep: np.ndarray, dt: float, limits) -> object:
+    """The group's batched law on its runs ``keep`` (bool, one per run of the group): rebuilt
+    from their gains (every gain-derived constant), its internal states (``STATE``) carried over.
+    A per-run array attribute that is neither (a state not listed in STATE) would be lost: refused."""
+    old = group.law
+    gains = [g for g, k in zip(group.gains, keep) if k]
+    new = type(old).batched(dt, gains, params=default_params(), limits=limits)
+    for name in old.STATE:
+        v = getattr(old, name)
+        setattr(new, name, v[keep] if np.ndim(v) else v)   # a state still at its common initial value stays
+    width = len(keep)
+    for name, v in vars(old).items():
+        if name not in old.STATE and isinstance(v, np.ndarray) and v.shape[-1:] == (width,):
+            if not np.array_equal(v[..., keep], getattr(new, name, None), equal_nan=True):
+                raise RuntimeError(f"{old.channel} law '{old.name}': per-run array '{name}' is not in STATE; "
+                                   "the batch cannot carry it over")
+    group.gains = gains
+    return new
+
+
+def _commands(groups: list, s: PlantState, r: ReferenceSample, width: int, gathered: dict) -> tuple:
+    """(value, saturated, tracking_error) of every active run, each law group on its runs' entries
+    (``gathered``: this step's (state, reference) per selection, shared by the channels)."""
+    if len(groups) == 1 and groups[0].sel is None:
+        c = groups[0].law.step(s, r)
         return c.value, c.saturated, c.diagnostics["tracking_error"]
-    value, sat, err = np.empty(B), np.empty(B, dtype=bool), np.empty(B)
-    for law, idx in groups:
-        if id(idx) not in gathered:
-            gathered[id(idx)] = (PlantState(s.step, s.t, *[v[idx] if np.ndim(v) else v for v in s[2:]]),
-                                 ReferenceSample(r.step, r.t, *[v[idx] if np.ndim(v) else v for v in r[2:]]))
-        c = law.step(*gathered[id(idx)])
-        value[idx], sat[idx], err[idx] = c.value, c.saturated, c.diagnostics["tracking_error"]
+    value, sat, err = np.empty(width), np.empty(width, dtype=bool), np.empty(width)
+    for g in groups:
+        sel, key = g.sel, g.key
+        if key not in gathered:
+            gathered[key] = (PlantState(s.step, s.t, *[v[sel] if isinstance(v, np.ndarray) else v for v in s[2:]]),
+                             ReferenceSample(r.step, r.t, *[v[sel] if isinstance(v, np.ndarray) else v for v in r[2:]]))
+        c = g.law.step(*gathered[key])
+        value[sel], sat[sel], err[sel] = c.value, c.saturated, c.diagnostics["tracking_error"]
     return value, sat, err
 
 
@@ -346,84 +426,158 @@ def _plant_verdict(run: _Run, k: int, x_k: tuple, u: tuple) -> str:
     return ""
 
 
-def _run_group(runs: list) -> list:
-    first = runs[0]
-    sc = first.spec.scenario
-    B, n, dt, p, limits = len(runs), first.n, 1.0 / sc.rate, first.params, sc.limits
-    wall0 = time.perf_counter()
-    shared_idx: dict = {}
-    laws = {ch: _law_groups(runs, ch, dt, limits, shared_idx) for ch in CHANNELS}
-    trims = [_trim(r) for r in runs]
-    x = tuple(np.array([tr[0][j] for tr in trims], dtype=float) for j in range(9))
-    Pa = np.array([tr[1][0] for tr in trims], dtype=float)
-    da = np.array([tr[1][1] for tr in trims], dtype=float)
-    coeffs = BatchCoefficients(p, [r.uncertainty for r in runs], dt, sc.substeps)
-    tables, which = _references(runs, n, dt)
-    shared = tables[0].tolist() if tables.shape[0] == 1 else None   # one profile: Python floats broadcast
-    # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
-    score = _Score(float(sc.uncertainty.start), B, dt)
-    last_x = np.full((9, B), np.nan)    # each run's last recorded state
-    alive = np.ones(B, dtype=bool)       # records its state at this step
-    departure = [None] * B
-    faults = np.zeros(B, dtype=int)
-    good = (Pa, da)                      # each channel's last good command (PlantLoop.reset)
-    eqs, substeps = ARRAY, sc.substeps
+class _Flight:
+    """One batch in flight. Its arrays hold the active runs only: a run that ends is frozen
+    with its verdict and, at the next score flush, compacted away (``_compact``), so the
+    plant, the coefficients and the laws stop computing it; ``ids`` are the active runs'
+    positions among the batch's B, the score and the results are kept for all B."""
 
-    def ends_outside(k: int, x, alpha, mask) -> np.ndarray:
-        """Runs whose state x_k is outside the envelope: their last state, with the verdict."""
-        leaving = outside_envelope(alpha, x[2], x[3]) & mask
+    def __init__(self, runs: list):
+        first = runs[0]
+        sc = first.spec.scenario
+        self.runs, self.B, self.n, self.dt, self.p = runs, len(runs), first.n, 1.0 / sc.rate, first.params
+        self.limits, self.substeps = sc.limits, sc.substeps
+        self.laws = {ch: _law_groups(runs, ch, self.dt, self.limits) for ch in CHANNELS}
+        trims = [_trim(r) for r in runs]
+        self.x = tuple(np.array([tr[0][j] for tr in trims], dtype=float) for j in range(9))
+        self.Pa = np.array([tr[1][0] for tr in trims], dtype=float)
+        self.da = np.array([tr[1][1] for tr in trims], dtype=float)
+        self.good = (self.Pa, self.da)       # each channel's last good command (PlantLoop.reset)
+        self.coeffs = BatchCoefficients(self.p, [r.uncertainty for r in runs], self.dt, self.substeps)
+        self.tables, self.which = _references(runs, self.n, self.dt)
+        # one profile: Python floats broadcast
+        self.shared = self.tables[0].tolist() if self.tables.shape[0] == 1 else None
+        # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
+        self.score = _Score(float(sc.uncertainty.start), self.B, self.dt)
+        self.ids = np.arange(self.B)
+        self.alive = np.ones(self.B, dtype=bool)       # records its state at this step
+        self.faults = np.zeros(self.B, dtype=int)      # refused commands, per active run
+        self.last_x = np.full((9, self.B), np.nan)     # each run's last recorded state
+        self.departure = [None] * self.B
+        self.fault_count = np.zeros(self.B, dtype=int)
+
+    def plant_state(self, k: int, t: float) -> PlantState:
+        """x_k as the laws see it (the State message's content), every active run. This is where
+        a per-run measurement at x_k belongs (sensors: noise, derivative estimates replacing or
+        adding fields); a block that keeps per-run arrays must index them by ``keep`` in
+        ``_compact``, as the laws' states are."""
+        x = self.x
+        return PlantState(k, t, *x, self.alpha, ARRAY.dynamic_pressure(x[0], x[1], self.p), self.coeffs.factor(t),
+                          self.Pa, self.da)
+
+    def _ends_outside(self, k: int) -> np.ndarray:
+        """Active runs whose state x_k is outside the envelope: their last state, with the verdict."""
+        x, alpha, dt = self.x, self.alpha, self.dt
+        leaving = outside_envelope(alpha, x[2], x[3]) & self.alive
         for j in np.flatnonzero(leaving):
             xj = tuple(float(v[j]) for v in x)
-            last_x[:, j] = xj
+            i = self.ids[j]
+            self.last_x[:, i] = xj
             r = StepResult(k, k * dt, xj, math.nan, math.nan, math.nan, False, False, math.nan, float(alpha[j]))
-            departure[j] = {"step": k, "t": k * dt, "kind": "envelope", "reason": departure_verdict(r)}
+            self.departure[i] = {"step": k, "t": k * dt, "kind": "envelope", "reason": departure_verdict(r)}
         return leaving
 
-    with np.errstate(all="ignore"):      # frozen runs may overflow; they are masked out
-        alpha = x[3] - x[2]
-        leaving = ends_outside(0, x, alpha, alive)
-        for k in range(n + 1):
-            t = k * dt
-            R = shared[k] if shared is not None else tables[which, k].T
-            score.state(k, x, alpha, R[0], R[3], alive)
-            alive &= ~leaving            # the last state gets no command
-            if k == n or not alive.any():
-                break
-            s = PlantState(k, t, *x, alpha, eqs.dynamic_pressure(x[0], x[1], p), coeffs.factor(t), Pa, da)
-            r = ReferenceSample(k, t, *R)
-            gathered: dict = {}
-            cmds = {ch: _commands(laws[ch], s, r, B, gathered) for ch in CHANNELS}
-            score.command(k, cmds, alive)
-            held = [hold(cmds[ch][0], g) for ch, g in zip(CHANNELS, good)]
-            good = tuple(u for u, _ in held)
-            faults += sum(refused & alive for _, refused in held)
-            Pa, da, _, _ = limits.limit(*good)
-            x_k, x = x, eqs.rk4_period(x, (Pa, da), coeffs.at, t, dt, substeps, p)
-            bad = diverged(x) & alive
-            for j in np.flatnonzero(bad):   # x_k is its last state; u_k was sent (simulate keeps it)
-                last = tuple(float(v[j]) for v in x_k)
-                last_x[:, j] = last
-                reason = _plant_verdict(runs[j], k, last, (float(good[0][j]), float(good[1][j])))
-                departure[j] = {"step": k, "t": t, "kind": "diverged", "reason": reason or divergence_verdict(
-                    k, t, dt, tuple(float(v[j]) for v in x), last)}
-            alive &= ~bad
-            alpha = x[3] - x[2]
-            leaving = ends_outside(k + 1, x, alpha, alive)
-            if score.rows == BLOCK:
-                score.flush()
-        score.flush()
-    last_x[:, alive] = np.array(x)[:, alive]
-    wall = (time.perf_counter() - wall0) / B
-    out = []
-    for j, run in enumerate(runs):
-        laws_j = dict(run.names)
-        events = {"switch": 0, "fault": int(faults[j]), "departure": int(departure[j] is not None)}
-        events = {kind: count for kind, count in events.items() if count or kind == "switch"}  # as score_bag counts
-        row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, events, j=j)
-        row.update(label=run_label({"laws": laws_j}), laws=laws_j, departure=departure[j],
-                   final_state=tuple(float(v) for v in last_x[:, j]), wall_time=wall)
-        out.append(row)
-    return out
+    def _diverged(self, k: int, x_k: tuple) -> np.ndarray:
+        """Active runs whose integration k -> k + 1 diverged: x_k is their last state, u_k was
+        sent (simulate keeps it), the verdict is Plant.step's."""
+        bad = diverged(self.x) & self.alive
+        t, good = k * self.dt, self.good
+        for j in np.flatnonzero(bad):
+            last = tuple(float(v[j]) for v in x_k)
+            i = self.ids[j]
+            self.last_x[:, i] = last
+            reason = _plant_verdict(self.runs[i], k, last, (float(good[0][j]), float(good[1][j])))
+            self.departure[i] = {"step": k, "t": t, "kind": "diverged", "reason": reason or divergence_verdict(
+                k, t, self.dt, tuple(float(v[j]) for v in self.x), last)}
+        return bad
+
+    def _compact(self) -> np.ndarray:
+        """Drop the runs that have ended from every array (after a score flush); returns the
+        kept positions."""
+        alive = self.alive
+        keep = np.flatnonzero(alive)
+        self.fault_count[self.ids] = self.faults
+        width = len(alive)
+        new_pos = np.cumsum(alive) - 1
+        for ch in CHANNELS:
+            groups = []
+            for g in self.laws[ch]:
+                pos = np.arange(width)[g.sel] if g.sel is not None else np.arange(width)
+                kept = alive[pos]
+                if not kept.any():
+                    continue
+                if not kept.all():
+                    g.law = _take_law(g, kept, self.dt, self.limits)
+                g.sel = _selection(new_pos[pos[kept]], len(keep))
+                groups.append(g)
+            self.laws[ch] = groups
+        self.x = tuple(v[keep] for v in self.x)
+        self.alpha = self.alpha[keep]
+        self.Pa, self.da = self.Pa[keep], self.da[keep]
+        self.good = tuple(u[keep] for u in self.good)
+        self.faults = self.faults[keep]
+        self.coeffs.take(keep)
+        self.which = self.which[keep]
+        self.ids = self.ids[keep]
+        self.alive = alive[keep]
+        self.score.compact(self.ids)
+        return keep
+
+    def fly(self):
+        n, dt, p, limits, substeps = self.n, self.dt, self.p, self.limits, self.substeps
+        score = self.score
+        with np.errstate(all="ignore"):      # frozen runs may overflow; they are masked out
+            self.alpha = self.x[3] - self.x[2]
+            leaving = self._ends_outside(0)
+            for k in range(n + 1):
+                t = k * dt
+                x = self.x
+                R = self.shared[k] if self.shared is not None else self.tables[self.which, k].T
+                score.state(k, x, self.alpha, R[0], R[3], self.alive)
+                self.alive &= ~leaving           # the last state gets no command
+                if k == n or not self.alive.any():
+                    break
+                s = self.plant_state(k, t)
+                r = ReferenceSample(k, t, *R)
+                gathered: dict = {}
+                width = len(self.alive)
+                cmds = {ch: _commands(self.laws[ch], s, r, width, gathered) for ch in CHANNELS}
+                score.command(k, cmds, self.alive)
+                held = [hold(cmds[ch][0], g) for ch, g in zip(CHANNELS, self.good)]
+                self.good = tuple(u for u, _ in held)
+                self.faults += sum(refused & self.alive for _, refused in held)
+                self.Pa, self.da, _, _ = limits.limit(*self.good)
+                x_k, self.x = x, ARRAY.rk4_period(x, (self.Pa, self.da), self.coeffs.at, t, dt, substeps, p)
+                self.alive &= ~self._diverged(k, x_k)
+                self.alpha = self.x[3] - self.x[2]
+                leaving = self._ends_outside(k + 1)
+                if score.rows == BLOCK:
+                    score.flush()
+                    if not self.alive.all():
+                        leaving = leaving[self._compact()]   # a run leaving at k + 1 still records x_(k+1)
+            score.flush()
+        self.last_x[:, self.ids[self.alive]] = np.array(self.x)[:, self.alive]
+        self.fault_count[self.ids] = self.faults
+
+    def results(self, wall: float) -> list:
+        out = []
+        score = self.score
+        for j, run in enumerate(self.runs):
+            laws_j = dict(run.names)
+            events = {"switch": 0, "fault": int(self.fault_count[j]), "departure": int(self.departure[j] is not None)}
+            events = {kind: count for kind, count in events.items() if count or kind == "switch"}  # as score_bag counts
+            row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, events, j=j)
+            row.update(label=run_label({"laws": laws_j}), laws=laws_j, departure=self.departure[j],
+                       final_state=tuple(float(v) for v in self.last_x[:, j]), wall_time=wall)
+            out.append(row)
+        return out
+
+
+def _run_group(runs: list) -> list:
+    wall0 = time.perf_counter()
+    flight = _Flight(runs)
+    flight.fly()
+    return flight.results((time.perf_counter() - wall0) / len(runs))
 
 
 def run_batch(rows: list, max_batch: int = 4096) -> list:
@@ -435,6 +589,8 @@ def run_batch(rows: list, max_batch: int = 4096) -> list:
         groups.setdefault(run.key, []).append(run)
     results = [None] * len(runs)
     for group in groups.values():
+        first_seen: dict = {}
+        group = sorted(group, key=lambda run: _law_order(run, first_seen))
         for lo in range(0, len(group), max_batch):
             chunk = group[lo:lo + max_batch]
             for run, res in zip(chunk, _run_group(chunk)):

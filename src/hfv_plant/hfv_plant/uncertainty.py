@@ -79,8 +79,8 @@ class GridFactors:
         self.w, self.p = np.broadcast_arrays(np.asarray(frequency, float), np.asarray(phase, float))
         self.delta, self.per_step, self.span = float(delta), int(per_step), int(span)
         angles = [self.w * (j * self.delta) for j in range(self.per_step + 1)]
-        self.A = [self.a * np.cos(x) for x in angles]
-        self.B = [self.a * np.sin(x) for x in angles]
+        self.a_cos = [self.a * np.cos(x) for x in angles]
+        self.a_sin = [self.a * np.sin(x) for x in angles]
         self.rot = (np.cos(angles[-1]), np.sin(angles[-1]))
         self.ramped = float(np.max(self.start + self.ramp)) if self.start.size else -math.inf
         self.base = None     # t_a + m per_step delta, the time of (S, C)
@@ -91,6 +91,15 @@ class GridFactors:
         x = self.w * t + self.p
         self.S, self.C = np.sin(x), np.cos(x)
         self.t_a, self.m, self.base = t, 0, t
+
+    def take(self, keep) -> None:
+        """Only the entries ``keep`` of the last axis (runs) from now on."""
+        for name in ("start", "ramp", "a", "w", "p", *(("S", "C") if self.base is not None else ())):
+            setattr(self, name, getattr(self, name)[..., keep])
+        self.a_cos, self.a_sin = [v[..., keep] for v in self.a_cos], [v[..., keep] for v in self.a_sin]
+        self.rot = tuple(v[..., keep] for v in self.rot)
+        self.ramped = float(np.max(self.start + self.ramp)) if self.start.size else -math.inf
+        self.key = None
 
     def at(self, t: float) -> np.ndarray:
         """f(t) of every sine in the table (sine_factor(t, start, amplitude, frequency, phase, ramp))."""
@@ -111,7 +120,7 @@ class GridFactors:
         key = (self.t_a, self.m, j)
         if key != self.key:
             self.key = key
-            wave = self.S * self.A[j] if j == 0 else self.S * self.A[j] + self.C * self.B[j]
+            wave = self.S * self.a_cos[j] if j == 0 else self.S * self.a_cos[j] + self.C * self.a_sin[j]
             if t <= self.ramped:      # some run is before or in its onset ramp
                 wave *= onset_ramp(t, self.start, self.ramp)
             self.f = wave + 1.0
