@@ -5,9 +5,12 @@ channels, eq. 60 on, the 100 s paper scenario; ``quick``: 10 s runs) the 100 s r
 second of CPU time of this one process (single core: the figure that holds whatever else
 the machine runs) and of wall time, and the cost per step; then a realistic campaign mix
 (1000 runs: half HB, half TBC, gains drawn +-20 % around the defaults, eq. 60 amplitude
-and frequency drawn per run) and the scalar simulator's single run for comparison. The
-load of the machine (1-minute load average) is reported with each figure: the machine is
-shared, and wall-time figures are only meaningful next to it.
+and frequency drawn per run) and the scalar simulator's single run for comparison; then the
+campaign engine's chunk (``robustness_chunk``: the first N runs of the robustness study, HB
+and TBC, per-coefficient uncertainty, flown by hfv_campaign.engine.run_rows as a worker's task
+does, for N = 500, 1000, 2000), the figure the default chunk is chosen by. The load of the
+machine (1-minute load average) is reported with each figure: the machine is shared, and
+wall-time figures are only meaningful next to it.
 """
 from __future__ import annotations
 
@@ -20,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._support import use_sources  # noqa: E402
 
-use_sources("hfv_plant", "hfv_control", "hfv_tools")
+use_sources("hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign")
 
 from hfv_control.batch import RunSpec, run_batch  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
@@ -60,6 +63,24 @@ def _mix(sc, n: int, duration: float) -> list:
     return specs
 
 
+def _robustness_chunk(runs: int, duration: float | None) -> dict:
+    """CPU time of one campaign task: the first ``runs`` runs of the robustness study."""
+    from hfv_campaign.engine import run_rows
+    from hfv_campaign.spec import expand, load_spec, parse_spec, rescaled
+
+    spec = rescaled(load_spec("robustness"), max(runs // 2, 1))
+    raw = {**spec.raw, "name": "bench", "figures": "none", **({"duration": duration} if duration else {})}
+    spec = parse_spec(raw, "bench")
+    chunk = list(expand(spec))[:runs]
+    load = os.getloadavg()[0]
+    c0, w0 = time.process_time(), time.perf_counter()
+    rows = run_rows(spec, chunk)
+    cpu, wall = time.process_time() - c0, time.perf_counter() - w0
+    n100 = runs * (duration or PAPER_S) / PAPER_S
+    return {"runs": runs, "cpu_s": round(cpu, 2), "wall_s": round(wall, 2), "runs_per_s_cpu": round(n100 / cpu, 2),
+            "bounded": sum(r["bounded"] for r in rows), "load_1min": round(load, 2)}
+
+
 def run(quick: bool = False) -> dict:
     sc = load_scenario()
     duration = 10.0 if quick else PAPER_S
@@ -73,6 +94,8 @@ def run(quick: bool = False) -> dict:
     simulate(sc, "hb", "hb", duration=duration)
     cpu = time.process_time() - c0
     out["scalar_simulate_runs_per_s_cpu"] = round(duration / PAPER_S / cpu, 2)
+    out["robustness_chunk"] = {f"N{n}": _robustness_chunk(n, 10.0 if quick else None)
+                               for n in ((10, 20) if quick else (500, 1000, 2000))}
     return out
 
 
@@ -85,3 +108,6 @@ if __name__ == "__main__":
     print(f"mix    {m['runs_per_s_cpu']:8.2f} runs/s (CPU, one core), {m['two_cores_runs_per_s']} on two cores; "
           f"{m['bounded']}/{m['runs']} bounded; load {m['load_1min']}")
     print(f"scalar simulate: {res['scalar_simulate_runs_per_s_cpu']} runs/s (CPU)")
+    for key, fig in res["robustness_chunk"].items():
+        print(f"robustness chunk {key:<6} {fig['runs_per_s_cpu']:8.2f} runs/s (CPU, one core); "
+              f"{fig['bounded']}/{fig['runs']} bounded; load {fig['load_1min']}")

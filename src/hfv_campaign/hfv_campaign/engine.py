@@ -2,8 +2,8 @@
 
 ``run_rows(spec, runs)`` is what the runner calls on a worker. The default engine, "batch",
 flies the whole chunk with hfv_control.batch.run_batch (one batch per plant model and
-uncertainty onset, the laws grouped inside it), so a chunk of hundreds of runs costs a few
-runs' worth of numpy overhead per step. "scalar" flies each run with the simulator
+uncertainty onset, the laws grouped inside it, runs that depart compacted away), so a chunk
+of a thousand runs costs a few runs' worth of numpy overhead per step. "scalar" flies each run with the simulator
 (``run_row``); it is also the fallback, row by row, for what a batch cannot fly: a scenario
 with scheduled swaps, or a chunk run_batch refuses or cannot start (a bad gain, a failed
 trim: the scalar engine makes each such run a row with its reason). Both give the same rows to 1e-12 relative (numpy's exp/arcsin round
@@ -41,8 +41,10 @@ SCORE_COLUMNS = (
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
 #: engines of run_rows, the default first, and the default chunk (runs per task) of each:
-#: a batch pays numpy's per-step overhead once for all its runs, so it wants hundreds
-DEFAULT_CHUNK = {"batch": 500, "scalar": 2}
+#: a batch pays numpy's per-call overhead once per step for all its runs, so it wants a
+#: thousand (the robustness study's runs per CPU second at 500 / 1000 / 2000 runs per chunk:
+#: about 20 / 26 / 31 on a loaded machine, ``bench.py --only batch``, robustness_chunk)
+DEFAULT_CHUNK = {"batch": 1000, "scalar": 2}
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 

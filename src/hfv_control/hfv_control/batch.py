@@ -6,8 +6,9 @@ law classes built with ``ControlLaw.batched`` (their gains and states become (B,
 the loop's rules are the loop core's own, on arrays (hfv_plant.rules: hold, diverged,
 outside_envelope; ActuatorLimits.limit; the verdict texts of hfv_plant.loop.departure_verdict
 and hfv_plant.plant.divergence_verdict),
-the uncertainty is uncertainty.sine_factor on per-run parameters (a (27, B) matrix of
-factors where runs draw each coefficient's own), and the score is
+the uncertainty is uncertainty.sine_factor's on per-run parameters (a (27, B) matrix of
+factors where runs draw each coefficient's own), evaluated at the RK4 stage times by angle
+addition (``uncertainty.GridFactors``), and the score is
 hfv_control.scoring's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
 
@@ -35,15 +36,20 @@ Rows are grouped by what the plant must share: plant data (by value), rate, sub-
 steps, limits and the uncertainty onset (the score's phase split); each group is stepped
 in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a batch
 each channel's runs are grouped by law (name and structural choices: boolean gains,
-tau_cross = 0), one batched law per group, on its runs' entries. Trims are computed once
+tau_cross = 0), one batched law per group, on its runs' entries (runs are ordered by law group,
+so a group's entries are a slice: views, no gathers). Trims are computed once
 per distinct initial condition, references once per distinct profile. Not supported:
 scheduled swaps (use ``simulate``). The loop's rules are simulate()'s (hfv_plant.loop):
 a non-finite command is not integrated, that channel's last good command is held (the
 trim input before the first) and counted as a fault, and the run flies on; a run that
 leaves the envelope at step k + 1 ends there (that state is its last, it gets no
 command), one whose integration k -> k + 1 diverges ends at x_k with u_k kept; a run that
-ends is frozen with the simulator's verdict while the others fly on (its arrays keep
-being computed, masked out of the score).
+ends is frozen with the simulator's verdict while the others fly on: masked out of the score
+at once and, at the next score flush (every ``BLOCK`` steps), compacted away from every array
+(``_Flight._compact``: the plant, the coefficients, the references, each law rebuilt on its
+kept runs' gains with its ``STATE`` carried over), so it is no longer computed. A per-run
+measurement at x_k (sensors) belongs in ``_Flight.plant_state``; per-run arrays it keeps follow
+the compaction there.
 """
 from __future__ import annotations
 
@@ -61,7 +67,6 @@ from hfv_plant.plant import DivergenceError, Plant, StepResult, divergence_verdi
 from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import GridFactors, Uncertainty
-from hfv_plant.backend import NUMPY
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
 from .reference import ReferenceGenerator
