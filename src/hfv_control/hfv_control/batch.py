@@ -459,7 +459,7 @@ class _Flight:
         self.faults = np.zeros(self.B, dtype=int)      # refused commands, per active run
         self.last_x = np.full((9, self.B), np.nan)     # each run's last recorded state
         self.departure = [None] * self.B
-        self.fault_count = np.zeros(self.B, dtype=int)
+        self.fault_count = np.zeros(self.B, dtype=int)  # per run of the batch (from faults at compactions, end)
 
     def plant_state(self, k: int, t: float) -> PlantState:
         """x_k as the laws see it (the State message's content), every active run. This is where
