@@ -21,7 +21,7 @@ from hfv_control.simulator import simulate
 from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
-from hfv_plant.uncertainty import Uncertainty, sine_factor
+from hfv_plant.uncertainty import GridFactors, Uncertainty, onset_ramp, sine_factor
 from hfv_control.scoring import score_result
 
 SC = load_scenario()
@@ -38,7 +38,6 @@ def _close(a, b, path, rel=REL):
     else:
         assert a == b, f"{path}: {a!r} vs {b!r}"
 
-
 def _check(row, res, rel=REL):
     expected = score_result(res)
     for key in ("bag", "metadata", "label"):
@@ -51,7 +50,7 @@ def _check(row, res, rel=REL):
     assert row["events"].get("fault", 0) == res.faults
     if res.diverged:
         assert row["departure"] is not None and row["departure"]["step"] == len(res.t) - 1
-        _same_text(row["departure"]["reason"], res.diverged)
+        _same_text(row["departure"]["reason"], res.diverged, rel)
     else:
         assert row["departure"] is None
 
@@ -59,11 +58,11 @@ def _check(row, res, rel=REL):
 _NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?|nan|inf")
 
 
-def _same_text(a, b):
-    """The same words, and the same numbers to 1e-12 relative (a verdict quotes states)."""
+def _same_text(a, b, rel=REL):
+    """The same words, and the same numbers to ``rel`` relative (a verdict quotes states)."""
     assert _NUMBER.split(a) == _NUMBER.split(b), (a, b)
     for x, y in zip(_NUMBER.findall(a), _NUMBER.findall(b)):
-        assert float(x) == pytest.approx(float(y), rel=REL, abs=1e-14), (a, b)
+        assert float(x) == pytest.approx(float(y), rel=rel, abs=1e-14), (a, b)
 
 
 @pytest.fixture
@@ -172,6 +171,38 @@ def test_sine_factor_is_one_formula_for_floats_and_arrays():
     assert Uncertainty().factor(50.01) == sine_factor(50.01, 50.0, 0.4, 0.1 * math.pi)
 
 
+def _stage_times(t0, dt, substeps):
+    """The times hfv_plant.model's rk4_period asks its coefficients at, in its order and arithmetic."""
+    h = dt / substeps
+    for i in range(substeps):
+        t = t0 + i * h
+        yield from (t, t + 0.5 * h, t + h)
+
+
+@pytest.mark.parametrize("span", [1, 16])
+def test_grid_factors_equal_sine_factor_at_the_stage_times(span):
+    """The batch's angle-addition path equals sine_factor at every RK4 stage time of 100 s
+    (two sub-steps, per-coefficient sines, a ramped onset; to 1e-13, the float rounding of
+    w t + p at t ~ 100 s being ~1e-14), also at times off the grid and going back in time."""
+    rng = np.random.default_rng(7)
+    B = 8
+    a, w, p = rng.uniform(0, 0.4, (27, B)), rng.uniform(0.05, 1.0, (27, B)), rng.uniform(0, 6.3, (27, B))
+    start, ramp = rng.uniform(40.0, 60.0, B), np.where(np.arange(B) % 2, 2.0, 0.0)
+    dt, substeps = 0.01, 2
+    grid = GridFactors(start, a, w, p, ramp, 0.5 * dt / substeps, 2 * substeps, span=span)
+    worst = 0.0
+    for k in range(10000):
+        for t in _stage_times(k * dt, dt, substeps):
+            f = grid.at(t)
+            if k % 3 == 0 or 4000 < k < 4300:      # all of the onsets and ramps, a third elsewhere
+                want = sine_factor(t, start, a, w, p, ramp)
+                worst = max(worst, float(np.max(np.abs(f - want))))
+                assert np.all(f[:, onset_ramp(t, start, ramp) == 0.0] == 1.0)   # before a run's onset: exactly 1
+    assert worst < 1e-13
+    for t in (73.4567, 12.0, 99.99, 99.9925):   # off the grid, backwards, then on it again
+        assert np.max(np.abs(grid.at(t) - sine_factor(t, start, a, w, p, ramp))) < 1e-13
+
+
 def _independent(seed, start=1.0, ramp=0.5, coefficients=None):
     """An Uncertainty with its own (amplitude, frequency, phase) per coefficient, as a campaign draws it."""
     rng = np.random.default_rng(seed)
@@ -194,7 +225,7 @@ def test_generalised_uncertainty_factors_equal_the_plants():
             Uncertainty(start=1.0, coefficients=frozenset({"CD_0", "CL_delta_e"})), Uncertainty.off(),
             Uncertainty(start=1.0, amplitude=0.0)]
     for group in (uncs, uncs[2:4]):          # with and without per-coefficient runs
-        batch = BatchCoefficients(p, group)
+        batch = BatchCoefficients(p, group, 1.0 / SC.rate, SC.substeps)
         scalar = [_Coefficients(p, u) for u in group]
         for t in (0.5, 1.0, 1.1, 1.25, 1.4, 2.0, 7.3):
             c = [np.broadcast_to(v, (len(group),)) for v in batch.at(t)]
@@ -268,6 +299,61 @@ def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
     clean = run_batch([RunSpec(dataclasses.replace(r.scenario, sensors=SensorConfig()), r.velocity_law,
                                r.altitude_law, duration=T) for r in rows[-6:]])
     assert all(a["final_state"] != b["final_state"] for a, b in zip(out[-6:], clean))
+
+
+def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, monkeypatch):
+    """Runs ending at different steps (diverging at once, kicks that diverge, one that leaves
+    the envelope, before the first score flush and between the first and the second): at each
+    flush the batch drops them from its arrays (laws rebuilt on the kept runs with their
+    states, a law group that lost all its runs gone, per-coefficient factors), and every run,
+    ended or not, still equals its scalar run; a fault after the compactions is counted for
+    the right run; a channel's group that is not contiguous after sorting (tbc/hb among hb/*
+    and tbc/*) flies on index arrays. Unlimited limits: the kicks are not clipped. The altitude
+    laws on the model's rates: a run diverging on the measured rates with unlimited actuators
+    amplifies last-bit differences past 1e-10 (also at B = 1, without compaction), which
+    test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs covers on bounded runs."""
+    from hfv_control import batch
+
+    T = 9.0
+    widths = []
+    compact = batch._Flight._compact
+
+    def spy(self):
+        before = len(self.alive)
+        keep = compact(self)
+        widths.append((before, len(keep)))
+        return keep
+
+    monkeypatch.setattr(batch._Flight, "_compact", spy)
+    unlimited = lambda sc: dataclasses.replace(sc, limits=ActuatorLimits.unlimited())  # noqa: E731
+    sc = unlimited(_scenario())
+    drawn = lambda seed: unlimited(_carrying(_independent(seed, start=2.0)))  # noqa: E731
+    kick = lambda step, size=1e12: {"velocity": {"kick_tbc": {"kick_step": step, "kick": size}}}  # noqa: E731
+    rows = [RunSpec(drawn(11), "hb", "hb", duration=T),
+            RunSpec(sc, "hb", "hb", duration=T, gains={"altitude": {"hb": {"gain_set": "paper"}}}),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(130)),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(300)),
+            RunSpec(sc, "kick_tbc", "tbc", duration=T, gains=kick(350, 2e5)),
+            RunSpec(sc, "kick_tbc", "hb", duration=T, gains=kick(420)),
+            RunSpec(drawn(12), "tbc", "tbc", duration=T),
+            RunSpec(drawn(13), "tbc", "hb", duration=T),
+            RunSpec(unlimited(_scenario(V=8000.0, h=86000.0)), "tbc", "tbc", duration=T),   # its own references
+            RunSpec(sc, "nan_tbc", "tbc", duration=T, gains={"velocity": {"nan_tbc": {"nan_step": 700}}})]
+    rows = [dataclasses.replace(r, gains={**(r.gains or {}), "altitude": {r.altitude_law: {
+        **(r.gains or {}).get("altitude", {}).get(r.altitude_law, {}), "derivatives": "model"}}}) for r in rows]
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
+    ended = [row["departure"]["step"] for row in out if row["departure"]]
+    assert {row["departure"]["kind"] for row in out if row["departure"]} == {"diverged", "envelope"}
+    expected, width = [], len(rows)
+    for flush in (255, 511, 767):      # a run that ended at step <= k is dropped at the flush after step k
+        dead = sum(step <= flush for step in ended) - (len(rows) - width)
+        if dead:
+            expected.append((width, width - dead))
+            width -= dead
+    assert widths == expected and len(widths) == 2 and min(ended) < 256 < max(ended) < 512
+    assert out[-1]["events"]["fault"] == 1 and out[-1]["departure"] is None
 
 
 def test_bad_rows_raise_before_any_run():
