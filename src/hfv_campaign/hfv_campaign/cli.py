@@ -51,7 +51,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
     from hfv_tools.score import score_bag
 
-    from .engine import TIMING_COLUMNS, row_from_score, step_cost_us
+    from .engine import TIMING_COLUMNS, row_from_score, step_cost_us, trace_chattering
     from .runner import RESULTS, load_manifest
     from .spec import expand
 
@@ -68,7 +68,8 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     from .engine import fly
 
     res = fly(spec, run, bag)
-    row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res))
+    row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
+                         trace_chattering(res))
     diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))]
     print(f"bag: {bag}")
     for k in stored:

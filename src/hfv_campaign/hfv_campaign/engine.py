@@ -20,24 +20,25 @@ import time
 import traceback
 from pathlib import Path
 
-from functools import lru_cache
-
 import numpy as np
 
 from hfv_control.batch import RunSpec, run_batch
 from hfv_control.simulator import simulate
-from hfv_plant.params import load_params
-from hfv_control.scoring import score_result
+from hfv_control.scoring import chattering, score_result, stamp_time
 from hfv_tools.sim_bag import write_bag
 
-from .spec import ENGINES, Spec, scenario_of
+from .spec import ENGINES, Spec, plant_of, scenario_of
 
 #: the score columns of a row, in order (besides run_id, seed, laws, plant and the varied parameters)
 SCORE_COLUMNS = (
     "velocity_rms_nominal", "velocity_rms_uncertain", "altitude_rms_nominal", "altitude_rms_uncertain",
     "velocity_max_nominal", "velocity_max_uncertain", "altitude_max_nominal", "altitude_max_uncertain",
     "throttle_tv", "elevator_tv", "throttle_saturated_s", "elevator_saturated_s", "simulated_s",
-    "velocity_step_us", "altitude_step_us", "wall_time")
+    "elevator_tv_per_s_nominal", "elevator_tv_per_s_uncertain", "elevator_hf_rms_nominal",
+    "elevator_hf_rms_uncertain", "velocity_step_us", "altitude_step_us", "wall_time")
+#: delta_e's chattering computed from its trace (hfv_control.scoring.chattering), which only
+#: the scalar engine keeps: NaN in a batched row (the total variation per second is the score's)
+TRACE_COLUMNS = ("elevator_hf_rms_nominal", "elevator_hf_rms_uncertain")
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
 #: engines of run_rows, the default first, and the default chunk (runs per task) of each:
@@ -56,9 +57,11 @@ def step_cost_us(res) -> dict:
     return {ch: float(np.median(t)) * 1e6 if len(t) else math.nan for ch, t in res.compute_time.items()}
 
 
-def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wall: float, step_us: dict) -> dict:
-    """The row of one run from score_bag's dict, the simulator's departure, if any, and the
-    control-step costs (``step_cost_us``)."""
+def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wall: float, step_us: dict,
+                   chatter: dict) -> dict:
+    """The row of one run from score_bag's dict, the simulator's departure, if any, the
+    control-step costs (``step_cost_us``) and delta_e's chattering (``trace_chattering``,
+    or ``score_chattering`` where there is no trace)."""
     row = base_row(run)
     ok = score["bounded"]["ok"] and not diverged
     reason = diverged or ("" if ok else score["bounded"]["reason"])
@@ -74,9 +77,34 @@ def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wa
     for cmd in ("throttle", "elevator"):
         row[f"{cmd}_tv"] = _num(score[cmd]["total_variation"])
         row[f"{cmd}_saturated_s"] = _num(score[cmd]["time_saturated"]["whole"])
+    row.update(chatter)
     row.update(simulated_s=float(simulated_s), velocity_step_us=step_us["velocity"],
                altitude_step_us=step_us["altitude"], wall_time=float(wall))
     return row
+
+
+def trace_chattering(res) -> dict:
+    """delta_e's chattering columns of a simulated run, per phase, from its trace."""
+    t_u = float(res.scenario.uncertainty.start)
+    out = {}
+    for phase, window in (("nominal", (-math.inf, t_u)), ("uncertain", (t_u, math.inf))):
+        c = chattering(res.command["altitude"], res.dt, *window)
+        out[f"elevator_tv_per_s_{phase}"], out[f"elevator_hf_rms_{phase}"] = c["tv_per_s"], c["hf_rms"]
+    return out
+
+
+def score_chattering(score: dict, dt: float) -> dict:
+    """The same from a score alone (a batch keeps no trace): the total variation per second
+    of each phase (its increments counted as scoring counts them), no RMS above the cut-off."""
+    el, t_u = score["elevator"], float(score["uncertainty_start"])
+    n_nominal = int(np.sum(stamp_time(np.arange(el["count"]), dt) <= t_u))   # commands with t <= t_u
+    increments = {"nominal": n_nominal - 1, "uncertain": el["count"] - max(n_nominal, 1)}
+    out = {}
+    for phase, n in increments.items():
+        tv = el["total_variation_by_phase"][phase]
+        out[f"elevator_tv_per_s_{phase}"] = tv / (n * dt) if n > 0 and tv is not None else math.nan
+        out[f"elevator_hf_rms_{phase}"] = math.nan
+    return out
 
 
 def base_row(run: dict) -> dict:
@@ -91,20 +119,10 @@ def failed_row(run: dict, reason: str) -> dict:
     return row
 
 
-@lru_cache(maxsize=None)
-def _rigid():
-    return load_params().rigid()
-
-
-def plant_params(run: dict):
-    """The plant model data of a run (None: the shipped, flexible data)."""
-    return _rigid() if run["plant"] == "rigid" else None
-
-
 def fly(spec: Spec, run: dict, bag: str | None = None):
     """Simulate one run (and write its bag at ``bag``); returns the SimResult."""
     scenario = scenario_of(spec, run)
-    params = plant_params(run)
+    params = plant_of(run)
     res = simulate(scenario, plant_params=params)
     if bag is not None:
         write_bag(res, bag, {"campaign": spec.name, "run_id": run["run_id"], "seed": run["seed"]})
@@ -117,7 +135,7 @@ def run_row(spec: Spec, run: dict) -> dict:
     try:
         res = fly(spec, run)
         return row_from_score(run, score_result(res), res.diverged, float(res.t[-1]), time.perf_counter() - t0,
-                              step_cost_us(res))
+                              step_cost_us(res), trace_chattering(res))
     except Exception as exc:  # a run that raises is a row with its reason
         where = traceback.extract_tb(exc.__traceback__)[-1]
         return failed_row(run, f"error: {type(exc).__name__}: {exc} ({Path(where.filename).name}:{where.lineno})")
@@ -138,7 +156,7 @@ def _batch_rows(spec: Spec, runs: list) -> list:
         except Exception:   # the scalar engine makes it a row with its reason
             continue
         if not scenario.swaps:
-            specs.append(RunSpec(scenario, run["velocity_law"], run["altitude_law"], plant_params=plant_params(run)))
+            specs.append(RunSpec(scenario, run["velocity_law"], run["altitude_law"], plant_params=plant_of(run)))
             where.append(i)
     if not specs:
         return rows
@@ -150,7 +168,7 @@ def _batch_rows(spec: Spec, runs: list) -> list:
         dep = res["departure"]
         simulated = (res["states"] - 1) * (1.0 / rs.scenario.rate)   # the simulator's t[-1]
         rows[i] = row_from_score(runs[i], res, dep["reason"] if dep else "", simulated, res["wall_time"],
-                                 BATCH_STEP_US)
+                                 BATCH_STEP_US, score_chattering(res, 1.0 / rs.scenario.rate))
     return rows
 
 

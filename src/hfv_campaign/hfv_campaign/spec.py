@@ -6,6 +6,11 @@ is flown by each pair (paired comparisons). Parameters are dotted paths:
 
   gains.<channel>.<law>.<gain>          any gain of a law (checked against the law's GAINS);
                                         channel * : the gain of every channel flying <law>
+  gains.<channel>.<law>.gain_set        one of the law's named gain sets (e.g. hb's paper)
+  rate | substeps                       the control rate (Hz; the plant steps at it too) and
+                                        the plant's RK4 sub-steps per period
+  plant.psi_scale | plant.omega2_scale  the plant's flexible data scaled (ModelParams.scaled_flexible:
+                                        both couplings psi_i, the second mode's omega2)
   initial.velocity | initial.altitude | initial.flight_path_deg     the trim condition
   reference.<channel>.steps.<i>.<start|change|duration>             the command steps
   uncertainty.<start|amplitude|frequency|phase|ramp>                the schedule's numbers
@@ -33,9 +38,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hfv_control.laws.base import CHANNELS, available_laws, law_class
+from hfv_control.laws.base import CHANNELS, Gain, available_laws, law_class
 from hfv_control.scenario import DEFAULT_SCENARIO, UNCERTAINTY_KEYS, parse_scenario
-from hfv_plant.params import UNCERTAIN_COEFFICIENTS
+from hfv_plant.params import (FLEXIBLE_SCALES, UNCERTAIN_COEFFICIENTS, ModelDataError, check_flexible_scale,
+                              load_params)
 
 STUDIES_DIR = Path(__file__).with_name("studies")
 PLANTS = ("flexible", "rigid")
@@ -53,6 +59,42 @@ ENGINES = ("batch", "scalar")
 
 class SpecError(ValueError):
     """A spec that cannot run: one line naming the key and what is allowed."""
+
+
+@dataclass(frozen=True)
+class Rule:
+    """The check of a parameter that is not a law's gain (a Gain's interface: ``check``,
+    ``validate``); unlike a gain's, a uniform range's bounds are checked too."""
+
+    check: str
+    test: object     # value -> None, or raise ValueError with the reason
+
+    def validate(self, where: str, name: str, value):
+        self.test(value)
+
+
+def _positive_rate(v):
+    if not v > 0:
+        raise ValueError(f"must be > 0 Hz, got {v:g}")
+
+
+def _substeps(v):
+    if v != int(v) or v < 1:
+        raise ValueError(f"must be an integer >= 1, got {v:g}")
+
+
+def _flexible_scale(name: str):
+    def test(v):
+        try:
+            check_flexible_scale(name, v)
+        except ModelDataError as exc:
+            raise ValueError(str(exc)) from None
+    return test
+
+
+#: parameters of the scenario's top level and of the plant's data: path -> its Rule
+RULES = {"rate": Rule("number", _positive_rate), "substeps": Rule("integer", _substeps),
+         **{f"plant.{name}": Rule("number", _flexible_scale(name)) for name in FLEXIBLE_SCALES}}
 
 
 def studies() -> tuple:
@@ -91,7 +133,7 @@ def _parse_param(path: str, value, where: str, gain=None, law: str = "") -> Para
     if gain is not None:
         if gain.check == "integer" and param.kind == "uniform":
             raise SpecError(f"{where}: an integer gain takes a number or a grid, not uniform")
-        for v in param.values:
+        for v in param.values or ((param.low, param.high) if isinstance(gain, Rule) else ()):
             try:
                 gain.validate(law, path.split(".")[-1], v)
             except ValueError as exc:
@@ -131,9 +173,14 @@ def _check_path(path: str, laws: dict, where: str):
     Returns the law's Gain for a gains path (channel * : the first channel that has it)."""
     parts = path.split(".")
     head = parts[0]
-    allowed = ("gains.<channel>.<law>.<gain>, initial.<velocity|altitude|flight_path_deg>, "
+    allowed = ("gains.<channel>.<law>.<gain|gain_set>, initial.<velocity|altitude|flight_path_deg>, "
                "reference.<channel>.steps.<i>.<start|change|duration>, "
-               f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>")
+               f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>, {', '.join(RULES)}")
+    if path in RULES:
+        return RULES[path]
+    if head == "plant":
+        raise SpecError(f"{where}: unknown plant-data key '{path}'; allowed: "
+                        f"{', '.join(k for k in RULES if k.startswith('plant.'))}")
     if head == "gains" and len(parts) == 4:
         _, ch, law, gain = parts
         if ch == "*":
@@ -151,6 +198,8 @@ def _check_path(path: str, laws: dict, where: str):
             cls = law_class(ch, law)
         except ValueError:
             raise SpecError(f"{where}: unknown {ch} law '{law}'; allowed: {', '.join(available_laws(ch))}") from None
+        if gain == "gain_set" and cls.GAIN_SETS:
+            return Gain("", "choice", choices=tuple(cls.GAIN_SETS))
         if gain not in cls.GAINS or cls.GAINS[gain].check == "bool":
             raise SpecError(f"{where}: {ch} law '{law}' has no numeric gain '{gain}'; allowed: "
                             f"{', '.join(sorted(k for k, g in cls.GAINS.items() if g.check != 'bool'))}")
@@ -178,7 +227,7 @@ def _parse_vary(raw, laws: dict, where: str) -> tuple:
         w = f"{where}.{path}"
         gain = _check_path(str(path), laws, w)
         _, ch, name, *_ = (*str(path).split("."), "", "")
-        law = f"{'' if ch == '*' else ch + ' '}law '{name}'" if gain is not None else ""
+        law = f"{'' if ch == '*' else ch + ' '}law '{name}'" if str(path).startswith("gains.") else ""
         out.append(_parse_param(str(path), value, w, gain, law))
     return tuple(out)
 
@@ -367,6 +416,22 @@ def _scenario_text(path: str, mtime_ns: int) -> dict:
     return yaml.safe_load(Path(path).read_text())
 
 
+@lru_cache(maxsize=64)
+def _plant_data(plant: str, psi_scale: float, omega2_scale: float):
+    p = load_params()
+    p = p.rigid() if plant == "rigid" else p
+    return p.scaled_flexible(psi_scale, omega2_scale) if (psi_scale, omega2_scale) != (1.0, 1.0) else p
+
+
+def plant_of(run: dict):
+    """The plant's model data of a run: the shipped (flexible) data, or ``rigid()``, with its
+    ``plant.*`` scales applied (None: the shipped data unchanged, which the engines cache)."""
+    psi, om2 = (float(run["params"].get(f"plant.{k}", 1.0)) for k in ("psi_scale", "omega2_scale"))
+    if run["plant"] == "flexible" and (psi, om2) == (1.0, 1.0):
+        return None
+    return _plant_data(run["plant"], psi, om2)
+
+
 def scenario_of(spec: Spec, run: dict):
     """The Scenario of one run: the spec's scenario file with the run's values written in
     (the file parsed once per process: a batched chunk builds hundreds of scenarios)."""
@@ -376,6 +441,10 @@ def scenario_of(spec: Spec, run: dict):
     per = {}
     for path, value in run["params"].items():
         parts = path.split(".")
+        if parts[0] == "plant":       # the plant's data (plant_of), not the scenario
+            continue
+        if path == "substeps":
+            value = int(value)
         if parts[0] == "uncertainty" and parts[1].endswith("_i"):
             for name, v in zip(UNCERTAIN_COEFFICIENTS, value):
                 per.setdefault(name, {})[parts[1][:-2]] = v

@@ -169,6 +169,39 @@ class Signals:
         return out
 
 
+#: chattering (``chattering``): the part of a command above this frequency, Hz. Above both
+#: bending modes of the shipped data (3.4 and 8.6 Hz) and far above the rigid-body and
+#: reference bandwidths (< 1 Hz), below the slowest Nyquist flown (50 Hz at 100 Hz)
+CHATTER_CUTOFF_HZ = 10.0
+
+
+def chattering(u, dt: float, t_start: float = -math.inf, t_end: float = math.inf,
+               cutoff_hz: float = CHATTER_CUTOFF_HZ) -> dict:
+    """Chattering of a command u_k sampled at t_k = k dt (stamped as a bag stamps them), over
+    the samples with t_start < t_k <= t_end: ``tv_per_s``, its total variation per second
+    (sum |u_k - u_(k-1)| over the window's samples with k >= 1, as the score counts a phase's
+    increments, divided by their number times dt: rate-independent for a smooth command, 2A/dt
+    for one that alternates +-A every step), and ``hf_rms``, the RMS of its part above
+    ``cutoff_hz`` (Parseval on the FFT of the window, after removing the line through its end
+    points so that the window's wrap-around adds no step). NaN where the window is too short."""
+    u = np.asarray(u, dtype=float)
+    t = stamp_time(np.arange(u.size), dt)
+    sel = np.flatnonzero((t > t_start) & (t <= t_end))
+    inc = sel[sel >= 1]
+    tv = float(np.sum(np.abs(u[inc] - u[inc - 1])) / (inc.size * dt)) if inc.size else math.nan
+    if sel.size < 3 or not np.all(np.isfinite(u[sel])):
+        return {"tv_per_s": tv, "hf_rms": math.nan}
+    x = u[sel]
+    x = x - (x[0] + (x[-1] - x[0]) * np.arange(x.size) / (x.size - 1))
+    power = np.abs(np.fft.rfft(x)) ** 2
+    weight = np.full(power.size, 2.0)
+    weight[0] = 1.0
+    if x.size % 2 == 0:
+        weight[-1] = 1.0           # the Nyquist bin is its own mirror
+    above = np.fft.rfftfreq(x.size, dt) >= cutoff_hz
+    return {"tv_per_s": tv, "hf_rms": float(math.sqrt(np.sum(weight[above] * power[above]) / x.size ** 2))}
+
+
 def uncertainty_start(metadata: dict) -> float:
     """t_u from the bag's metadata (top level or inside a scenario dict), else 50 s."""
     for source in (metadata, metadata.get("scenario") if isinstance(metadata.get("scenario"), dict) else {}):

@@ -29,6 +29,10 @@ _RIGID = ("m", "Iyy", "S", "cbar", "z_T", "h0", "rho0", "hs", "g")
 _FLEX = ("zeta1", "zeta2", "omega1", "omega2", "psi1_tilde", "psi2_tilde")
 #: sizes that are meaningless (or divide by zero in eqs. 1-7 and the trim) unless > 0
 _POSITIVE = ("m", "Iyy", "S", "cbar", "rho0", "hs", "g", "omega1", "omega2")
+#: factors of ``ModelParams.scaled_flexible`` (the placeholder flexible data's sweep):
+#: name -> (what it scales, smallest allowed value, whether that value itself is allowed)
+FLEXIBLE_SCALES = {"psi_scale": ("psi1_tilde and psi2_tilde (inertial coupling)", 0.0, True),
+                   "omega2_scale": ("omega2 (second mode's frequency)", 0.0, False)}
 
 
 class ModelDataError(ValueError):
@@ -90,6 +94,27 @@ class ModelParams:
             if name.startswith("N"):
                 coeffs[name] = 0.0
         return replace(self, psi1_tilde=0.0, psi2_tilde=0.0, coefficients=coeffs)
+
+    def scaled_flexible(self, psi_scale: float = 1.0, omega2_scale: float = 1.0) -> "ModelParams":
+        """The same vehicle with both couplings psi_i times ``psi_scale`` (0: inertially
+        decoupled) and omega2 times ``omega2_scale``: how far a result depends on the
+        placeholder flexible data. Bad factors: ModelDataError (``check_flexible_scale``)."""
+        psi = check_flexible_scale("psi_scale", psi_scale)
+        om2 = check_flexible_scale("omega2_scale", omega2_scale)
+        return replace(self, psi1_tilde=self.psi1_tilde * psi, psi2_tilde=self.psi2_tilde * psi,
+                       omega2=self.omega2 * om2)
+
+
+def check_flexible_scale(name: str, value) -> float:
+    """A factor of ``FLEXIBLE_SCALES`` as a float, or ModelDataError (one line)."""
+    if name not in FLEXIBLE_SCALES:
+        raise ModelDataError(f"unknown flexible-data scale '{name}'; allowed: {', '.join(FLEXIBLE_SCALES)}")
+    what, low, inclusive = FLEXIBLE_SCALES[name]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or not (value >= low if inclusive else value > low):
+        raise ModelDataError(f"{name} (scales {what}) must be a finite number {'>=' if inclusive else '>'} "
+                             f"{low:g}, got {value!r}")
+    return float(value)
 
 
 def _value(section: dict, name: str, path: Path) -> float:
