@@ -1,6 +1,7 @@
 """Figures of a campaign's table (PNG, matplotlib Agg): robustness distributions, stability maps."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib
@@ -189,9 +190,177 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
     return [path]
 
 
+# --- the open questions of issue 13 (studies sampling, flex_sweep, noise; docs/questions.md) ---
+
+#: a run whose delta_e varies faster than this (rad/s of total variation, in either phase)
+#: oscillates: smooth runs of the paper scenario stay near 0.015-0.03 rad/s, runs with an
+#: unstable bending mode or sampling chatter at 1-20 (studies flex_sweep, sampling)
+SMOOTH_TV_PER_S = 0.5
+
+
+def _gain_label(c: dict, i: int) -> str:
+    col = next((k for k in c if k.startswith("gains.altitude.") and k.endswith(".gain_set")), None)
+    name = c[col][i] if col else None
+    return f"{c['altitude_law'][i]} {name}" if name else f"{c['altitude_law'][i]} defaults"
+
+
+def sampling(table, spec: Spec, out: Path) -> list:
+    """delta_e's chattering and the altitude error against the control rate, per gain set,
+    plant and eq. 60 off/on, both phases; the 100 Hz runs with finer plant sub-steps as
+    hollow markers; runs that left the envelope listed instead of drawn."""
+    c = columns(table)
+    n = len(c["run_id"])
+    labels = [_gain_label(c, i) for i in range(n)]
+    amp = c["uncertainty.amplitude"].astype(float)
+    rate, sub = c["rate"].astype(float), c["substeps"].astype(float)
+    panels = (("elevator_tv_per_s", "TV of delta_e per second (rad/s)"),
+              ("elevator_hf_rms", "RMS of delta_e above 10 Hz (rad)"),
+              ("altitude_rms", "RMS |h - h_ref| (ft)"))
+    fig, axes = plt.subplots(2, 3, figsize=(16, 8.5), squeeze=False)
+    curves = sorted({(labels[i], c["plant"][i], amp[i]) for i in range(n)})
+    colours = {k: f"C{j}" for j, k in enumerate(sorted({(lab, pl) for lab, pl, _ in curves}))}
+    departed = []
+    for (lab, plant, a) in curves:
+        sel = np.array([labels[i] == lab for i in range(n)]) & (c["plant"] == plant) & (amp == a)
+        base = sel & (sub == np.min(sub[sel]))
+        ok = base & c["bounded"]
+        if (base & ~c["bounded"]).any():
+            t = c["departure_time"][base & ~c["bounded"]].astype(float)
+            departed.append(f"{lab}, {plant} plant, eq. 60 {'on' if a else 'off'}: left the envelope at "
+                            f"{int(np.sum(base & ~c['bounded']))} of {int(base.sum())} rates "
+                            f"(t = {np.nanmin(t):.2f}-{np.nanmax(t):.2f} s)")
+        fine = sel & (sub > np.min(sub[sel])) & c["bounded"]
+        order = np.argsort(rate[ok])
+        for row, phase in enumerate(("nominal", "uncertain")):
+            for col, (metric, title) in enumerate(panels):
+                ax = axes[row, col]
+                y = c[f"{metric}_{phase}"].astype(float)
+                if ok.any():
+                    ax.plot(rate[ok][order], np.maximum(y[ok][order], 1e-12), marker="o", color=colours[lab, plant],
+                            ls="-" if a else "--", label=f"{lab}, {plant}, eq. 60 {'on' if a else 'off'}")
+                if fine.any():
+                    ax.scatter(rate[fine], np.maximum(y[fine], 1e-12), s=120, facecolor="none",
+                               edgecolor=colours[lab, plant], zorder=3)
+                ax.set_xscale("log")
+                ax.set_yscale("log")
+                ax.set_title(f"{'0-50 s (climb, nominal)' if phase == 'nominal' else '50-100 s (eq. 60 phase)'}: "
+                             f"{title}", fontsize=9)
+                ax.set_xticks(sorted(set(rate)), [f"{r:g}" for r in sorted(set(rate))])
+                ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+                ax.grid(alpha=0.3)
+                if row == 1:
+                    ax.set_xlabel("control rate (Hz) = plant step rate")
+    axes[0, 0].axhline(SMOOTH_TV_PER_S, color="k", lw=0.6, ls=":")
+    axes[1, 0].axhline(SMOOTH_TV_PER_S, color="k", lw=0.6, ls=":")
+    axes[0, 2].legend(fontsize=7, loc="center right", title="solid: eq. 60 on, dashed: off", title_fontsize=7)
+    fig.suptitle(f"{spec.name}: bounded runs; hollow = 100 Hz control with the plant integrated in 20 sub-steps "
+                 f"(as finely as at 1000 Hz); dotted = {SMOOTH_TV_PER_S:g} rad/s", fontsize=9)
+    fig.text(0.01, 0.005, "\n".join(departed) if departed else "every run bounded", fontsize=7, va="bottom")
+    fig.tight_layout(rect=(0, 0.015 * (len(departed) + 1), 1, 0.97))
+    path = out / "sampling.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
+def _smooth(c: dict) -> np.ndarray:
+    """Bounded, and delta_e's total variation per second below SMOOTH_TV_PER_S in both phases."""
+    tv = np.nan_to_num(np.vstack([c[f"elevator_tv_per_s_{p}"].astype(float) for p in ("nominal", "uncertain")]),
+                       nan=np.inf)
+    return c["bounded"].astype(bool) & np.all(tv < SMOOTH_TV_PER_S, axis=0)
+
+
+def flex_limits(psi_values, omega2_values) -> dict:
+    """Per (psi_scale, omega2_scale): the largest HB K_h (mu_h at its default) and mu_h (K_h at
+    its default) at which the sampled closed loop at trim is stable (hfv_control.stability)."""
+    from hfv_control.stability import largest_stable_gain
+    from hfv_plant.params import load_params
+
+    out = {}
+    for psi in psi_values:
+        for om in omega2_values:
+            p = load_params().scaled_flexible(psi, om)
+            out[psi, om] = {g: largest_stable_gain(g, plant_params=p) for g in ("K_h", "mu_h")}
+    return out
+
+
+def flex_sweep(table, spec: Spec, out: Path) -> list:
+    """Four maps over (psi_scale, omega2_scale): the sampled-loop K_h and mu_h limits, the
+    largest K_h of the flown grid below which every run flies smoothly (``_smooth``), and HB
+    minus TBC in uncertain-phase altitude RMS at the default gains; the numbers also to
+    flex_sweep_limits.json."""
+    import json
+
+    from hfv_control.laws.base import law_class
+
+    c = columns(table)
+    psi_v = sorted(set(c["plant.psi_scale"].astype(float)))
+    om_v = sorted(set(c["plant.omega2_scale"].astype(float)))
+    k_col = "gains.altitude.hb.K_h"
+    K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
+    limits = flex_limits(psi_v, om_v)
+    smooth = _smooth(c)
+    hb, tbc = c["altitude_law"] == "hb", c["altitude_law"] == "tbc"
+    cells = {}
+    for psi in psi_v:
+        for om in om_v:
+            at = (c["plant.psi_scale"].astype(float) == psi) & (c["plant.omega2_scale"].astype(float) == om)
+            Ks = c[k_col][hb & at].astype(float)
+            ok = smooth[hb & at]
+            order = np.argsort(Ks)
+            flown = 0.0
+            for K, good in zip(Ks[order], ok[order]):
+                if not good:
+                    break
+                flown = float(K)
+            at_default = hb & at & (c[k_col].astype(float) == K_default)
+            h_hb = float(np.mean(c["altitude_rms_uncertain"][at_default].astype(float))) if at_default.any() else math.nan
+            h_tbc = float(np.mean(c["altitude_rms_uncertain"][tbc & at].astype(float))) if (tbc & at).any() else math.nan
+            d_ok = bool(smooth[at_default].all() and smooth[tbc & at].all() and at_default.any() and (tbc & at).any())
+            cells[psi, om] = {**limits[psi, om], "K_h_flown": flown if Ks.size else math.nan, "hb_rms": h_hb,
+                              "tbc_rms": h_tbc, "hb_minus_tbc": h_hb - h_tbc, "both_smooth": d_ok}
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9.5))
+    maps = (("K_h", "sampled loop at trim: largest stable K_h (mu_h 1.5)", "viridis"),
+            ("mu_h", "sampled loop at trim: largest stable mu_h (K_h 3)", "viridis"),
+            ("K_h_flown", f"flown, eq. 60: largest K_h of {sorted(set(c[k_col][hb].astype(float)))} "
+                          "below which all fly smoothly", "viridis"),
+            ("hb_minus_tbc", f"HB (K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft); "
+                             "* = a law not smooth", "RdBu_r"))
+    for ax, (key, title, cmap) in zip(axes.ravel(), maps):
+        v = np.array([[cells[psi, om][key] for psi in psi_v] for om in om_v], dtype=float)
+        shown = np.where(np.isfinite(v), v, np.nan)
+        lim = (np.nanmax(np.abs(shown)) if np.isfinite(shown).any() else 1.0) if key == "hb_minus_tbc" else None
+        im = ax.imshow(shown, origin="lower", cmap=cmap, aspect="auto",
+                       **({"vmin": -lim, "vmax": lim} if lim else {}))
+        for i, om in enumerate(om_v):
+            for j, psi in enumerate(psi_v):
+                val = cells[psi, om][key]
+                txt = ">1000" if val == math.inf else f"{val:.3g}"
+                if key == "hb_minus_tbc" and not cells[psi, om]["both_smooth"]:
+                    txt += "*"
+                ax.text(j, i, txt, ha="center", va="center", fontsize=8, color="w" if key != "hb_minus_tbc" else "k")
+        ax.set_xticks(range(len(psi_v)), [f"{x:g}" for x in psi_v])
+        ax.set_yticks(range(len(om_v)), [f"{x:g}" for x in om_v])
+        ax.set_xlabel("psi_scale (both couplings psi_i)")
+        ax.set_ylabel("omega2_scale")
+        ax.set_title(title, fontsize=9)
+        fig.colorbar(im, ax=ax)
+    fig.suptitle(f"{spec.name}: placeholder flexible data scaled; shipped data at (1, 1)", fontsize=10)
+    fig.tight_layout()
+    path = out / "flex_sweep.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    data = out / "flex_sweep_limits.json"
+    data.write_text(json.dumps([{"psi_scale": psi, "omega2_scale": om, **{k: (None if v == math.inf else v)
+                                                                         for k, v in cell.items()}}
+                                for (psi, om), cell in cells.items()], indent=1))
+    return [path, data]
+
+
 def draw(table, spec: Spec, out: Path) -> list:
-    """The spec's figures (``figures`` key): robustness, stability, fwnn_size or none."""
+    """The spec's figures (``figures`` key): robustness, stability, fwnn_size, sampling,
+    flex_sweep, noise or none."""
     if len(table) == 0 or spec.figures == "none":
         return []
-    return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size}[spec.figures](
-        table, spec, Path(out))
+    return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size, "sampling": sampling,
+            "flex_sweep": flex_sweep}[spec.figures](table, spec, Path(out))

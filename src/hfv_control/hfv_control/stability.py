@@ -87,6 +87,26 @@ READINGS = {
 }
 
 
+def largest_stable_gain(gain: str = "K_h", low: float = 0.1, high: float = 1000.0, plant_params=None,
+                        altitude_gains: dict | None = None, rate: float = 100.0, rel_tol: float = 0.01) -> float:
+    """The largest value of the HB altitude law's ``gain`` (its other gains: the defaults or
+    ``altitude_gains``) at which the sampled closed loop at the paper's trim is stable (max Re s
+    < 0), by bisection on a log scale between ``low`` and ``high`` to ``rel_tol``, assuming one
+    crossing from stable to unstable (as in docs/controllers.md's sweep). 0 if ``low`` is
+    already unstable, inf if ``high`` is still stable."""
+    def stable(v):
+        return max_real(closed_loop_modes("hb", "hb", altitude_gains={**(altitude_gains or {}), gain: v},
+                                          rate=rate, plant_params=plant_params)) < 0.0
+    if not stable(low):
+        return 0.0
+    if stable(high):
+        return math.inf
+    while high / low > 1.0 + rel_tol:
+        mid = math.sqrt(low * high)
+        low, high = (mid, high) if stable(mid) else (low, mid)
+    return low
+
+
 def readings_table(K=50.0, mu=7.0) -> list:
     rows = []
     for label, opts in READINGS.items():
