@@ -193,9 +193,10 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
 # --- the open questions of issue 13 (studies sampling, flex_sweep, noise; docs/questions.md) ---
 
 #: a run whose delta_e varies faster than this (rad/s of total variation, in either phase)
-#: oscillates: smooth runs of the paper scenario stay near 0.015-0.03 rad/s, runs with an
-#: unstable bending mode or sampling chatter at 1-20 (studies flex_sweep, sampling)
-SMOOTH_TV_PER_S = 0.5
+#: oscillates: smooth runs of the paper scenario give 0.003 (0-50 s) and 0.014-0.016 rad/s
+#: (50-100 s, eq. 60), runs with an unstable bending mode or sampling chatter 0.1-20
+#: (studies flex_sweep, sampling)
+SMOOTH_TV_PER_S = 0.05
 
 
 def _gain_label(c: dict, i: int) -> str:
@@ -260,7 +261,43 @@ def sampling(table, spec: Spec, out: Path) -> list:
     path = out / "sampling.png"
     fig.savefig(path, dpi=110)
     plt.close(fig)
-    return [path]
+    return [path] + ([sampling_trace(table, spec, out)] if "paper_synthetic" in set(c.get("gains.altitude.hb.gain_set", ()))
+                     else [])
+
+
+def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
+    """delta_e of the rigid plant's paper_synthetic runs (eq. 60 on, the coarsest sub-steps)
+    re-flown to ``until`` s at the slowest rate and at the slowest rate whose climb is smooth."""
+    from hfv_control.simulator import simulate
+
+    from .spec import expand, plant_of, scenario_of
+
+    c = columns(table)
+    gs = c.get("gains.altitude.hb.gain_set")
+    sel = (c["plant"] == "rigid") & (gs == "paper_synthetic") & (c["uncertainty.amplitude"].astype(float) > 0)
+    sel &= c["substeps"].astype(float) == np.min(c["substeps"][sel].astype(float))
+    rates = c["rate"][sel].astype(float)
+    smooth = rates[_smooth(c)[sel]]
+    picked = [float(np.min(rates))] + ([float(np.min(smooth))] if smooth.size else [])
+    ids = {float(r): int(i) for r, i in zip(rates, c["run_id"][sel])}
+    runs = {r["run_id"]: r for r in expand(spec) if r["run_id"] in {ids[x] for x in picked}}
+    fig, ax = plt.subplots(figsize=(11, 4))
+    for rate in picked:
+        run = runs[ids[rate]]
+        res = simulate(scenario_of(spec, run), plant_params=plant_of(run), duration=until)
+        t = np.arange(len(res.command["altitude"])) * res.dt
+        ax.plot(t, np.degrees(res.command["altitude"]), lw=0.6, label=f"{rate:g} Hz")
+    ax.axhline(20.0, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("delta_e as computed (deg); dotted: the 20 deg limit")
+    ax.set_title(f"{spec.name}: HB at the paper's altitude gains (paper_synthetic), rigid plant", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path = out / "sampling_trace.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def _smooth(c: dict) -> np.ndarray:
@@ -299,8 +336,10 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
     k_col = "gains.altitude.hb.K_h"
     K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
     limits = flex_limits(psi_v, om_v)
+    grid = sorted(set(c[k_col][c["altitude_law"] == "hb"].astype(float)))
     smooth = _smooth(c)
     hb, tbc = c["altitude_law"] == "hb", c["altitude_law"] == "tbc"
+    bounded = c["bounded"].astype(bool)
     cells = {}
     for psi in psi_v:
         for om in om_v:
@@ -314,18 +353,19 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
                     break
                 flown = float(K)
             at_default = hb & at & (c[k_col].astype(float) == K_default)
-            h_hb = float(np.mean(c["altitude_rms_uncertain"][at_default].astype(float))) if at_default.any() else math.nan
-            h_tbc = float(np.mean(c["altitude_rms_uncertain"][tbc & at].astype(float))) if (tbc & at).any() else math.nan
+            h_hb, h_tbc = (float(np.mean(c["altitude_rms_uncertain"][sel].astype(float))) if (sel & bounded).any()
+                           else math.nan for sel in (at_default, tbc & at))
             d_ok = bool(smooth[at_default].all() and smooth[tbc & at].all() and at_default.any() and (tbc & at).any())
             cells[psi, om] = {**limits[psi, om], "K_h_flown": flown if Ks.size else math.nan, "hb_rms": h_hb,
                               "tbc_rms": h_tbc, "hb_minus_tbc": h_hb - h_tbc, "both_smooth": d_ok}
     fig, axes = plt.subplots(2, 2, figsize=(12, 9.5))
     maps = (("K_h", "sampled loop at trim: largest stable K_h (mu_h 1.5)", "viridis"),
             ("mu_h", "sampled loop at trim: largest stable mu_h (K_h 3)", "viridis"),
-            ("K_h_flown", f"flown, eq. 60: largest K_h of {sorted(set(c[k_col][hb].astype(float)))} "
-                          "below which all fly smoothly", "viridis"),
-            ("hb_minus_tbc", f"HB (K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft); "
-                             "* = a law not smooth", "RdBu_r"))
+            ("K_h_flown", f"flown (eq. 60), K_h in {', '.join(f'{k:g}' for k in grid)}: the largest\n"
+                          f"at and below which every run is bounded and smooth (TV < {SMOOTH_TV_PER_S:g} rad/s)",
+             "viridis"),
+            ("hb_minus_tbc", f"HB (defaults, K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft)\n"
+                             "* = a law not smooth; 'TBC left': it left the envelope", "RdBu_r"))
     for ax, (key, title, cmap) in zip(axes.ravel(), maps):
         v = np.array([[cells[psi, om][key] for psi in psi_v] for om in om_v], dtype=float)
         shown = np.where(np.isfinite(v), v, np.nan)
@@ -336,6 +376,11 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
             for j, psi in enumerate(psi_v):
                 val = cells[psi, om][key]
                 txt = ">1000" if val == math.inf else f"{val:.3g}"
+                if val == 0:
+                    txt = "<0.1" if key in ("K_h", "mu_h") else f"<{grid[0]:g}"
+                if key == "hb_minus_tbc" and not math.isfinite(val):
+                    gone = [law for law in ("hb", "tbc") if math.isnan(cells[psi, om][f"{law}_rms"])]
+                    txt = "both left" if len(gone) == 2 else f"{gone[0].upper()} left"
                 if key == "hb_minus_tbc" and not cells[psi, om]["both_smooth"]:
                     txt += "*"
                 ax.text(j, i, txt, ha="center", va="center", fontsize=8, color="w" if key != "hb_minus_tbc" else "k")
