@@ -16,6 +16,7 @@ from hfv_control.simulator import simulate
 from hfv_control.stability import closed_loop_modes
 from hfv_plant.linearize import linearize
 from hfv_plant.params import ModelDataError, load_params
+from hfv_plant.sensors import TYPICAL_ERRORS
 from hfv_plant.trim import trim
 
 BASE = {"name": "q", "scenario": "paper", "duration": 1.0, "laws": [{"velocity": "hb", "altitude": "hb"}]}
@@ -46,6 +47,9 @@ def _cli_error(tmp_path, capsys, vary) -> str:
                                 "plant.omega2_scale"),
     ({"gains.altitude.hb.gain_set": "papr"}, "'papr' unknown; allowed: paper, paper_synthetic"),
     ({"plant.psi_scale": "big"}, "vary.plant.psi_scale: must be a finite number, got 'big'"),
+    ({"sensors.typical": {"grid": [0.0, -0.1]}}, "vary.sensors.typical: must be >= 0, got -0.1"),
+    ({"sensors.seed": 1.5}, "vary.sensors.seed: must be an integer >= 0, got 1.5"),
+    ({"sensors.noise": 1.0}, "unknown parameter 'sensors.noise'"),
 ])
 def test_a_bad_question_key_is_one_line_and_exit_2(tmp_path, capsys, vary, message):
     assert message in _cli_error(tmp_path, capsys, vary)
@@ -73,23 +77,24 @@ def test_omega2_scale_moves_the_linearised_mode_to_omega2_times_the_scale():
     poles = linearize(trim(7846.4, 85000.0, q)).poles()
     expected = complex(-z * w, w * math.sqrt(1 - z * z))
     assert np.min(np.abs(poles - expected)) < 1e-6 * w
+    # stability.py's sampled closed loop (HB defaults): the decoupled mode is not fed back, so it
+    # is there too, up to the RK4 step's error (w h = 0.35 for h = 5 ms: ~1e-5)
+    assert np.min(np.abs(closed_loop_modes(plant_params=q) - expected)) < 1e-3 * w
 
 
 @pytest.mark.parametrize("psi, om", [(1.41, 0.7), (2.0, 1.5)])
 def test_coupled_modes_follow_the_inertia_matrix(psi, om):
     """With the couplings, the structural frequencies are the generalized eigenvalues of
     (diag(w1^2, w2^2), [[k1, c12], [c12, k2]]) of eqs. 6-7 by hand; the aerodynamic moment
-    shifts them by < 1 %, in the plant and in stability.py's sampled closed loop (HB defaults)."""
+    shifts them by < 1 % in the linearised plant."""
     q = load_params().scaled_flexible(psi, om)
     I = q.Iyy
     ps1, ps2 = q.psi1_tilde, q.psi2_tilde
     mass = np.array([[1 + ps1 ** 2 / I, ps1 * ps2 / I], [ps1 * ps2 / I, 1 + ps2 ** 2 / I]])
     w = np.sqrt(np.sort(np.linalg.eigvals(np.linalg.solve(mass, np.diag([q.omega1 ** 2, q.omega2 ** 2]))).real))
     poles = linearize(trim(7846.4, 85000.0, q)).poles()
-    closed = closed_loop_modes(plant_params=q)
     for wi in w:
         assert np.min(np.abs(np.abs(poles) / wi - 1)) < 0.01
-        assert np.min(np.abs(np.abs(closed.imag) / wi - 1)) < 0.02
     assert np.max(np.abs(w / [q.omega1, q.omega2] - 1)) > 0.03   # the coupling moves them more than the tolerance
 
 
@@ -124,6 +129,24 @@ def test_rate_and_substeps_reach_the_scenario():
     assert scs[0].gains["altitude"]["hb"] == {"gain_set": "paper_synthetic"}
 
 
+def test_sensor_errors_reach_the_run():
+    """sensors.typical scales every sensor's TYPICAL_ERRORS; the seed changes the noise only
+    where there is noise; the same seed gives both laws the same run of noise."""
+    spec = parse_spec({**BASE, "duration": 1.0, "engine": "scalar",
+                       "vary": {"sensors.typical": {"grid": [0.0, 0.3]}, "sensors.seed": {"grid": [1, 2]}}})
+    runs = list(expand(spec))
+    sc = scenario_of(spec, runs[2])
+    assert runs[2]["params"] == {"sensors.typical": 0.3, "sensors.seed": 1.0} and sc.sensors.seed == 1
+    for name, e in TYPICAL_ERRORS.items():
+        got = sc.sensors.errors[name]
+        assert (got.noise, got.bias, got.bias_std) == pytest.approx((0.3 * e.noise, 0.3 * e.bias, 0.3 * e.bias_std))
+    de = [simulate(scenario_of(spec, r)).command["altitude"] for r in runs]
+    assert np.array_equal(de[0], de[1])                          # noise-free: the seed changes nothing
+    assert not np.array_equal(de[2], de[3]) and not np.array_equal(de[0], de[2])
+    rows = run_rows(spec, runs[2:3])                              # noisy runs fly (scalar engine)
+    assert rows[0]["bounded"] and rows[0]["elevator_tv_per_s_nominal"] > 0
+
+
 def test_chattering_of_signals_in_closed_form():
     dt, A = 1e-3, 0.1
     k = np.arange(100_001)
@@ -156,11 +179,11 @@ def test_chattering_counts_a_phase_as_the_score_does():
     assert chattering(u, res.dt, 1.0, math.inf)["tv_per_s"] * 99 * res.dt == pytest.approx(tv["uncertain"], rel=1e-12)
 
 
-@pytest.mark.parametrize("study", ["sampling", "flex_sweep"])
+@pytest.mark.parametrize("study", ["sampling", "flex_sweep", "noise"])
 def test_each_question_study_loads_and_a_slice_flies(tmp_path, study):
     spec = load_spec(study)
     runs = list(expand(spec))
-    assert len(runs) == {"sampling": 68, "flex_sweep": 105}[study]
+    assert len(runs) == {"sampling": 96, "flex_sweep": 105, "noise": 32}[study]
     short = parse_spec({**spec.raw, "duration": 1.5}, study)
     pick = [r for r in expand(short) if r["run_id"] in (0, len(runs) - 1)]
     rows = run_rows(short, pick, short.engine)

@@ -200,9 +200,11 @@ SMOOTH_TV_PER_S = 0.05
 
 
 def _gain_label(c: dict, i: int) -> str:
-    col = next((k for k in c if k.startswith("gains.altitude.") and k.endswith(".gain_set")), None)
-    name = c[col][i] if col else None
-    return f"{c['altitude_law'][i]} {name}" if name else f"{c['altitude_law'][i]} defaults"
+    """The altitude law, its gain set (or 'defaults') and, where the spec varies it, its rates' reading."""
+    law = c["altitude_law"][i]
+    name = c.get(f"gains.altitude.{law}.gain_set", [None] * (i + 1))[i]
+    reading = c.get(f"gains.altitude.{law}.derivatives", [None] * (i + 1))[i]
+    return f"{law} {name or 'defaults'}" + (f" ({reading} rates)" if reading else "")
 
 
 def sampling(table, spec: Spec, out: Path) -> list:
@@ -261,20 +263,23 @@ def sampling(table, spec: Spec, out: Path) -> list:
     path = out / "sampling.png"
     fig.savefig(path, dpi=110)
     plt.close(fig)
-    return [path] + ([sampling_trace(table, spec, out)] if "paper_synthetic" in set(c.get("gains.altitude.hb.gain_set", ()))
-                     else [])
+    return [path] + ([sampling_trace(table, spec, out)] if PAPER_FLYING in labels else [])
+
+
+#: the reading of the paper's gains that flies on the rigid plant (docs/controllers.md)
+PAPER_FLYING = "hb paper_synthetic (model rates)"
 
 
 def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
-    """delta_e of the rigid plant's paper_synthetic runs (eq. 60 on, the coarsest sub-steps)
+    """delta_e of the rigid plant's PAPER_FLYING runs (eq. 60 on, the coarsest sub-steps)
     re-flown to ``until`` s at the slowest rate and at the slowest rate whose climb is smooth."""
     from hfv_control.simulator import simulate
 
     from .spec import expand, plant_of, scenario_of
 
     c = columns(table)
-    gs = c.get("gains.altitude.hb.gain_set")
-    sel = (c["plant"] == "rigid") & (gs == "paper_synthetic") & (c["uncertainty.amplitude"].astype(float) > 0)
+    labels = np.array([_gain_label(c, i) for i in range(len(c["run_id"]))])
+    sel = (c["plant"] == "rigid") & (labels == PAPER_FLYING) & (c["uncertainty.amplitude"].astype(float) > 0)
     sel &= c["substeps"].astype(float) == np.min(c["substeps"][sel].astype(float))
     rates = c["rate"][sel].astype(float)
     smooth = rates[_smooth(c)[sel]]
@@ -290,7 +295,7 @@ def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
     ax.axhline(20.0, color="k", lw=0.6, ls=":")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("delta_e as computed (deg); dotted: the 20 deg limit")
-    ax.set_title(f"{spec.name}: HB at the paper's altitude gains (paper_synthetic), rigid plant", fontsize=10)
+    ax.set_title(f"{spec.name}: {PAPER_FLYING}, rigid plant, eq. 60 on", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -402,10 +407,66 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
     return [path, data]
 
 
+def noise(table, spec: Spec, out: Path) -> list:
+    """Per law against the sensors' error level (x TYPICAL_ERRORS): the median over the seeds
+    of the uncertain-phase errors and delta_e's total variation per second (bars: min-max;
+    bounded runs), the fraction bounded, and HB - TBC per seed (paired, both bounded)."""
+    c = columns(table)
+    labels = np.array([_label(c, i) for i in range(len(c["run_id"]))])
+    laws = list(dict.fromkeys(labels))
+    level, seed = c["sensors.typical"].astype(float), c["sensors.seed"].astype(float)
+    levels = sorted(set(level))
+    x = np.arange(len(levels))
+    panels = (("altitude_rms_uncertain", "RMS |h - h_ref|, 50-100 s (ft)"),
+              ("velocity_rms_uncertain", "RMS |V - V_ref|, 50-100 s (ft/s)"),
+              ("elevator_tv_per_s_uncertain", "TV of delta_e per second, 50-100 s (rad/s)"))
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    for ax, (metric, title) in zip(axes.ravel(), panels):
+        for j, law in enumerate(laws):
+            med, lo, hi, frac = [], [], [], []
+            for lev in levels:
+                sel = (labels == law) & (level == lev)
+                v = c[metric][sel & c["bounded"]].astype(float)
+                med.append(np.median(v) if v.size else np.nan)
+                lo.append(np.min(v) if v.size else np.nan)
+                hi.append(np.max(v) if v.size else np.nan)
+                frac.append(np.mean(c["bounded"][sel]))
+            med, lo, hi = map(np.array, (med, lo, hi))
+            ax.errorbar(x + 0.06 * (j - 0.5), med, yerr=[med - lo, hi - med], marker="o", capsize=3,
+                        label=f"{law} (bounded: {', '.join(f'{100 * f:.0f}%' for f in frac)})")
+        ax.set_xticks(x, [f"{lev:g}" for lev in levels])
+        ax.set_yscale("log")
+        ax.set_xlabel("sensor errors (x TYPICAL_ERRORS)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    ax = axes[1, 1]
+    if len(laws) == 2:
+        for lev_i, lev in enumerate(levels):
+            d = []
+            for sd in sorted(set(seed)):
+                pair = [(labels == law) & (level == lev) & (seed == sd) for law in laws]
+                if all(np.sum(p & c["bounded"]) == 1 for p in pair):
+                    d.append(float(c["altitude_rms_uncertain"][pair[0]][0] - c["altitude_rms_uncertain"][pair[1]][0]))
+            ax.scatter(np.full(len(d), lev_i), d, color="k", s=18)
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xticks(x, [f"{lev:g}" for lev in levels])
+        ax.set_xlabel("sensor errors (x TYPICAL_ERRORS)")
+        ax.set_title(f"{laws[0]} - {laws[1]}: RMS |h - h_ref|, 50-100 s (ft), per seed (both bounded)", fontsize=9)
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{spec.name}: median over {len(set(seed))} seeds of the sensors' streams (bars: min-max), "
+                 "bounded runs", fontsize=10)
+    fig.tight_layout()
+    path = out / "noise.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def draw(table, spec: Spec, out: Path) -> list:
     """The spec's figures (``figures`` key): robustness, stability, fwnn_size, sampling,
     flex_sweep, noise or none."""
     if len(table) == 0 or spec.figures == "none":
         return []
     return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size, "sampling": sampling,
-            "flex_sweep": flex_sweep}[spec.figures](table, spec, Path(out))
+            "flex_sweep": flex_sweep, "noise": noise}[spec.figures](table, spec, Path(out))

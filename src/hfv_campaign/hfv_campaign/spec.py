@@ -9,6 +9,8 @@ is flown by each pair (paired comparisons). Parameters are dotted paths:
   gains.<channel>.<law>.gain_set        one of the law's named gain sets (e.g. hb's paper)
   rate | substeps                       the control rate (Hz; the plant steps at it too) and
                                         the plant's RK4 sub-steps per period
+  sensors.typical | sensors.seed        the sensors' errors: TYPICAL_ERRORS times a factor, and
+                                        the seed of their streams (the scenario's sensors section)
   plant.psi_scale | plant.omega2_scale  the plant's flexible data scaled (ModelParams.scaled_flexible:
                                         both couplings psi_i, the second mode's omega2)
   initial.velocity | initial.altitude | initial.flight_path_deg     the trim condition
@@ -78,9 +80,16 @@ def _positive_rate(v):
         raise ValueError(f"must be > 0 Hz, got {v:g}")
 
 
-def _substeps(v):
-    if v != int(v) or v < 1:
-        raise ValueError(f"must be an integer >= 1, got {v:g}")
+def _integer(low: int):
+    def test(v):
+        if v != int(v) or v < low:
+            raise ValueError(f"must be an integer >= {low}, got {v:g}")
+    return test
+
+
+def _nonnegative(v):
+    if not v >= 0:
+        raise ValueError(f"must be >= 0, got {v:g}")
 
 
 def _flexible_scale(name: str):
@@ -92,8 +101,11 @@ def _flexible_scale(name: str):
     return test
 
 
-#: parameters of the scenario's top level and of the plant's data: path -> its Rule
-RULES = {"rate": Rule("number", _positive_rate), "substeps": Rule("integer", _substeps),
+#: parameters of the scenario's top level, its sensors' errors (hfv_control.scenario: typical =
+#: hfv_plant.sensors.TYPICAL_ERRORS times a factor, seed of their streams) and of the plant's
+#: data: path -> its Rule
+RULES = {"rate": Rule("number", _positive_rate), "substeps": Rule("integer", _integer(1)),
+         "sensors.typical": Rule("number", _nonnegative), "sensors.seed": Rule("integer", _integer(0)),
          **{f"plant.{name}": Rule("number", _flexible_scale(name)) for name in FLEXIBLE_SCALES}}
 
 
@@ -443,8 +455,8 @@ def scenario_of(spec: Spec, run: dict):
         parts = path.split(".")
         if parts[0] == "plant":       # the plant's data (plant_of), not the scenario
             continue
-        if path == "substeps":
-            value = int(value)
+        if path in RULES and RULES[path].check == "integer":
+            value = int(value)        # a grid's values are floats; the scenario wants integers
         if parts[0] == "uncertainty" and parts[1].endswith("_i"):
             for name, v in zip(UNCERTAIN_COEFFICIENTS, value):
                 per.setdefault(name, {})[parts[1][:-2]] = v
