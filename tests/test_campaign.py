@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from hfv_campaign import cli
-from hfv_campaign.engine import TIMING_COLUMNS, run_rows
+from hfv_campaign.engine import TIMING_COLUMNS, TRACE_COLUMNS, run_rows
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
@@ -151,6 +151,9 @@ def test_the_batched_engine_gives_the_scalar_rows():
         assert math.isnan(b["velocity_step_us"]) and s["velocity_step_us"] > 0   # only the scalar engine times a run
         for k in b:
             if k in TIMING_COLUMNS:
+                continue
+            if k in TRACE_COLUMNS:   # only the scalar engine keeps delta_e's trace
+                assert math.isnan(b[k]), k
                 continue
             if isinstance(s[k], float):
                 rel = 1e-12 if s["bounded"] else 1e-11

@@ -51,7 +51,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
     from hfv_tools.score import score_bag
 
-    from .engine import TIMING_COLUMNS, row_from_score, step_cost_us, trace_chattering
+    from .engine import TIMING_COLUMNS, TRACE_COLUMNS, row_from_score, step_cost_us, trace_chattering
     from .runner import RESULTS, load_manifest
     from .spec import expand
 
@@ -70,7 +70,9 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     res = fly(spec, run, bag)
     row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
                          trace_chattering(res))
-    diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))]
+    # a batched row has no trace columns (NaN): the rerun's own are printed, not compared
+    diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))
+            and not (k in TRACE_COLUMNS and math.isnan(stored[k]))]
     print(f"bag: {bag}")
     for k in stored:
         if k not in TIMING_COLUMNS and not isinstance(stored[k], list):
