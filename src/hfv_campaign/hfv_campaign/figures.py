@@ -192,6 +192,13 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
 
 # --- the open questions of issue 13 (studies sampling, flex_sweep, noise; docs/questions.md) ---
 
+def _save(fig, path: Path, rect=None) -> Path:
+    fig.tight_layout(**({"rect": rect} if rect else {}))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 #: a run whose delta_e varies faster than this (rad/s of total variation, in either phase)
 #: oscillates: smooth runs of the paper scenario give 0.003 (0-50 s) and 0.014-0.016 rad/s
 #: (50-100 s, eq. 60), runs with an unstable bending mode or sampling chatter 0.1-20
@@ -259,10 +266,7 @@ def sampling(table, spec: Spec, out: Path) -> list:
     fig.suptitle(f"{spec.name}: bounded runs; hollow = 100 Hz control with the plant integrated in 20 sub-steps "
                  f"(as finely as at 1000 Hz); dotted = {SMOOTH_TV_PER_S:g} rad/s", fontsize=9)
     fig.text(0.01, 0.005, "\n".join(departed) if departed else "every run bounded", fontsize=7, va="bottom")
-    fig.tight_layout(rect=(0, 0.015 * (len(departed) + 1), 1, 0.97))
-    path = out / "sampling.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = _save(fig, out / "sampling.png", rect=(0, 0.015 * (len(departed) + 1), 1, 0.97))
     return [path] + ([sampling_trace(table, spec, out)] if PAPER_FLYING in labels else [])
 
 
@@ -298,10 +302,7 @@ def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
     ax.set_title(f"{spec.name}: {PAPER_FLYING}, rigid plant, eq. 60 on", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = out / "sampling_trace.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = _save(fig, out / "sampling_trace.png")
     return path
 
 
@@ -396,10 +397,7 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
         ax.set_title(title, fontsize=9)
         fig.colorbar(im, ax=ax)
     fig.suptitle(f"{spec.name}: placeholder flexible data scaled; shipped data at (1, 1)", fontsize=10)
-    fig.tight_layout()
-    path = out / "flex_sweep.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = _save(fig, out / "flex_sweep.png")
     data = out / "flex_sweep_limits.json"
     data.write_text(json.dumps([{"psi_scale": psi, "omega2_scale": om, **{k: (None if v == math.inf else v)
                                                                          for k, v in cell.items()}}
@@ -456,10 +454,7 @@ def noise(table, spec: Spec, out: Path) -> list:
         ax.grid(alpha=0.3)
     fig.suptitle(f"{spec.name}: median over {len(set(seed))} seeds of the sensors' streams (bars: min-max), "
                  "bounded runs", fontsize=10)
-    fig.tight_layout()
-    path = out / "noise.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = _save(fig, out / "noise.png")
     return [path]
 
 
