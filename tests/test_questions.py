@@ -193,7 +193,7 @@ def test_each_question_study_loads_and_a_slice_flies(tmp_path, study):
         for path, value in run["params"].items():
             assert row[path] == value
     if study == "sampling":
-        assert rows[0]["rate"] == 100.0 and rows[1]["rate"] == 1000.0
+        assert rows[0]["rate"] == 100.0 and rows[1]["rate"] == 300.0
         assert all(math.isfinite(r["elevator_hf_rms_nominal"]) for r in rows)   # the scalar engine keeps the trace
     import pyarrow as pa
 

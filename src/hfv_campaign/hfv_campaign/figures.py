@@ -248,11 +248,12 @@ def sampling(table, spec: Spec, out: Path) -> list:
                 if ok.any():
                     ax.plot(rate[ok][order], np.maximum(y[ok][order], 1e-12), marker="o", color=colours[lab, plant],
                             ls="-" if a else "--", label=f"{lab}, {plant}, eq. 60 {'on' if a else 'off'}")
+                    if np.isfinite(y[ok]).any():
+                        ax.set_yscale("log")
                 if fine.any():
                     ax.scatter(rate[fine], np.maximum(y[fine], 1e-12), s=120, facecolor="none",
                                edgecolor=colours[lab, plant], zorder=3)
                 ax.set_xscale("log")
-                ax.set_yscale("log")
                 ax.set_title(f"{'0-50 s (climb, nominal)' if phase == 'nominal' else '50-100 s (eq. 60 phase)'}: "
                              f"{title}", fontsize=9)
                 ax.set_xticks(sorted(set(rate)), [f"{r:g}" for r in sorted(set(rate))])
@@ -267,16 +268,18 @@ def sampling(table, spec: Spec, out: Path) -> list:
                  f"(as finely as at 1000 Hz); dotted = {SMOOTH_TV_PER_S:g} rad/s", fontsize=9)
     fig.text(0.01, 0.005, "\n".join(departed) if departed else "every run bounded", fontsize=7, va="bottom")
     path = _save(fig, out / "sampling.png", rect=(0, 0.015 * (len(departed) + 1), 1, 0.97))
-    return [path] + ([sampling_trace(table, spec, out)] if PAPER_FLYING in labels else [])
+    trace = sampling_trace(table, spec, out)
+    return [path] + ([trace] if trace else [])
 
 
 #: the reading of the paper's gains that flies on the rigid plant (docs/controllers.md)
 PAPER_FLYING = "hb paper_synthetic (model rates)"
 
 
-def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
+def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0):
     """delta_e of the rigid plant's PAPER_FLYING runs (eq. 60 on, the coarsest sub-steps)
-    re-flown to ``until`` s at the slowest rate and at the slowest rate whose climb is smooth."""
+    re-flown to ``until`` s (at most the runs' duration) at the slowest rate and at the slowest
+    rate whose climb is smooth; None if the table has no such run."""
     from hfv_control.simulator import simulate
 
     from .spec import expand, plant_of, scenario_of
@@ -284,6 +287,8 @@ def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
     c = columns(table)
     labels = np.array([_gain_label(c, i) for i in range(len(c["run_id"]))])
     sel = (c["plant"] == "rigid") & (labels == PAPER_FLYING) & (c["uncertainty.amplitude"].astype(float) > 0)
+    if not sel.any():
+        return None
     sel &= c["substeps"].astype(float) == np.min(c["substeps"][sel].astype(float))
     rates = c["rate"][sel].astype(float)
     smooth = rates[_smooth(c)[sel]]
@@ -293,7 +298,8 @@ def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0) -> Path:
     fig, ax = plt.subplots(figsize=(11, 4))
     for rate in picked:
         run = runs[ids[rate]]
-        res = simulate(scenario_of(spec, run), plant_params=plant_of(run), duration=until)
+        scenario = scenario_of(spec, run)
+        res = simulate(scenario, plant_params=plant_of(run), duration=min(until, scenario.duration))
         t = np.arange(len(res.command["altitude"])) * res.dt
         ax.plot(t, np.degrees(res.command["altitude"]), lw=0.6, label=f"{rate:g} Hz")
     ax.axhline(20.0, color="k", lw=0.6, ls=":")
@@ -428,12 +434,13 @@ def noise(table, spec: Spec, out: Path) -> list:
                 med.append(np.median(v) if v.size else np.nan)
                 lo.append(np.min(v) if v.size else np.nan)
                 hi.append(np.max(v) if v.size else np.nan)
-                frac.append(np.mean(c["bounded"][sel]))
+                frac.append(np.mean(c["bounded"][sel]) if sel.any() else math.nan)
             med, lo, hi = map(np.array, (med, lo, hi))
             ax.errorbar(x + 0.06 * (j - 0.5), med, yerr=[med - lo, hi - med], marker="o", capsize=3,
                         label=f"{law} (bounded: {', '.join(f'{100 * f:.0f}%' for f in frac)})")
         ax.set_xticks(x, [f"{lev:g}" for lev in levels])
-        ax.set_yscale("log")
+        if (c[metric][c["bounded"]].astype(float) > 0).any():
+            ax.set_yscale("log")
         ax.set_xlabel("sensor errors (x TYPICAL_ERRORS)")
         ax.set_title(title, fontsize=9)
         ax.grid(alpha=0.3)
