@@ -183,7 +183,7 @@ def test_chattering_counts_a_phase_as_the_score_does():
 def test_each_question_study_loads_and_a_slice_flies(tmp_path, study):
     spec = load_spec(study)
     runs = list(expand(spec))
-    assert len(runs) == {"sampling": 96, "flex_sweep": 105, "noise": 32}[study]
+    assert len(runs) == {"sampling": 96, "flex_sweep": 210, "noise": 32}[study]
     short = parse_spec({**spec.raw, "duration": 1.5}, study)
     pick = [r for r in expand(short) if r["run_id"] in (0, len(runs) - 1)]
     rows = run_rows(short, pick, short.engine)

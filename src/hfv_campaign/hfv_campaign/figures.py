@@ -200,10 +200,11 @@ def _save(fig, path: Path, rect=None) -> Path:
 
 
 #: a run whose delta_e varies faster than this (rad/s of total variation, in either phase)
-#: oscillates: smooth runs of the paper scenario give 0.003 (0-50 s) and 0.014-0.016 rad/s
-#: (50-100 s, eq. 60), runs with an unstable bending mode or sampling chatter 0.1-20
+#: oscillates: smooth runs of the paper scenario give 0.003 (0-50 s) and, under eq. 60
+#: (50-100 s), 0.014-0.016 rad/s with the model's rates and 0.28-0.36 with the measured ones
+#: (their estimator's activity); runs with an unstable bending mode or sampling chatter 0.5-30
 #: (studies flex_sweep, sampling)
-SMOOTH_TV_PER_S = 0.05
+SMOOTH_TV_PER_S = 0.5
 
 
 def _gain_label(c: dict, i: int) -> str:
@@ -319,38 +320,36 @@ def _smooth(c: dict) -> np.ndarray:
     return c["bounded"].astype(bool) & np.all(tv < SMOOTH_TV_PER_S, axis=0)
 
 
-def flex_limits(psi_values, omega2_values) -> dict:
+def flex_limits(psi_values, omega2_values, reading: str | None = None) -> dict:
     """Per (psi_scale, omega2_scale): the largest HB K_h (mu_h at its default) and mu_h (K_h at
-    its default) at which the sampled closed loop at trim is stable (hfv_control.stability)."""
+    its default) at which the sampled closed loop at trim is stable (hfv_control.stability),
+    HB's rates read as ``reading`` (None: its default)."""
     from hfv_control.stability import largest_stable_gain
     from hfv_plant.params import load_params
 
+    gains = {"derivatives": reading} if reading else {}
     out = {}
     for psi in psi_values:
         for om in omega2_values:
             p = load_params().scaled_flexible(psi, om)
-            out[psi, om] = {g: largest_stable_gain(g, plant_params=p) for g in ("K_h", "mu_h")}
+            out[psi, om] = {g: largest_stable_gain(g, plant_params=p, altitude_gains=gains) for g in ("K_h", "mu_h")}
     return out
 
 
-def flex_sweep(table, spec: Spec, out: Path) -> list:
-    """Four maps over (psi_scale, omega2_scale): the sampled-loop K_h and mu_h limits, the
-    largest K_h of the flown grid below which every run flies smoothly (``_smooth``), and HB
-    minus TBC in uncertain-phase altitude RMS at the default gains; the numbers also to
-    flex_sweep_limits.json."""
-    import json
+def _reading(c: dict, law: str) -> np.ndarray:
+    """The rates' reading of each row's ``law`` altitude law (None where not varied)."""
+    col = c.get(f"gains.altitude.{law}.derivatives")
+    return col if col is not None else np.full(len(c["run_id"]), None, dtype=object)
 
-    from hfv_control.laws.base import law_class
 
-    c = columns(table)
-    psi_v = sorted(set(c["plant.psi_scale"].astype(float)))
-    om_v = sorted(set(c["plant.omega2_scale"].astype(float)))
+def _flex_cells(c: dict, reading, psi_v, om_v, K_default: float) -> dict:
+    """Per cell, for one reading: the sampled-loop limits, the largest flown K_h at and below
+    which every run is smooth, and HB (K_h default) and TBC's uncertain-phase altitude RMS."""
     k_col = "gains.altitude.hb.K_h"
-    K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
-    limits = flex_limits(psi_v, om_v)
-    grid = sorted(set(c[k_col][c["altitude_law"] == "hb"].astype(float)))
+    limits = flex_limits(psi_v, om_v, reading)
     smooth = _smooth(c)
-    hb, tbc = c["altitude_law"] == "hb", c["altitude_law"] == "tbc"
+    hb = (c["altitude_law"] == "hb") & (_reading(c, "hb") == reading)
+    tbc = (c["altitude_law"] == "tbc") & (_reading(c, "tbc") == reading)
     bounded = c["bounded"].astype(bool)
     cells = {}
     for psi in psi_v:
@@ -370,44 +369,67 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
             d_ok = bool(smooth[at_default].all() and smooth[tbc & at].all() and at_default.any() and (tbc & at).any())
             cells[psi, om] = {**limits[psi, om], "K_h_flown": flown if Ks.size else math.nan, "hb_rms": h_hb,
                               "tbc_rms": h_tbc, "hb_minus_tbc": h_hb - h_tbc, "both_smooth": d_ok}
-    fig, axes = plt.subplots(2, 2, figsize=(12, 9.5))
-    maps = (("K_h", "sampled loop at trim: largest stable K_h (mu_h 1.5)", "viridis"),
-            ("mu_h", "sampled loop at trim: largest stable mu_h (K_h 3)", "viridis"),
-            ("K_h_flown", f"flown (eq. 60), K_h in {', '.join(f'{k:g}' for k in grid)}: the largest\n"
-                          f"at and below which every run is bounded and smooth (TV < {SMOOTH_TV_PER_S:g} rad/s)",
-             "viridis"),
-            ("hb_minus_tbc", f"HB (defaults, K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft)\n"
-                             "* = a law not smooth; 'TBC left': it left the envelope", "RdBu_r"))
-    for ax, (key, title, cmap) in zip(axes.ravel(), maps):
-        v = np.array([[cells[psi, om][key] for psi in psi_v] for om in om_v], dtype=float)
-        shown = np.where(np.isfinite(v), v, np.nan)
-        lim = (np.nanmax(np.abs(shown)) if np.isfinite(shown).any() else 1.0) if key == "hb_minus_tbc" else None
-        im = ax.imshow(shown, origin="lower", cmap=cmap, aspect="auto",
-                       **({"vmin": -lim, "vmax": lim} if lim else {}))
-        for i, om in enumerate(om_v):
-            for j, psi in enumerate(psi_v):
-                val = cells[psi, om][key]
-                txt = ">1000" if val == math.inf else f"{val:.3g}"
-                if val == 0:
-                    txt = "<0.1" if key in ("K_h", "mu_h") else f"<{grid[0]:g}"
-                if key == "hb_minus_tbc" and not math.isfinite(val):
-                    gone = [law for law in ("hb", "tbc") if math.isnan(cells[psi, om][f"{law}_rms"])]
-                    txt = "both left" if len(gone) == 2 else f"{gone[0].upper()} left"
-                if key == "hb_minus_tbc" and not cells[psi, om]["both_smooth"]:
-                    txt += "*"
-                ax.text(j, i, txt, ha="center", va="center", fontsize=8, color="w" if key != "hb_minus_tbc" else "k")
-        ax.set_xticks(range(len(psi_v)), [f"{x:g}" for x in psi_v])
-        ax.set_yticks(range(len(om_v)), [f"{x:g}" for x in om_v])
-        ax.set_xlabel("psi_scale (both couplings psi_i)")
-        ax.set_ylabel("omega2_scale")
-        ax.set_title(title, fontsize=9)
-        fig.colorbar(im, ax=ax)
+    return cells
+
+
+def flex_sweep(table, spec: Spec, out: Path) -> list:
+    """Per rates' reading flown (a row of maps each) four maps over (psi_scale, omega2_scale):
+    the sampled-loop K_h and mu_h limits, the largest K_h of the flown grid at and below which
+    every run flies smoothly (``_smooth``), and HB minus TBC in uncertain-phase altitude RMS at
+    the default gains; the numbers also to flex_sweep_limits.json."""
+    import json
+
+    from hfv_control.laws.base import law_class
+
+    c = columns(table)
+    psi_v = sorted(set(c["plant.psi_scale"].astype(float)))
+    om_v = sorted(set(c["plant.omega2_scale"].astype(float)))
+    K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
+    mu_default = float(law_class("altitude", "hb").GAINS["mu_h"].default)
+    grid = sorted(set(c["gains.altitude.hb.K_h"][c["altitude_law"] == "hb"].astype(float)))
+    readings = list(dict.fromkeys(_reading(c, "hb")))
+    fig, axes = plt.subplots(len(readings), 4, figsize=(22, 5 * len(readings)), squeeze=False)
+    records = []
+    for row, reading in enumerate(readings):
+        cells = _flex_cells(c, reading, psi_v, om_v, K_default)
+        rates = f"{reading} rates" if reading else "default rates"
+        maps = (("K_h", f"{rates}: sampled loop at trim,\nlargest stable K_h (mu_h {mu_default:g})", "viridis"),
+                ("mu_h", f"{rates}: sampled loop at trim,\nlargest stable mu_h (K_h {K_default:g})", "viridis"),
+                ("K_h_flown", f"{rates}, flown (eq. 60), K_h in {', '.join(f'{k:g}' for k in grid)}:\n"
+                              f"largest at and below which all are bounded, TV < {SMOOTH_TV_PER_S:g} rad/s", "viridis"),
+                ("hb_minus_tbc", f"{rates}: HB (K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft)\n"
+                                 "* = a law not smooth; 'X left': X left the envelope", "RdBu_r"))
+        for ax, (key, title, cmap) in zip(axes[row], maps):
+            v = np.array([[cells[psi, om][key] for psi in psi_v] for om in om_v], dtype=float)
+            shown = np.where(np.isfinite(v), v, np.nan)
+            lim = (np.nanmax(np.abs(shown)) if np.isfinite(shown).any() else 1.0) if key == "hb_minus_tbc" else None
+            im = ax.imshow(shown, origin="lower", cmap=cmap, aspect="auto",
+                           **({"vmin": -lim, "vmax": lim} if lim else {}))
+            for i, om in enumerate(om_v):
+                for j, psi in enumerate(psi_v):
+                    val = cells[psi, om][key]
+                    txt = ">1000" if val == math.inf else f"{val:.3g}"
+                    if val == 0:
+                        txt = "<0.1" if key in ("K_h", "mu_h") else f"<{grid[0]:g}"
+                    if key == "hb_minus_tbc" and not math.isfinite(val):
+                        gone = [law for law in ("hb", "tbc") if math.isnan(cells[psi, om][f"{law}_rms"])]
+                        txt = "both left" if len(gone) == 2 else f"{gone[0].upper()} left"
+                    if key == "hb_minus_tbc" and not cells[psi, om]["both_smooth"]:
+                        txt += "*"
+                    ax.text(j, i, txt, ha="center", va="center", fontsize=8,
+                            color="w" if key != "hb_minus_tbc" else "k")
+            ax.set_xticks(range(len(psi_v)), [f"{x:g}" for x in psi_v])
+            ax.set_yticks(range(len(om_v)), [f"{x:g}" for x in om_v])
+            ax.set_xlabel("psi_scale (both couplings psi_i)")
+            ax.set_ylabel("omega2_scale")
+            ax.set_title(title, fontsize=9)
+            fig.colorbar(im, ax=ax)
+        records += [{"reading": reading, "psi_scale": psi, "omega2_scale": om,
+                     **{k: (None if v == math.inf else v) for k, v in cell.items()}} for (psi, om), cell in cells.items()]
     fig.suptitle(f"{spec.name}: placeholder flexible data scaled; shipped data at (1, 1)", fontsize=10)
     path = _save(fig, out / "flex_sweep.png")
     data = out / "flex_sweep_limits.json"
-    data.write_text(json.dumps([{"psi_scale": psi, "omega2_scale": om, **{k: (None if v == math.inf else v)
-                                                                         for k, v in cell.items()}}
-                                for (psi, om), cell in cells.items()], indent=1))
+    data.write_text(json.dumps(records, indent=1))
     return [path, data]
 
 
