@@ -13,7 +13,7 @@ from hfv_campaign.figures import draw
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, plant_of, scenario_of
 from hfv_control.scoring import chattering, score_result
 from hfv_control.simulator import simulate
-from hfv_control.stability import closed_loop_modes
+from hfv_control.stability import closed_loop_modes, largest_stable_gain, max_real
 from hfv_plant.linearize import linearize
 from hfv_plant.params import ModelDataError, load_params
 from hfv_plant.sensors import TYPICAL_ERRORS
@@ -96,6 +96,20 @@ def test_coupled_modes_follow_the_inertia_matrix(psi, om):
     for wi in w:
         assert np.min(np.abs(np.abs(poles) / wi - 1)) < 0.01
     assert np.max(np.abs(w / [q.omega1, q.omega2] - 1)) > 0.03   # the coupling moves them more than the tolerance
+
+
+def test_largest_stable_gain_brackets_the_crossing():
+    """The returned K_h is stable and 1 % more is not (max Re s of the sampled loop, computed
+    again here); a loop stable over the whole range (rigid plant, model rates) gives inf, one
+    unstable at its lowest value gives 0."""
+    p = load_params()
+    K = largest_stable_gain("K_h", low=0.5, high=50.0, plant_params=p)
+    assert 0.5 < K < 50.0
+    assert max_real(closed_loop_modes(altitude_gains={"K_h": K}, plant_params=p)) < 0
+    assert max_real(closed_loop_modes(altitude_gains={"K_h": K * 1.0101}, plant_params=p)) >= 0
+    assert largest_stable_gain("K_h", low=1.0, high=5.0, plant_params=p.rigid(),
+                               altitude_gains={"derivatives": "model"}) == math.inf
+    assert largest_stable_gain("K_h", low=1.0, high=5.0, plant_params=p.scaled_flexible(2.0)) == 0.0
 
 
 def test_plant_of_applies_the_scales_and_the_batch_flies_them():
