@@ -387,7 +387,7 @@ def flex_sweep(table, spec: Spec, out: Path) -> list:
     K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
     mu_default = float(law_class("altitude", "hb").GAINS["mu_h"].default)
     grid = sorted(set(c["gains.altitude.hb.K_h"][c["altitude_law"] == "hb"].astype(float)))
-    readings = list(dict.fromkeys(_reading(c, "hb")))
+    readings = list(dict.fromkeys(_reading(c, "hb")[c["altitude_law"] == "hb"]))
     fig, axes = plt.subplots(len(readings), 4, figsize=(22, 5 * len(readings)), squeeze=False)
     records = []
     for row, reading in enumerate(readings):
