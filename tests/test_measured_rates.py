@@ -167,3 +167,57 @@ def test_sensor_noise_comes_from_the_scenario_and_reproduces_from_its_seed():
     with pytest.raises(ScenarioError, match="seed"):
         parse_scenario(dict(base, sensors={"seed": -1}))
     assert SensorConfig(TYPICAL_ERRORS).scaled(0.0).exact
+
+
+def test_state_message_carries_the_readings_in_sensor_order(tmp_path):
+    """contract.SENSED_FIELDS names hfv_plant.sensors.SENSORS in order; a run's bag holds each
+    state's readings, and the controller's conversion gives back the plant's Measurement."""
+    from hfv_control.controller_node import plant_state
+    from hfv_plant.sensors import SENSORS
+    from hfv_runtime.contract import SENSED_FIELDS
+    from hfv_tools.bag_io import open_bag
+    from hfv_tools.sim_bag import write_bag
+
+    assert len(SENSED_FIELDS) == len(SENSORS) and SENSED_FIELDS[3] == "sensed_pitch_acceleration"
+    sc = dataclasses.replace(SC, sensors=SensorConfig(TYPICAL_ERRORS, seed=2))
+    res = simulate(sc, duration=0.2)
+    write_bag(res, tmp_path / "run")
+    with open_bag(tmp_path / "run") as bag:
+        read = bag.field_reader("/hfv/state", ("step",) + SENSED_FIELDS).read
+        rows = [read(data) for _, _, data in bag.raw(["/hfv/state"])]
+    assert np.array_equal(np.array([r[1:] for r in rows]), res.sensed) and not np.array_equal(res.sensed[:, 5], res.x[:, 0])
+
+    from types import SimpleNamespace
+    from hfv_runtime.contract import STATE_X_FIELDS
+    k, g = 3, default_params().g
+    msg = SimpleNamespace(step=k, **dict(zip(STATE_X_FIELDS, res.x[k])), angle_of_attack=res.alpha[k],
+                          dynamic_pressure=res.qbar[k], uncertainty_factor=res.factor[k],
+                          throttle_applied=res.Phi_applied[k], elevator_applied=res.de_applied[k],
+                          **dict(zip(SENSED_FIELDS, res.sensed[k])))
+    m = plant_state(msg, res.dt, g).measurement
+    assert tuple(m[:9]) == tuple(res.sensed[k]) and m == measurement(res.sensed[k], g)
+
+
+def test_a_bad_reading_is_rejected_after_the_state_checks():
+    """channel.check_input: the state's own fields first (a foreign State with V = -1 and no
+    readings is out_of_range, as before State carried them), then the readings: a zero
+    airspeed reading has no gamma_dot (NaN, not a ZeroDivisionError in the controller)."""
+    from hfv_control.channel import check_input
+    s = PlantState(3, 0.03, 7846.4, 85000.0, 0.0, 0.03, 0.0, 1.0, 0.0, 1.0, 0.0, 0.03, 2000.0, 1.0, 0.2, 0.1)
+    zero = measurement((0.0,) * 9, default_params().g)
+    assert math.isnan(zero.gamma_dot)
+    assert check_input(s._replace(measurement=zero)) == ("non_finite", "measurement.gamma_dot = nan")
+    assert check_input(s._replace(V=-1.0, measurement=zero)) == ("out_of_range", "V = -1.0 <= 0")
+    assert check_input(s._replace(measurement=zero._replace(V=7846.4, gamma_dot=0.0))) == ("", "")
+
+
+def test_every_law_reads_the_sensed_state():
+    """With noise on the airspeed reading only, the velocity law's (and the model reading's)
+    commands change; noise-free, the sensed state is the state itself (same commands)."""
+    noisy = dataclasses.replace(SC, sensors=SensorConfig({"V": {"noise": 1.0}}, seed=4))
+    g = {"altitude": {"hb": {"derivatives": "model"}}}
+    a, clean = simulate(noisy, duration=1.0, gains=g), simulate(SC, duration=1.0, gains=g)
+    assert np.abs(a.command["velocity"] - clean.command["velocity"]).max() > 1e-4
+    assert np.abs(a.command["altitude"] - clean.command["altitude"]).max() > 0
+    pinned = simulate(dataclasses.replace(SC, sensors=SensorConfig({"V": {"noise": 0.0}})), duration=1.0, gains=g)
+    np.testing.assert_array_equal(pinned.command["velocity"], clean.command["velocity"])

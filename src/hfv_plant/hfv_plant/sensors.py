@@ -90,11 +90,14 @@ def specific_force(T, D, L, alpha, m: float):
 
 
 def flight_path_rates(a_x, a_n, alpha, gamma, V, g: float):
-    """(V_dot, gamma_dot) of eqs. 1 and 3 from the specific force, alpha, gamma and V."""
+    """(V_dot, gamma_dot) of eqs. 1 and 3 from the specific force, alpha, gamma and V
+    (gamma_dot NaN at a reading V = 0, as numpy gives a non-finite value: a bad reading is
+    rejected by its reader, hfv_control.channel.check_input, not raised here)."""
     xp = _lib(alpha)
     sa, ca = xp.sin(alpha), xp.cos(alpha)
+    num = a_x * sa + a_n * ca - g * xp.cos(gamma)
     return (a_x * ca - a_n * sa - g * xp.sin(gamma),
-            (a_x * sa + a_n * ca - g * xp.cos(gamma)) / V)
+            math.nan if isinstance(V, (float, int)) and V == 0 else num / V)
 
 
 def true_readings(x, u, c, p: ModelParams, eqs=SCALAR_EQUATIONS) -> tuple:
@@ -194,6 +197,15 @@ class Sensors:
             self._bias[name] = float(bias) if self.shape == () else bias
             if e.noise:
                 self._noisy.append((name, rng, e.noise))
+
+    def offsets(self, steps: int) -> dict:
+        """name -> (bias, noise of the next ``steps`` samples: (steps,) + shape, or None): the
+        errors that ``steps`` calls of ``measure`` would add, drawn alike (a block of draws
+        from a stream equals as many single draws), for the batched engine."""
+        out = {name: (b, None) for name, b in self._bias.items()}
+        for name, rng, sd in self._noisy:
+            out[name] = (out[name][0], sd * rng.standard_normal((steps,) + self.shape))
+        return out
 
     def measure(self, true, g: float) -> Measurement:
         if not self._bias and not self._noisy:

@@ -40,6 +40,9 @@ Readings of the printed text that are ours (each is also a gain/option of the la
   kappa_h, eta_h, rho_h); K_h = 3 and mu_h = 1.5 replace 50 and 7, which excite the
   flexible modes of this plant (gain set "paper" keeps them all; docs/controllers.md).
 * ``flight_path_error`` reports e_h of the regulated output, y - gamma_d.
+* Every law reads x_k as the sensors give it (``base.sensed_state``: PlantState.measurement
+  when the state carries one; noise-free, the state itself bit for bit), whatever its reading
+  of the rates.
 * FWNN structure (both laws): ``N`` rules (the paper's 10) on the ``centres`` layout
   (fwnn.LAYOUTS; default the lattice, ``random`` drawn from ``centre_seed``), dilation from
   the layout's spacing (fwnn.overlap_dilation). Structural: a batched law has one of each.
@@ -53,7 +56,7 @@ from hfv_plant.backend import SCALAR
 from ..differentiator import Differentiator, Notch
 from ..fwnn import FWNN, LAYOUTS, centre_layout
 from ..nominal import NominalModel
-from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law
+from .base import ControlLaw, Gain, PlantState, ReferenceSample, register_law, sensed_state
 
 DEG = math.pi / 180.0
 SQRT2 = math.sqrt(2.0)
@@ -155,9 +158,10 @@ class HBVelocity(CrossInput, ControlLaw):
         self.cross = math.nan
 
     def _terms(self, s: PlantState, r: ReferenceSample):
-        Vt = s.V - r.V
-        psq = self.net.psi_sq((s.V,))
-        a, b = self.model.velocity_affine(s.V, s.h, s.gamma, s.alpha, self._cross_value(s.delta_e_applied))
+        x = sensed_state(s)
+        Vt = x.V - r.V
+        psq = self.net.psi_sq((x.V,))
+        a, b = self.model.velocity_affine(x.V, x.h, x.gamma, x.alpha, self._cross_value(s.delta_e_applied))
         return Vt, psq, a, b
 
     def _pseudo(self, Vt, psq, r):
@@ -195,14 +199,15 @@ class AltitudeGeometry:
         self.arg_limit = xp.sin(gamma_d_max)
 
     def evaluate(self, s: PlantState, r: ReferenceSample, Phi: float):
-        """(d, k, y, y1, y2, y3_at_de0, b, gd) at x_k, r_k, with the throttle ``Phi``."""
-        m = self.model
-        d = m.altitude_derivatives(s.V, s.h, s.gamma, s.alpha, s.Q, Phi, s.delta_e_applied)
-        k = m.synthetic_gain(s.V) if self.synthetic else 0.0
+        """(d, k, y, y1, y2, y3_at_de0, b, gd) at x_k (as sensed), r_k, with the throttle ``Phi``:
+        the rates the nominal model predicts."""
+        m, x = self.model, sensed_state(s)
+        d = m.altitude_derivatives(x.V, x.h, x.gamma, x.alpha, x.Q, Phi, s.delta_e_applied)
+        k = m.synthetic_gain(x.V) if self.synthetic else 0.0
         y1, y2, y3, b = m.output_derivatives(d, k)
-        gd = m.gamma_demand((s.h, d.h1, d.h2, d.h3), (s.V, d.V1, d.V2, d.V3),
+        gd = m.gamma_demand((x.h, d.h1, d.h2, d.h3), (x.V, d.V1, d.V2, d.V3),
                             (r.h, r.h_dot, r.h_ddot, r.h_dddot, r.h_ddddot), self.kappa, self.arg_limit, m.xp)
-        return d, k, s.gamma - k * s.Q, y1, y2, y3, b, gd
+        return d, k, x.gamma - k * x.Q, y1, y2, y3, b, gd
 
 
 #: the readings of an altitude law's rates (gain ``derivatives``)
@@ -226,9 +231,21 @@ def rate_gains(notch_zeta: float) -> dict:
     }
 
 
+#: the two notches' state attributes
+NOTCH_STATES = (("n1_1", "n1_2"), ("n2_1", "n2_2"))
+
+
 def rate_states(observers: tuple) -> tuple:
     """The STATE attributes of ``MeasuredRates`` with ``observers`` (keys of OBSERVED)."""
-    return tuple(f"obs_{o}{j}" for o in observers for j in range(MAX_ORDER)) + ("n1_1", "n1_2", "n2_1", "n2_2")
+    return tuple(f"obs_{o}{j}" for o in observers for j in range(MAX_ORDER)) + NOTCH_STATES[0] + NOTCH_STATES[1]
+
+
+def _seeded(xp, state: tuple, seed, *args) -> tuple:
+    """``state``, or where it is NaN (a law not yet started) ``seed(*args)``: checked on the
+    first entry, so a running law pays one isnan (all entries of a filter start together)."""
+    if not xp.any(xp.isnan(state[0])):
+        return state
+    return tuple([xp.where(xp.isnan(a), b, a) for a, b in zip(state, seed(*args))])
 
 
 def _batch_value(law, name: str) -> float:
@@ -299,9 +316,8 @@ class MeasuredRates:
         xp = self.xp
         y1 = m.gamma_dot - k * m.Q_dot
         states = []
-        for i, nf in enumerate(self._notches, 1):
-            st = (getattr(self, f"n{i}_1"), getattr(self, f"n{i}_2"))
-            st = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(st, nf.seed(y1)))
+        for nf, names in zip(self._notches, NOTCH_STATES):
+            st = _seeded(xp, tuple([getattr(self, n) for n in names]), nf.seed, y1)
             st, y1 = nf.update(st, y1)
             states.append(st)
         self._notch_states = states
@@ -314,16 +330,15 @@ class MeasuredRates:
         xp, obs = self.xp, self._obs
         post = {}
         for o, (y, derivs) in inputs.items():
-            prior = tuple(getattr(self, n) for n in self._obs_names[o])
-            prior = tuple(xp.where(xp.isnan(a), b, a) for a, b in zip(prior, obs.seed(y, derivs)))
+            prior = _seeded(xp, tuple([getattr(self, n) for n in self._obs_names[o]]), obs.seed, y, derivs)
             post[o] = obs.correct(prior, y)
         self._posts = post
         return post
 
     def _set_notches(self) -> None:
-        for i, st in enumerate(self._notch_states, 1):
-            setattr(self, f"n{i}_1", st[0])
-            setattr(self, f"n{i}_2", st[1])
+        for st, (a, b) in zip(self._notch_states, NOTCH_STATES):
+            setattr(self, a, st[0])
+            setattr(self, b, st[1])
 
     def _seed_rates(self, s: PlantState, Phi) -> None:
         """Bumpless start: this step's priors and notch states as the first step would seed them."""
@@ -414,7 +429,8 @@ class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
         Phi = self._cross_value(s.Phi_applied)
         if not self._measured:
             d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, Phi)
-            return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((s.gamma, s.theta, s.Q))
+            x = sensed_state(s)
+            return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((x.gamma, x.theta, x.Q))
         m = self._sensed(s)
         d, k = self._model_at(m, Phi, s.delta_e_applied)
         inputs = self._rate_inputs(m, d, k)
