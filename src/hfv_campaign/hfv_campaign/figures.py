@@ -1,6 +1,7 @@
 """Figures of a campaign's table (PNG, matplotlib Agg): robustness distributions, stability maps."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib
@@ -189,9 +190,307 @@ def fwnn_size(table, spec: Spec, out: Path) -> list:
     return [path]
 
 
+# --- the open questions of issue 13 (studies sampling, flex_sweep, noise; docs/questions.md) ---
+
+def _save(fig, path: Path, rect=None) -> Path:
+    fig.tight_layout(**({"rect": rect} if rect else {}))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+#: a run whose delta_e varies faster than this (rad/s of total variation, in either phase)
+#: oscillates: smooth runs of the paper scenario give 0.003 (0-50 s) and, under eq. 60
+#: (50-100 s), 0.014-0.016 rad/s with the model's rates and 0.28-0.36 with the measured ones
+#: (their estimator's activity); runs with an unstable bending mode or sampling chatter 0.5-30
+#: (studies flex_sweep, sampling)
+SMOOTH_TV_PER_S = 0.5
+
+
+def _gain_label(c: dict, i: int) -> str:
+    """The altitude law, its gain set (or 'defaults') and, where the spec varies it, its rates' reading."""
+    law = c["altitude_law"][i]
+    name = c.get(f"gains.altitude.{law}.gain_set", [None] * (i + 1))[i]
+    reading = c.get(f"gains.altitude.{law}.derivatives", [None] * (i + 1))[i]
+    return f"{law} {name or 'defaults'}" + (f" ({reading} rates)" if reading else "")
+
+
+def sampling(table, spec: Spec, out: Path) -> list:
+    """delta_e's chattering and the altitude error against the control rate, per gain set,
+    plant and eq. 60 off/on, both phases; the 100 Hz runs with finer plant sub-steps as
+    hollow markers; runs that left the envelope listed instead of drawn."""
+    c = columns(table)
+    n = len(c["run_id"])
+    labels = [_gain_label(c, i) for i in range(n)]
+    amp = c["uncertainty.amplitude"].astype(float)
+    rate, sub = c["rate"].astype(float), c["substeps"].astype(float)
+    panels = (("elevator_tv_per_s", "TV of delta_e per second (rad/s)"),
+              ("elevator_hf_rms", "RMS of delta_e above 10 Hz (rad)"),
+              ("altitude_rms", "RMS |h - h_ref| (ft)"))
+    fig, axes = plt.subplots(2, 3, figsize=(16, 8.5), squeeze=False)
+    curves = sorted({(labels[i], c["plant"][i], amp[i]) for i in range(n)})
+    colours = {k: f"C{j}" for j, k in enumerate(sorted({(lab, pl) for lab, pl, _ in curves}))}
+    departed = []
+    for (lab, plant, a) in curves:
+        sel = np.array([labels[i] == lab for i in range(n)]) & (c["plant"] == plant) & (amp == a)
+        base = sel & (sub == np.min(sub[sel]))
+        ok = base & c["bounded"]
+        if (base & ~c["bounded"]).any():
+            t = c["departure_time"][base & ~c["bounded"]].astype(float)
+            departed.append(f"{lab}, {plant} plant, eq. 60 {'on' if a else 'off'}: left the envelope at "
+                            f"{int(np.sum(base & ~c['bounded']))} of {int(base.sum())} rates "
+                            f"(t = {np.nanmin(t):.2f}-{np.nanmax(t):.2f} s)")
+        fine = sel & (sub > np.min(sub[sel])) & c["bounded"]
+        order = np.argsort(rate[ok])
+        for row, phase in enumerate(("nominal", "uncertain")):
+            for col, (metric, title) in enumerate(panels):
+                ax = axes[row, col]
+                y = c[f"{metric}_{phase}"].astype(float)
+                if ok.any():
+                    ax.plot(rate[ok][order], np.maximum(y[ok][order], 1e-12), marker="o", color=colours[lab, plant],
+                            ls="-" if a else "--", label=f"{lab}, {plant}, eq. 60 {'on' if a else 'off'}")
+                    if np.isfinite(y[ok]).any():
+                        ax.set_yscale("log")
+                if fine.any():
+                    ax.scatter(rate[fine], np.maximum(y[fine], 1e-12), s=120, facecolor="none",
+                               edgecolor=colours[lab, plant], zorder=3)
+                ax.set_xscale("log")
+                ax.set_title(f"{'0-50 s (climb, nominal)' if phase == 'nominal' else '50-100 s (eq. 60 phase)'}: "
+                             f"{title}", fontsize=9)
+                ax.set_xticks(sorted(set(rate)), [f"{r:g}" for r in sorted(set(rate))])
+                ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+                ax.grid(alpha=0.3)
+                if row == 1:
+                    ax.set_xlabel("control rate (Hz) = plant step rate")
+    axes[0, 0].axhline(SMOOTH_TV_PER_S, color="k", lw=0.6, ls=":")
+    axes[1, 0].axhline(SMOOTH_TV_PER_S, color="k", lw=0.6, ls=":")
+    axes[0, 2].legend(fontsize=7, loc="center right", title="solid: eq. 60 on, dashed: off", title_fontsize=7)
+    fig.suptitle(f"{spec.name}: bounded runs; hollow = 100 Hz control with the plant integrated in 20 sub-steps "
+                 f"(as finely as at 1000 Hz); dotted = {SMOOTH_TV_PER_S:g} rad/s", fontsize=9)
+    fig.text(0.01, 0.005, "\n".join(departed) if departed else "every run bounded", fontsize=7, va="bottom")
+    path = _save(fig, out / "sampling.png", rect=(0, 0.015 * (len(departed) + 1), 1, 0.97))
+    trace = sampling_trace(table, spec, out)
+    return [path] + ([trace] if trace else [])
+
+
+#: the reading of the paper's gains that flies on the rigid plant (docs/controllers.md)
+PAPER_FLYING = "hb paper_synthetic (model rates)"
+
+
+def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0):
+    """delta_e of the rigid plant's PAPER_FLYING runs (eq. 60 on, the coarsest sub-steps)
+    re-flown to ``until`` s (at most the runs' duration) at the slowest rate and at the slowest
+    rate whose climb is smooth; None if the table has no such run."""
+    from hfv_control.simulator import simulate
+
+    from .spec import expand, plant_of, scenario_of
+
+    c = columns(table)
+    labels = np.array([_gain_label(c, i) for i in range(len(c["run_id"]))])
+    sel = (c["plant"] == "rigid") & (labels == PAPER_FLYING) & (c["uncertainty.amplitude"].astype(float) > 0)
+    if not sel.any():
+        return None
+    sel &= c["substeps"].astype(float) == np.min(c["substeps"][sel].astype(float))
+    rates = c["rate"][sel].astype(float)
+    smooth = rates[_smooth(c)[sel]]
+    picked = [float(np.min(rates))] + ([float(np.min(smooth))] if smooth.size else [])
+    ids = {float(r): int(i) for r, i in zip(rates, c["run_id"][sel])}
+    runs = {r["run_id"]: r for r in expand(spec) if r["run_id"] in {ids[x] for x in picked}}
+    fig, ax = plt.subplots(figsize=(11, 4))
+    for rate in picked:
+        run = runs[ids[rate]]
+        scenario = scenario_of(spec, run)
+        res = simulate(scenario, plant_params=plant_of(run), duration=min(until, scenario.duration))
+        t = np.arange(len(res.command["altitude"])) * res.dt
+        ax.plot(t, np.degrees(res.command["altitude"]), lw=0.6, label=f"{rate:g} Hz")
+    ax.axhline(20.0, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("delta_e as computed (deg); dotted: the 20 deg limit")
+    ax.set_title(f"{spec.name}: {PAPER_FLYING}, rigid plant, eq. 60 on", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    path = _save(fig, out / "sampling_trace.png")
+    return path
+
+
+def _smooth(c: dict) -> np.ndarray:
+    """Bounded, and delta_e's total variation per second below SMOOTH_TV_PER_S in both phases."""
+    tv = np.nan_to_num(np.vstack([c[f"elevator_tv_per_s_{p}"].astype(float) for p in ("nominal", "uncertain")]),
+                       nan=np.inf)
+    return c["bounded"].astype(bool) & np.all(tv < SMOOTH_TV_PER_S, axis=0)
+
+
+def flex_limits(psi_values, omega2_values, reading: str | None = None) -> dict:
+    """Per (psi_scale, omega2_scale): the largest HB K_h (mu_h at its default) and mu_h (K_h at
+    its default) at which the sampled closed loop at trim is stable (hfv_control.stability),
+    HB's rates read as ``reading`` (None: its default)."""
+    from hfv_control.stability import largest_stable_gain
+    from hfv_plant.params import load_params
+
+    gains = {"derivatives": reading} if reading else {}
+    out = {}
+    for psi in psi_values:
+        for om in omega2_values:
+            p = load_params().scaled_flexible(psi, om)
+            out[psi, om] = {g: largest_stable_gain(g, plant_params=p, altitude_gains=gains) for g in ("K_h", "mu_h")}
+    return out
+
+
+def _reading(c: dict, law: str) -> np.ndarray:
+    """The rates' reading of each row's ``law`` altitude law (None where not varied)."""
+    col = c.get(f"gains.altitude.{law}.derivatives")
+    return col if col is not None else np.full(len(c["run_id"]), None, dtype=object)
+
+
+def _flex_cells(c: dict, reading, psi_v, om_v, K_default: float) -> dict:
+    """Per cell, for one reading: the sampled-loop limits, the largest flown K_h at and below
+    which every run is smooth, and HB (K_h default) and TBC's uncertain-phase altitude RMS."""
+    k_col = "gains.altitude.hb.K_h"
+    limits = flex_limits(psi_v, om_v, reading)
+    smooth = _smooth(c)
+    hb = (c["altitude_law"] == "hb") & (_reading(c, "hb") == reading)
+    tbc = (c["altitude_law"] == "tbc") & (_reading(c, "tbc") == reading)
+    bounded = c["bounded"].astype(bool)
+    cells = {}
+    for psi in psi_v:
+        for om in om_v:
+            at = (c["plant.psi_scale"].astype(float) == psi) & (c["plant.omega2_scale"].astype(float) == om)
+            Ks = c[k_col][hb & at].astype(float)
+            ok = smooth[hb & at]
+            order = np.argsort(Ks)
+            flown = 0.0
+            for K, good in zip(Ks[order], ok[order]):
+                if not good:
+                    break
+                flown = float(K)
+            at_default = hb & at & (c[k_col].astype(float) == K_default)
+            h_hb, h_tbc = (float(np.mean(c["altitude_rms_uncertain"][sel].astype(float))) if (sel & bounded).any()
+                           else math.nan for sel in (at_default, tbc & at))
+            d_ok = bool(smooth[at_default].all() and smooth[tbc & at].all() and at_default.any() and (tbc & at).any())
+            cells[psi, om] = {**limits[psi, om], "K_h_flown": flown if Ks.size else math.nan, "hb_rms": h_hb,
+                              "tbc_rms": h_tbc, "hb_minus_tbc": h_hb - h_tbc, "both_smooth": d_ok}
+    return cells
+
+
+def flex_sweep(table, spec: Spec, out: Path) -> list:
+    """Per rates' reading flown (a row of maps each) four maps over (psi_scale, omega2_scale):
+    the sampled-loop K_h and mu_h limits, the largest K_h of the flown grid at and below which
+    every run flies smoothly (``_smooth``), and HB minus TBC in uncertain-phase altitude RMS at
+    the default gains; the numbers also to flex_sweep_limits.json."""
+    import json
+
+    from hfv_control.laws.base import law_class
+
+    c = columns(table)
+    psi_v = sorted(set(c["plant.psi_scale"].astype(float)))
+    om_v = sorted(set(c["plant.omega2_scale"].astype(float)))
+    K_default = float(law_class("altitude", "hb").GAINS["K_h"].default)
+    mu_default = float(law_class("altitude", "hb").GAINS["mu_h"].default)
+    grid = sorted(set(c["gains.altitude.hb.K_h"][c["altitude_law"] == "hb"].astype(float)))
+    readings = list(dict.fromkeys(_reading(c, "hb")[c["altitude_law"] == "hb"]))
+    fig, axes = plt.subplots(len(readings), 4, figsize=(22, 5 * len(readings)), squeeze=False)
+    records = []
+    for row, reading in enumerate(readings):
+        cells = _flex_cells(c, reading, psi_v, om_v, K_default)
+        rates = f"{reading} rates" if reading else "default rates"
+        maps = (("K_h", f"{rates}: sampled loop at trim,\nlargest stable K_h (mu_h {mu_default:g})", "viridis"),
+                ("mu_h", f"{rates}: sampled loop at trim,\nlargest stable mu_h (K_h {K_default:g})", "viridis"),
+                ("K_h_flown", f"{rates}, flown (eq. 60), K_h in {', '.join(f'{k:g}' for k in grid)}:\n"
+                              f"largest at and below which all are bounded, TV < {SMOOTH_TV_PER_S:g} rad/s", "viridis"),
+                ("hb_minus_tbc", f"{rates}: HB (K_h {K_default:g}) - TBC, RMS |h - h_ref| 50-100 s (ft)\n"
+                                 "* = a law not smooth; 'X left': X left the envelope", "RdBu_r"))
+        for ax, (key, title, cmap) in zip(axes[row], maps):
+            v = np.array([[cells[psi, om][key] for psi in psi_v] for om in om_v], dtype=float)
+            shown = np.where(np.isfinite(v), v, np.nan)
+            lim = (np.nanmax(np.abs(shown)) if np.isfinite(shown).any() else 1.0) if key == "hb_minus_tbc" else None
+            im = ax.imshow(shown, origin="lower", cmap=cmap, aspect="auto",
+                           **({"vmin": -lim, "vmax": lim} if lim else {}))
+            for i, om in enumerate(om_v):
+                for j, psi in enumerate(psi_v):
+                    val = cells[psi, om][key]
+                    txt = ">1000" if val == math.inf else f"{val:.3g}"
+                    if val == 0:
+                        txt = "<0.1" if key in ("K_h", "mu_h") else f"<{grid[0]:g}"
+                    if key == "hb_minus_tbc" and not math.isfinite(val):
+                        gone = [law for law in ("hb", "tbc") if math.isnan(cells[psi, om][f"{law}_rms"])]
+                        txt = "both left" if len(gone) == 2 else f"{gone[0].upper()} left"
+                    if key == "hb_minus_tbc" and not cells[psi, om]["both_smooth"]:
+                        txt += "*"
+                    ax.text(j, i, txt, ha="center", va="center", fontsize=8,
+                            color="w" if key != "hb_minus_tbc" else "k")
+            ax.set_xticks(range(len(psi_v)), [f"{x:g}" for x in psi_v])
+            ax.set_yticks(range(len(om_v)), [f"{x:g}" for x in om_v])
+            ax.set_xlabel("psi_scale (both couplings psi_i)")
+            ax.set_ylabel("omega2_scale")
+            ax.set_title(title, fontsize=9)
+            fig.colorbar(im, ax=ax)
+        records += [{"reading": reading, "psi_scale": psi, "omega2_scale": om,
+                     **{k: (None if v == math.inf else v) for k, v in cell.items()}} for (psi, om), cell in cells.items()]
+    fig.suptitle(f"{spec.name}: placeholder flexible data scaled; shipped data at (1, 1)", fontsize=10)
+    path = _save(fig, out / "flex_sweep.png")
+    data = out / "flex_sweep_limits.json"
+    data.write_text(json.dumps(records, indent=1))
+    return [path, data]
+
+
+def noise(table, spec: Spec, out: Path) -> list:
+    """Per law against the sensors' error level (x TYPICAL_ERRORS): the median over the seeds
+    of the uncertain-phase errors and delta_e's total variation per second (bars: min-max;
+    bounded runs), the fraction bounded, and HB - TBC per seed (paired, both bounded)."""
+    c = columns(table)
+    labels = np.array([_label(c, i) for i in range(len(c["run_id"]))])
+    laws = list(dict.fromkeys(labels))
+    level, seed = c["sensors.typical"].astype(float), c["sensors.seed"].astype(float)
+    levels = sorted(set(level))
+    x = np.arange(len(levels))
+    panels = (("altitude_rms_uncertain", "RMS |h - h_ref|, 50-100 s (ft)"),
+              ("velocity_rms_uncertain", "RMS |V - V_ref|, 50-100 s (ft/s)"),
+              ("elevator_tv_per_s_uncertain", "TV of delta_e per second, 50-100 s (rad/s)"))
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    for ax, (metric, title) in zip(axes.ravel(), panels):
+        for j, law in enumerate(laws):
+            med, lo, hi, frac = [], [], [], []
+            for lev in levels:
+                sel = (labels == law) & (level == lev)
+                v = c[metric][sel & c["bounded"]].astype(float)
+                med.append(np.median(v) if v.size else np.nan)
+                lo.append(np.min(v) if v.size else np.nan)
+                hi.append(np.max(v) if v.size else np.nan)
+                frac.append(np.mean(c["bounded"][sel]) if sel.any() else math.nan)
+            med, lo, hi = map(np.array, (med, lo, hi))
+            ax.errorbar(x + 0.06 * (j - 0.5), med, yerr=[med - lo, hi - med], marker="o", capsize=3,
+                        label=f"{law} (bounded: {', '.join(f'{100 * f:.0f}%' for f in frac)})")
+        ax.set_xticks(x, [f"{lev:g}" for lev in levels])
+        if (c[metric][c["bounded"]].astype(float) > 0).any():
+            ax.set_yscale("log")
+        ax.set_xlabel("sensor errors (x TYPICAL_ERRORS)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    ax = axes[1, 1]
+    if len(laws) == 2:
+        for lev_i, lev in enumerate(levels):
+            d = []
+            for sd in sorted(set(seed)):
+                pair = [(labels == law) & (level == lev) & (seed == sd) for law in laws]
+                if all(np.sum(p & c["bounded"]) == 1 for p in pair):
+                    d.append(float(c["altitude_rms_uncertain"][pair[0]][0] - c["altitude_rms_uncertain"][pair[1]][0]))
+            ax.scatter(np.full(len(d), lev_i), d, color="k", s=18)
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xticks(x, [f"{lev:g}" for lev in levels])
+        ax.set_xlabel("sensor errors (x TYPICAL_ERRORS)")
+        ax.set_title(f"{laws[0]} - {laws[1]}: RMS |h - h_ref|, 50-100 s (ft), per seed (both bounded)", fontsize=9)
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{spec.name}: median over {len(set(seed))} seeds of the sensors' streams (bars: min-max), "
+                 "bounded runs", fontsize=10)
+    path = _save(fig, out / "noise.png")
+    return [path]
+
+
 def draw(table, spec: Spec, out: Path) -> list:
-    """The spec's figures (``figures`` key): robustness, stability, fwnn_size or none."""
+    """The spec's figures (``figures`` key): robustness, stability, fwnn_size, sampling,
+    flex_sweep, noise or none."""
     if len(table) == 0 or spec.figures == "none":
         return []
-    return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size}[spec.figures](
-        table, spec, Path(out))
+    return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size, "sampling": sampling,
+            "flex_sweep": flex_sweep, "noise": noise}[spec.figures](table, spec, Path(out))
