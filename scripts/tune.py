@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tune one law by the common protocol (hfv_control.tuning): a shim."""
+"""Tune both laws by the common protocol (hfv_campaign.tune): a shim."""
 import sys
 from pathlib import Path
 
@@ -8,7 +8,7 @@ import _bootstrap  # noqa: E402
 
 _bootstrap.ensure()  # set up ros2_ws/ if needed and run inside it
 
-from hfv_control.tune_cli import main  # noqa: E402
+from hfv_campaign.tune_cli import main  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))

@@ -36,7 +36,8 @@ from .spec import ENGINES, Spec, scenario_of
 SCORE_COLUMNS = (
     "velocity_rms_nominal", "velocity_rms_uncertain", "altitude_rms_nominal", "altitude_rms_uncertain",
     "velocity_max_nominal", "velocity_max_uncertain", "altitude_max_nominal", "altitude_max_uncertain",
-    "throttle_tv", "elevator_tv", "throttle_saturated_s", "elevator_saturated_s", "simulated_s",
+    "throttle_tv", "elevator_tv", "throttle_tv_uncertain", "elevator_tv_uncertain",
+    "eta1_std_uncertain", "eta2_std_uncertain", "throttle_saturated_s", "elevator_saturated_s", "simulated_s",
     "velocity_step_us", "altitude_step_us", "wall_time")
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
@@ -48,6 +49,11 @@ _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 def _num(v) -> float:
     return math.nan if v is None else float(v)
+
+
+def _std(rms, mean) -> float:
+    """sqrt(rms^2 - mean^2) (NaN for an empty phase; 0 where rounding makes it negative)."""
+    return math.nan if rms is None or mean is None else math.sqrt(max(0.0, rms * rms - mean * mean))
 
 
 def step_cost_us(res) -> dict:
@@ -73,7 +79,11 @@ def row_from_score(run: dict, score: dict, diverged: str, simulated_s: float, wa
             row[f"{ch}_max_{phase}"] = _num(score[ch]["max_abs_error"][phase])
     for cmd in ("throttle", "elevator"):
         row[f"{cmd}_tv"] = _num(score[cmd]["total_variation"])
+        row[f"{cmd}_tv_uncertain"] = _num(score[cmd]["total_variation_by_phase"]["uncertain"])
         row[f"{cmd}_saturated_s"] = _num(score[cmd]["time_saturated"]["whole"])
+    for eta in ("eta1", "eta2"):   # the bending's fluctuation about its mean in the uncertain phase
+        row[f"{eta}_std_uncertain"] = _std(score["flexible_rms"][eta]["uncertain"],
+                                           score["flexible_mean"][eta]["uncertain"])
     row.update(simulated_s=float(simulated_s), velocity_step_us=step_us["velocity"],
                altitude_step_us=step_us["altitude"], wall_time=float(wall))
     return row

@@ -217,6 +217,8 @@ def summarize(t_u: float, states: Signals, errors: dict, commands: dict, laws: d
         if not violation and peak is not None and not math.isfinite(peak):
             violation = f"{command} command not finite"
     result["flexible"] = {name: states.stat(name, "peak", j) for name in ("eta1", "eta2")}
+    result["flexible_rms"] = {name: states.stat(name, "rms", j) for name in ("eta1", "eta2")}
+    result["flexible_mean"] = {name: states.stat(name, "mean", j) for name in ("eta1", "eta2")}
     if not violation and any(v is not None and not math.isfinite(v)
                              for f in result["flexible"].values() for v in f.values()):
         violation = "flexible state not finite"

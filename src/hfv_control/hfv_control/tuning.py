@@ -3,19 +3,19 @@
 A law is tuned over declared gain bounds by:
 
 1. a seeded Latin-hypercube sample of ``n_initial`` gain sets (log-uniform where a bound says
-   so), each checked first against the stability margin (``stability(channel, law, gains)`` ->
-   max Re s of the sampled closed loop on the flexible plant; a set with max Re s > -margin is
-   rejected without flying it, and does not count against the budget);
+   so), each checked first against the stability margin: ``stability(channel, law, gains)`` ->
+   {eq. 60 factor: max Re s of the sampled closed loop on the flexible plant with eq. 60's
+   coefficients frozen at that factor}; ``Protocol.admits`` is the rule (max Re s <= -margin
+   at factor 1, <= +extreme_growth at the frozen extremes 0.6 and 1.4); a set it refuses is
+   not flown and does not count against the budget;
 2. a local refinement from the best admissible set: a compass search in the normalised
    (log) coordinates, step halved when no neighbour improves, until ``budget`` gain sets have
    been evaluated.
 
-The objective is whatever ``evaluate(channel, law, gains_list, realisations)`` returns for
-each gain set (lower is better), evaluated on the same training ``realisations`` for every
-law; it takes a list of gain sets so that a batched engine or a campaign runner can fly them
-together. ``simulate_objective`` is the default: the scalar offline simulator over the
-realisations (dicts of eq. 60 settings; None: the scenario's own), the tracking RMS of the
-channel summed over the nominal and uncertain phases, averaged over realisations.
+The objective is whatever ``evaluate(channel, law, gains_list)`` returns for each gain set
+(lower is better); it takes a list of gain sets so that a batched engine can fly them
+together. hfv_campaign.tune builds the protocol's objective (the campaign engine over
+training realisations) and runs it for both laws.
 
 Everything is reproducible from ``seed`` (numpy's PCG64 through ``default_rng``), and the
 result keeps every evaluated set.
@@ -25,7 +25,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Callable
 
 import numpy as np
 
@@ -57,7 +57,8 @@ class Protocol:
 
     budget: int = 40
     n_initial: int = 20
-    margin: float = 0.05
+    margin: float = 0.05          # 1/s: max Re s <= -margin at eq. 60's factor 1
+    extreme_growth: float = 0.5   # 1/s: max Re s <= this at the frozen extremes (EXTREMES)
     step0: float = 0.125
     min_step: float = 1.0 / 256.0
     seed: int = 0
@@ -65,14 +66,23 @@ class Protocol:
     def __post_init__(self):
         if not (isinstance(self.budget, int) and isinstance(self.n_initial, int) and 1 <= self.n_initial <= self.budget):
             raise ValueError(f"Protocol: need integers 1 <= n_initial <= budget, got {self.n_initial}, {self.budget}")
+        if not (self.margin >= 0 and math.isfinite(self.extreme_growth)):
+            raise ValueError(f"Protocol: need margin >= 0 and a finite extreme_growth, got {self.margin}, "
+                             f"{self.extreme_growth}")
+
+    def admits(self, modes: dict) -> bool:
+        """The margin rule on {factor: max Re s}: factor 1 decays by ``margin``, the frozen
+        extremes grow no faster than ``extreme_growth`` (a NaN admits nothing)."""
+        return all(m <= (-self.margin if f == 1.0 else self.extreme_growth) for f, m in modes.items())
 
 
 @dataclass
 class Evaluation:
     gains: dict
     objective: float      # inf when rejected by the margin
-    max_real: float
+    modes: dict           # eq. 60 factor -> max Re s of the sampled loop, 1/s
     stage: str            # "initial" or "refine"
+    admitted: bool = True
 
 
 @dataclass
@@ -87,7 +97,7 @@ class TuningResult:
     @property
     def evaluated(self) -> int:
         """Gain sets flown (the budget counts these)."""
-        return sum(1 for h in self.history if math.isfinite(h.max_real) and h.max_real <= -self.protocol.margin)
+        return sum(1 for h in self.history if h.admitted)
 
 
 def latin_hypercube(n: int, d: int, rng: np.random.Generator) -> np.ndarray:
@@ -99,7 +109,7 @@ def latin_hypercube(n: int, d: int, rng: np.random.Generator) -> np.ndarray:
 
 
 def tune(channel: str, law: str, bounds: dict, evaluate: Callable, stability: Callable,
-         realisations: Sequence, protocol: Protocol = Protocol(), fixed: dict | None = None) -> TuningResult:
+         protocol: Protocol = Protocol(), fixed: dict | None = None) -> TuningResult:
     """Tune ``law`` of ``channel`` over ``bounds`` (gain -> Bound); ``fixed`` gains are passed as is."""
     names = sorted(bounds)
     rng = np.random.default_rng(protocol.seed)
@@ -111,7 +121,7 @@ def tune(channel: str, law: str, bounds: dict, evaluate: Callable, stability: Ca
         return dict(fixed, **{n: bounds[n].value(float(v)) for n, v in zip(names, u)})
 
     def flown() -> int:
-        return sum(1 for h in history if h.max_real <= -protocol.margin)
+        return sum(1 for h in history if h.admitted)
 
     def assess(points, stage) -> list:
         """Objective of each point: inf outside the margin or beyond the budget (then not
@@ -123,17 +133,17 @@ def tune(channel: str, law: str, bounds: dict, evaluate: Callable, stability: Ca
                 out.append(seen[key])
                 continue
             g = gains_at(u)
-            mr = float(stability(channel, law, g))
+            modes = {float(f): float(m) for f, m in stability(channel, law, g).items()}
             out.append(math.inf)
-            if mr > -protocol.margin:
-                history.append(Evaluation(g, math.inf, mr, stage))
+            if not protocol.admits(modes):
+                history.append(Evaluation(g, math.inf, modes, stage, admitted=False))
                 seen[key] = math.inf
             elif flown() < protocol.budget:
-                ev = Evaluation(g, math.inf, mr, stage)
+                ev = Evaluation(g, math.inf, modes, stage)
                 history.append(ev)
                 todo.append((len(out) - 1, ev, key))
         if todo:
-            values = evaluate(channel, law, [ev.gains for _, ev, _ in todo], list(realisations))
+            values = evaluate(channel, law, [ev.gains for _, ev, _ in todo])
             for (i, ev, key), v in zip(todo, values):
                 ev.objective = float(v) if math.isfinite(v) else math.inf
                 seen[key] = out[i] = ev.objective
@@ -166,71 +176,42 @@ def tune(channel: str, law: str, bounds: dict, evaluate: Callable, stability: Ca
     return TuningResult(channel, law, protocol, best, best_v, history)
 
 
-# ------------------------------------------------------------------ default callbacks
-#: the law flown on the other channel while one is tuned (its own family's default)
-PARTNER = {"hb": "hb", "hb_measured": "hb", "tbc": "tbc"}
+# ------------------------------------------------------------------ the margin
+#: eq. 60's factors the margin is checked at: its nominal (1) and its extremes (1 -+ 0.4)
+FACTORS = (0.6, 1.0, 1.4)
 
 
-def simulate_objective(scenario=None, duration: float | None = None) -> Callable:
-    """evaluate(channel, law, gains_list, realisations) with the scalar simulator.
+def frozen_params(factor: float):
+    """The shipped plant data with every coefficient of eq. 60 scaled by ``factor``."""
+    from hfv_plant.params import UNCERTAIN_COEFFICIENTS
 
-    A realisation is None (the scenario as it is) or a dict of UncertaintySettings fields
-    (enabled, start, amplitude, frequency) replacing the scenario's eq. 60 settings. The value
-    is the mean over realisations of the channel's RMS error in the nominal plus the uncertain
-    phase (ft/s for velocity, ft for altitude); a diverged run scores inf.
-    """
-    from .scenario import load_scenario
-    from .simulator import simulate
+    from .simulator import default_params
 
-    sc0 = scenario if scenario is not None else load_scenario()
-    key = {"velocity": "V", "altitude": "h"}
-
-    def evaluate(channel, law, gains_list, realisations):
-        other = "altitude" if channel == "velocity" else "velocity"
-        out = []
-        for gains in gains_list:
-            total = 0.0
-            for real in realisations or [None]:
-                sc = sc0 if real is None else dataclasses.replace(
-                    sc0, uncertainty=dataclasses.replace(sc0.uncertainty, **real))
-                laws = {channel: law, other: PARTNER.get(law, law)}
-                res = simulate(sc, laws["velocity"], laws["altitude"], duration=duration,
-                               gains={channel: {law: gains}})
-                if res.diverged:
-                    total = math.inf
-                    break
-                s = res.summary()
-                total += s["nominal"][key[channel]][0] + (s["uncertain"][key[channel]][0] if s["uncertain"] else 0.0)
-            out.append(total / max(1, len(realisations or [None])))
-        return out
-
-    return evaluate
+    p = default_params()
+    return dataclasses.replace(p, coefficients={n: v * factor if n in UNCERTAIN_COEFFICIENTS else v
+                                                for n, v in p.coefficients.items()})
 
 
-def sampled_loop_margin(channel: str, law: str, gains: dict) -> float:
-    """max Re s of the sampled closed loop on the flexible plant at the initial trim."""
+def frozen_margins(velocity_law: str, altitude_law: str, velocity_gains: dict, altitude_gains: dict,
+                   factors=FACTORS) -> dict:
+    """{factor: max Re s} of the sampled closed loop (both laws, flexible plant, at the initial
+    trim) with eq. 60's coefficients frozen at each factor (the laws keep the nominal model)."""
     from .stability import closed_loop_modes, max_real
 
-    other = PARTNER.get(law, law)
-    if channel == "velocity":
-        return max_real(closed_loop_modes(law, other, velocity_gains=gains))
-    return max_real(closed_loop_modes(other, law, altitude_gains=gains))
+    return {f: max_real(closed_loop_modes(velocity_law, altitude_law, velocity_gains, altitude_gains,
+                                          plant_params=frozen_params(f))) for f in factors}
 
 
-#: declared search ranges, per (channel, law): the same kind of range for both laws' gains
+#: declared search ranges, per (channel, law), in comparable bandwidths (docs/verdict.md §2):
+#: HB's mu_h (the triple root of E_h) and TBC's stage gains k1, k2 over the same 0.3-3 rad/s;
+#: the gain on the last error (HB's K_h on E_h, TBC's k3 on the pitch-rate error) over 0.5-10
+#: 1/s; integral gains over 0.05-3 1/s^2; HB's adaptation rates a decade either side of the paper's
 BOUNDS = {
-    ("velocity", "hb"): {"K_V1": Bound(0.1, 3.0, log=True), "K_V2": Bound(0.1, 3.0, log=True)},
-    ("velocity", "tbc"): {"k_P": Bound(0.1, 3.0, log=True), "k_I": Bound(0.1, 3.0, log=True)},
-    ("altitude", "hb"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
-    ("altitude", "hb_measured"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.5, 3.0, log=True)},
-    ("altitude", "tbc"): {"k1": Bound(0.25, 4.0, log=True), "k_i": Bound(0.1, 5.0, log=True),
-                          "k2": Bound(0.25, 4.0, log=True), "k3": Bound(0.5, 8.0, log=True)},
+    ("velocity", "hb"): {"K_V1": Bound(0.1, 3.0, log=True), "K_V2": Bound(0.05, 3.0, log=True),
+                         "eta_V": Bound(0.01, 1.0, log=True)},
+    ("velocity", "tbc"): {"k_P": Bound(0.1, 3.0, log=True), "k_I": Bound(0.05, 3.0, log=True)},
+    ("altitude", "hb"): {"K_h": Bound(0.5, 10.0, log=True), "mu_h": Bound(0.3, 3.0, log=True),
+                         "eta_h": Bound(2.5, 250.0, log=True)},
+    ("altitude", "tbc"): {"k1": Bound(0.3, 3.0, log=True), "k2": Bound(0.3, 3.0, log=True),
+                          "k3": Bound(0.5, 10.0, log=True), "k_i": Bound(0.05, 3.0, log=True)},
 }
-
-
-def training_realisations(n: int, seed: int) -> list:
-    """n seeded eq. 60 variants (amplitude U[0.2, 0.4], frequency U[0.05, 0.2] pi rad/s), a
-    provisional training set until the campaign branch's generalised uncertainty exists."""
-    rng = np.random.default_rng(seed)
-    return [{"amplitude": float(a), "frequency": float(f) * math.pi}
-            for a, f in zip(rng.uniform(0.2, 0.4, n), rng.uniform(0.05, 0.2, n))]

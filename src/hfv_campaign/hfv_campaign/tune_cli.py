@@ -1,0 +1,58 @@
+"""`python scripts/tune.py`: the common tuning protocol for both laws (hfv_campaign.tune); writes the winners."""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from hfv_control.laws.tuned import TUNED_FILE
+from hfv_control.tuning import Protocol
+
+from .spec import ENGINES
+from .tune import TRAINING_SEED, tune_all, write_tuned
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="tune.py", description=__doc__)
+    p.add_argument("--laws", default="hb,tbc", help="laws to tune, comma-separated (default hb,tbc)")
+    p.add_argument("--budget", type=int, default=48, help="gain sets flown per law and channel (default 48)")
+    p.add_argument("--initial", type=int, default=24, help="Latin-hypercube sample size (default 24)")
+    p.add_argument("--training", type=int, default=8, help="training realisations (default 8)")
+    p.add_argument("--seed", type=int, default=TRAINING_SEED,
+                   help=f"seed of the search and of the training set (default {TRAINING_SEED})")
+    p.add_argument("--margin", type=float, default=0.05, help="max Re s <= -margin at factor 1, 1/s (default 0.05)")
+    p.add_argument("--extreme-growth", type=float, default=0.5,
+                   help="max Re s <= this at the frozen factors 0.6 and 1.4, 1/s (default 0.5)")
+    p.add_argument("--duration", type=float, help="simulated seconds per flight (default: the scenario's)")
+    p.add_argument("--engine", choices=ENGINES, default=ENGINES[0], help="campaign engine (default batch)")
+    p.add_argument("--out", type=Path, default=TUNED_FILE, help=f"winners file (default {TUNED_FILE.name} of the laws)")
+    p.add_argument("--history", type=Path, help="also write every evaluated gain set to this YAML file")
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    laws = tuple(n for n in args.laws.split(",") if n)
+    try:
+        if args.training < 1 or (args.duration is not None and not args.duration > 0):
+            raise ValueError("--training must be >= 1 and --duration > 0")
+        if args.seed < 0:
+            raise ValueError(f"--seed must be >= 0, got {args.seed}")
+        proto = Protocol(budget=args.budget, n_initial=args.initial, margin=args.margin,
+                         extreme_growth=args.extreme_growth, seed=args.seed)
+        if not args.out.parent.is_dir():
+            raise ValueError(f"--out: no directory {args.out.parent}")
+        t0 = time.perf_counter()
+        doc = tune_all(laws, proto, args.training, args.duration, args.engine,
+                       log=lambda line: print(line, flush=True))
+    except ValueError as exc:
+        print(f"tune.py: {exc}", file=sys.stderr)
+        return 2
+    except RuntimeError as exc:     # no admissible gain set: nothing written
+        print(f"tune.py: {exc}", file=sys.stderr)
+        return 1
+    doc["wall_s"] = round(time.perf_counter() - t0, 1)
+    write_tuned(doc, args.out, args.history)
+    print(f"wrote {args.out} ({doc['wall_s']:.0f} s)")
+    return 0
