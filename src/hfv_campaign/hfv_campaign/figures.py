@@ -195,3 +195,31 @@ def draw(table, spec: Spec, out: Path) -> list:
         return []
     return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size}[spec.figures](
         table, spec, Path(out))
+
+
+def claims_differences(rows: list, out: Path, title: str) -> Path:
+    """Histograms of the paired differences HB - TBC behind claims C1, C4 and C5 (runs both
+    laws flew bounded; hfv_campaign.claims's measures), one panel per measure."""
+    from .claims import LAWS, METRICS, law_rows
+
+    a, b = law_rows(rows, LAWS[0]), law_rows(rows, LAWS[1])
+    measures = [(claim, m, lab) for claim in ("C1", "C4", "C5") for m, lab in METRICS[claim]]
+    fig, axes = plt.subplots(2, 3, figsize=(15, 7))
+    for ax, (claim, metric, label) in zip(axes.T.ravel(), measures):
+        d = np.array([a[s][metric] - b[s][metric] for s in sorted(set(a) & set(b))
+                      if a[s]["bounded"] and b[s]["bounded"]], dtype=float)
+        d = d[np.isfinite(d)]
+        if d.size:
+            ax.hist(d, bins=30, color="tab:blue", alpha=0.8)
+            ax.axvline(0.0, color="k", lw=0.8)
+            ax.axvline(float(np.median(d)), color="tab:red", lw=1.2, ls="--", label=f"median {np.median(d):.3g}")
+            ax.legend(fontsize=8)
+        ax.set_title(f"{claim}: {label}", fontsize=9)
+        ax.set_xlabel("HB − TBC, same realisation (< 0: HB smaller)", fontsize=8)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    path = Path(out) / "claims_paired.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
