@@ -141,7 +141,7 @@ def test_the_protocol_reproduces_from_its_seed(tmp_path):
                        for law, c in d["laws"].items()}
     assert strip(a) == strip(b)
     assert all(e["flown"] <= 3 for c in a["laws"].values() for e in c.values())
-    assert a["laws"]["tbc"]["altitude"]["partner"] == a["laws"]["tbc"]["velocity"]["gains"]
+    assert a["laws"]["tbc"]["velocity"]["partner"] == a["laws"]["tbc"]["altitude"]["gains"]   # altitude first
     path = tmp_path / "tuned.yaml"
     write_tuned(a, path)
     tuned = read_tuned(path)

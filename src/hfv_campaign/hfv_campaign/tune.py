@@ -1,7 +1,9 @@
 """The tuning protocol run for both laws on the campaign engine (issue 13's verdict).
 
-For each law (HB, TBC), the velocity channel first, then the altitude channel with the
-velocity winner: ``hfv_control.tuning.tune`` over the declared ``BOUNDS`` with one
+For each law (HB, TBC), the altitude channel first, then the velocity channel with the
+altitude winner (``ORDER``: the margin on the flexible plant is the altitude law's, and
+HB's untuned altitude gains on measured rates fail it at the frozen factor 1.4, so a
+velocity search beside them could admit no set): ``hfv_control.tuning.tune`` over the declared ``BOUNDS`` with one
 ``Protocol`` (budget, seeded Latin hypercube + compass search, margin rule) and one
 objective, the same for every law:
 
@@ -43,6 +45,7 @@ from .spec import ENGINES, expand, load_spec, parse_spec, sample_seed
 DISTRIBUTION = "robustness"
 TRAINING_SEED = 13
 CHANNELS = ("velocity", "altitude")
+ORDER = ("altitude", "velocity")
 #: the objective's weight of one departing realisation: larger than any mean RMS of a bounded run
 DEPARTURE = 1e6
 OTHER = {"velocity": "altitude", "altitude": "velocity"}
@@ -110,10 +113,10 @@ def margin_callback(law: str, fixed: dict):
 
 
 def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0], log=None) -> dict:
-    """Both channels of one law, velocity first: {channel: {best, objective, flown, ...}}."""
+    """Both channels of one law in ``ORDER``: {channel: {best, objective, flown, ...}}."""
     current = {ch: {k: v for k, v in untuned_gains(ch, law).items() if k in BOUNDS[ch, law]} for ch in CHANNELS}
     out = {}
-    for channel in CHANNELS:
+    for channel in ORDER:
         fixed = {OTHER[channel]: current[OTHER[channel]]}
         t0 = time.perf_counter()
         res = tune(channel, law, BOUNDS[channel, law], campaign_objective(base, law, fixed, engine),
