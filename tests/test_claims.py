@@ -95,9 +95,11 @@ def test_stable_region_and_step_cost_claims():
             for ok in map(bool, oks)]
     claim2 = {"velocity": {"hb": {"median_us": 10.0}, "conventional": {"median_us": 30.0}, "ratio": 3.0},
               "altitude": {"hb": {"median_us": 20.0}, "conventional": {"median_us": 10.0}, "ratio": 0.5}}
-    c1, c2, c3, c4, c5 = claims(synthetic(), stab, claim2)
-    assert c3["plants"]["flexible"] == {"hb": {"bounded": 0.5, "points": 4}, "tbc": {"bounded": 0.25, "points": 4}}
-    assert c3["verdict"] == "holds only on the flexible plant"
+    c1, c2, c3, c4, c5 = claims(synthetic(), {"stab": stab}, claim2)
+    assert c3["grids"]["stab, flexible"] == {"hb": {"bounded": 0.5, "points": 4}, "tbc": {"bounded": 0.25, "points": 4}}
+    assert c3["verdict"] == "holds only for stab, flexible"
+    assert claims(synthetic(), {"a": stab[:8], "b": stab[:8]})[1]["verdict"] == "holds"
+    assert claims(synthetic(), {"a": stab[8:]})[1]["verdict"] == "does not hold"
     assert c2["ratios"] == {"velocity": 3.0, "altitude": 0.5} and c2["verdict"] == "holds only for velocity"
 
 

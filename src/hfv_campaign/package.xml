@@ -12,6 +12,7 @@
   <exec_depend>hfv_tools</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <!-- from pip (requirements/jazzy-venv.lock), no rosdep key used: dask, distributed, pyarrow, tqdm -->
 

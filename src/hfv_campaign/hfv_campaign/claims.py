@@ -13,7 +13,7 @@ channels), on one plant:
   signed-rank p-value; and the fraction bounded of each law, with the exact two-sided
   sign test on the samples where one law stays bounded and the other departs;
 * C3 larger stable region: the fraction of each law's gain grid that stays bounded
-  (stability_altitude / stability_velocity studies), per plant;
+  (stability_altitude / stability_velocity studies), per study and plant;
 * C2 one learned scalar is cheaper: the control-step cost ratio, conventional FWNN
   (W, c, b adapted) over HB, per channel (benchmarks/control_step.py).
 
@@ -134,26 +134,26 @@ def paired_claim(rows: list, claim: str, plant: str = "flexible") -> dict:
     return out
 
 
-def stable_region(rows: list) -> dict:
-    """C3 from stability-grid rows: per plant, the fraction of each law's grid points that stay bounded."""
-    frac = {}
-    for r in rows:
-        law = r["velocity_law"] if r["velocity_law"] == r["altitude_law"] else None
-        if law in LAWS:
-            frac.setdefault(r["plant"], {}).setdefault(law, []).append(bool(r["bounded"]))
-    plants = {pl: {law: {"bounded": float(np.mean(v)), "points": len(v)} for law, v in d.items()}
-              for pl, d in frac.items()}
-    larger = [pl for pl, d in plants.items() if all(k in d for k in LAWS)
-              and d[LAWS[0]]["bounded"] > d[LAWS[1]]["bounded"]]
-    full = [pl for pl, d in plants.items() if all(k in d for k in LAWS)]
-    if full and len(larger) == len(full):
+def stable_region(studies: dict) -> dict:
+    """C3 from stability-grid studies ({name: rows}): per study and plant, the fraction of each
+    law's grid points that stay bounded."""
+    cells = {}
+    for name, rows in studies.items():
+        for r in rows:
+            law = r["velocity_law"] if r["velocity_law"] == r["altitude_law"] else None
+            if law in LAWS:
+                cells.setdefault(f"{name}, {r['plant']}", {}).setdefault(law, []).append(bool(r["bounded"]))
+    where = {k: {law: {"bounded": float(np.mean(v)), "points": len(v)} for law, v in d.items()}
+             for k, d in cells.items() if all(law in d for law in LAWS)}
+    larger = [k for k, d in where.items() if d[LAWS[0]]["bounded"] > d[LAWS[1]]["bounded"]]
+    if where and len(larger) == len(where):
         verdict = "holds"
     elif larger:
-        verdict = f"holds only on the {', '.join(larger)} plant"
+        verdict = f"holds only for {'; '.join(larger)}"
     else:
         verdict = "does not hold"
-    return {"claim": "C3", "title": TITLES["C3"], "plants": plants, "verdict": verdict,
-            "why": "HB's bounded fraction of its grid against TBC's, per plant"}
+    return {"claim": "C3", "title": TITLES["C3"], "grids": where, "verdict": verdict,
+            "why": "HB's bounded fraction of its gain grid against TBC's, per study and plant"}
 
 
 def cheaper(claim2: dict) -> dict:
@@ -168,7 +168,7 @@ def cheaper(claim2: dict) -> dict:
             "verdict": verdict, "why": "median control step, conventional FWNN (W, c, b adapted) / HB"}
 
 
-def claims(heldout: list, stability: list | None = None, claim2: dict | None = None,
+def claims(heldout: list, stability: dict | None = None, claim2: dict | None = None,
            plant: str = "flexible") -> list:
     """Every claim that the given results measure, in order C1-C5."""
     out = [paired_claim(heldout, "C1", plant)]
@@ -207,9 +207,8 @@ def table(results: list, command: str) -> str:
                              f"{c['step_us'][ch]['conventional']:.1f} µs, ratio {r:.2f}"
                              for ch, r in c["ratios"].items())
         else:
-            text = "; ".join(f"{pl}: bounded HB {d['hb']['bounded']:.0%} of {d['hb']['points']}, TBC "
-                             f"{d['tbc']['bounded']:.0%} of {d['tbc']['points']}"
-                             for pl, d in c["plants"].items() if all(k in d for k in LAWS))
+            text = "; ".join(f"{k}: bounded HB {d['hb']['bounded']:.0%} of {d['hb']['points']}, TBC "
+                             f"{d['tbc']['bounded']:.0%} of {d['tbc']['points']}" for k, d in c["grids"].items())
         lines.append(f"| {c['claim']} {c['title']} | {text} | **{c['verdict']}** |")
     lines.append(f"\n`{command}`")
     return "\n".join(lines)

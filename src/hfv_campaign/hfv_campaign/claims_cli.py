@@ -29,7 +29,7 @@ def main(argv=None, claim2=None) -> int:
             if d is not None and not d.is_dir():
                 raise ValueError(f"no directory {d}")
         rows = read_rows(args.results)
-        stab = [r for d in args.stability for r in read_rows(d)]
+        stab = {d.name: read_rows(d) for d in args.stability}
         results = claims(rows, stab or None, claim2() if args.claim2 and claim2 else None)
     except (OSError, ValueError) as exc:
         print(f"claims.py: {exc}", file=sys.stderr)
