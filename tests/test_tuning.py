@@ -128,15 +128,16 @@ def test_training_set_is_the_robustness_distribution_with_its_own_seed():
 
 
 def test_the_protocol_reproduces_from_its_seed(tmp_path):
-    """Two runs of the whole protocol (both laws, both channels) on a tiny budget give the same
-    winners, objectives and histories; the file written makes them the laws' defaults."""
+    """Two runs of the whole protocol (both laws, both channels) on a tiny budget, one law after
+    the other and in two processes, give the same winners, objectives and histories; the file
+    written makes them the laws' defaults."""
     import yaml
 
     from hfv_campaign.tune import tune_all, write_tuned
     from hfv_control.laws import law_class
     from hfv_control.laws.tuned import apply_tuned, read_tuned
     proto = Protocol(budget=3, n_initial=3, seed=2)
-    a, b = (tune_all(("hb", "tbc"), proto, n_training=1, duration=6.0) for _ in range(2))
+    a, b = (tune_all(("hb", "tbc"), proto, n_training=1, duration=6.0, jobs=jobs) for jobs in (1, 2))
     strip = lambda d: {law: {ch: {k: v for k, v in e.items() if k != "wall_s"} for ch, e in c.items()}  # noqa: E731
                        for law, c in d["laws"].items()}
     assert strip(a) == strip(b)

@@ -144,8 +144,10 @@ def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0],
 
 
 def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: int = 8,
-             duration: float | None = None, engine: str = ENGINES[0], log=None) -> dict:
-    """The whole protocol: the document written to the tuned-gains file (``write_tuned``)."""
+             duration: float | None = None, engine: str = ENGINES[0], log: bool = False, jobs: int = 1) -> dict:
+    """The whole protocol: the document written to the tuned-gains file (``write_tuned``).
+    ``log``: print each channel's winner; ``jobs`` > 1: the laws in parallel processes (the same
+    result: each law's search is its own)."""
     for law in laws:
         for ch in CHANNELS:
             if (ch, law) not in BOUNDS:
@@ -161,9 +163,23 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
                                       for k, b in sorted(BOUNDS[ch, law].items())}
                       for law in laws for ch in CHANNELS},
            "laws": {}}
-    for law in laws:
-        doc["laws"][law] = tune_law(law, protocol, base, engine, log)
+    say = _print if log else None
+    if jobs > 1 and len(laws) > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(min(jobs, len(laws)), mp_context=multiprocessing.get_context("spawn")) as pool:
+            found = list(pool.map(tune_law, laws, [protocol] * len(laws), [base] * len(laws),
+                                  [engine] * len(laws), [say] * len(laws)))
+    else:
+        found = [tune_law(law, protocol, base, engine, say) for law in laws]
+    doc["laws"] = dict(zip(laws, found))
     return doc
+
+
+def _print(line: str) -> None:
+    """A worker process's log (print is picklable as a reference, a lambda is not)."""
+    print(line, flush=True)
 
 
 def write_tuned(doc: dict, path: Path = TUNED_FILE, history: Path | None = None) -> None:

@@ -26,6 +26,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="max Re s <= this at the frozen factors 0.6 and 1.4, 1/s (default 0.5)")
     p.add_argument("--duration", type=float, help="simulated seconds per flight (default: the scenario's)")
     p.add_argument("--engine", choices=ENGINES, default=ENGINES[0], help="campaign engine (default batch)")
+    p.add_argument("--jobs", type=int, default=1, help="laws tuned in parallel processes (default 1)")
     p.add_argument("--out", type=Path, default=TUNED_FILE, help=f"winners file (default {TUNED_FILE.name} of the laws)")
     p.add_argument("--history", type=Path, help="also write every evaluated gain set to this YAML file")
     return p
@@ -44,8 +45,9 @@ def main(argv=None) -> int:
         if not args.out.parent.is_dir():
             raise ValueError(f"--out: no directory {args.out.parent}")
         t0 = time.perf_counter()
-        doc = tune_all(laws, proto, args.training, args.duration, args.engine,
-                       log=lambda line: print(line, flush=True))
+        if args.jobs < 1:
+            raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
+        doc = tune_all(laws, proto, args.training, args.duration, args.engine, log=True, jobs=args.jobs)
     except ValueError as exc:
         print(f"tune.py: {exc}", file=sys.stderr)
         return 2
