@@ -34,41 +34,41 @@ bounds:
     k_i: [0.05, 3.0, log]
 laws:
   hb:
-    velocity:
-      gains: {K_V1: 0.215224, K_V2: 0.05, eta_V: 0.116897}
-      objective: 5000002.473659066
-      departed: 5
-      mean_cost: 2.473659065552056
-      flown: 48
-      refused_by_margin: 1
-      wall_s: 160.7
-      partner: {K_h: 3.0, eta_h: 25.0, mu_h: 1.5}
     altitude:
-      gains: {K_h: 0.611656, eta_h: 206.455, mu_h: 2.45453}
-      objective: 5000011.281413056
-      departed: 5
-      mean_cost: 11.281413055956364
+      gains: {K_h: 2.66657, eta_h: 250.0, mu_h: 1.16319}
+      objective: 7000000.671505596
+      departed: 7
+      mean_cost: 0.6715055955573916
+      flown: 47
+      refused_by_margin: 35
+      wall_s: 1786.0
+      partner: {K_V1: 0.5, K_V2: 0.8, eta_V: 0.1}
+    velocity:
+      gains: {K_V1: 0.569626, K_V2: 3.0, eta_V: 1.0}
+      objective: 7000000.731988314
+      departed: 7
+      mean_cost: 0.7319883136078715
       flown: 48
-      refused_by_margin: 24
-      wall_s: 320.5
-      partner: {K_V1: 0.215224, K_V2: 0.05, eta_V: 0.116897}
+      refused_by_margin: 22
+      wall_s: 320.7
+      partner: {K_h: 2.66657, eta_h: 250.0, mu_h: 1.16319}
   tbc:
-    velocity:
-      gains: {k_I: 0.385143, k_P: 0.23852}
-      objective: 6000002.899818105
-      departed: 6
-      mean_cost: 2.8998181046918035
-      flown: 48
-      refused_by_margin: 3
-      wall_s: 164.2
-      partner: {k1: 1.0, k2: 1.0, k3: 2.0, k_i: 2.0}
     altitude:
-      gains: {k1: 1.00024, k2: 3.0, k3: 2.16654, k_i: 2.71011}
-      objective: 5000005.652656561
+      gains: {k1: 0.617108, k2: 3.0, k3: 4.03683, k_i: 2.0395}
+      objective: 5000003.123803988
       departed: 5
-      mean_cost: 5.652656560763717
+      mean_cost: 3.123803988099098
       flown: 48
-      refused_by_margin: 30
-      wall_s: 154.4
-      partner: {k_I: 0.385143, k_P: 0.23852}
-wall_s: 799.8
+      refused_by_margin: 26
+      wall_s: 899.6
+      partner: {k_I: 0.81, k_P: 1.44}
+    velocity:
+      gains: {k_I: 0.0681001, k_P: 0.31592}
+      objective: 4000002.871186727
+      departed: 4
+      mean_cost: 2.871186727192253
+      flown: 47
+      refused_by_margin: 1
+      wall_s: 991.4
+      partner: {k1: 0.617108, k2: 3.0, k3: 4.03683, k_i: 2.0395}
+wall_s: 2108.2
