@@ -140,3 +140,14 @@ def test_heldout_draws_are_disjoint_from_the_training_set():
         for p in pair.vary:
             _, ch, law, gain = p.path.split(".")
             assert p.values[0] == untuned_gains(ch, law)[gain]
+
+
+def test_a_gain_named_like_a_list_column_is_a_number_column():
+    """TBC's k_i ends in _i as the per-coefficient list columns do; its column is a float."""
+    import pyarrow as pa
+
+    from hfv_campaign.runner import schema
+    from hfv_campaign.spec import load_spec
+    s = schema(load_spec("heldout_untuned"))
+    assert s.field("gains.altitude.tbc.k_i").type == pa.float64()
+    assert s.field("uncertainty.amplitude_i").type == pa.list_(pa.float64())

@@ -49,7 +49,7 @@ def test_diagnostics_are_the_command_message_fields():
 
 
 def test_velocity_command_is_eqs_15_16():
-    law = make_law("velocity", "hb", DT, phi_hat0=3.0, tau_cross=0.0)
+    law = make_law("velocity", "hb", DT, gain_set="untuned", phi_hat0=3.0, tau_cross=0.0)  # the gains written below
     law.integral = 2.5
     s, r = state(V=7850.0, gamma=0.004, theta=0.03), ref(V=7846.4, V_dot=4.0)
     cmd = law.step(s, r)
@@ -105,7 +105,7 @@ def test_altitude_adaptive_law_against_ode_integration():
 
 
 def test_altitude_command_is_eqs_40_41():
-    law = make_law("altitude", "hb", DT, tau_cross=0.0, phi_hat0=0.7, derivatives="model")
+    law = make_law("altitude", "hb", DT, gain_set="untuned", tau_cross=0.0, phi_hat0=0.7, derivatives="model")
     law.integral = 1e-4
     s, r = state(gamma=0.001, theta=TR.theta + 0.003, Q=0.002), ref(h=TR.h + 20.0, h_dot=10.0)
     cmd = law.step(s, r)

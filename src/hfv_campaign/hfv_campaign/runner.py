@@ -40,7 +40,7 @@ def schema(spec: Spec) -> pa.Schema:
             paths.setdefault(path, value)
     fields = [("run_id", pa.int64()), ("sample", pa.int64()), ("seed", pa.int64()),
               ("velocity_law", pa.string()), ("altitude_law", pa.string()), ("plant", pa.string())]
-    fields += [(p, pa.list_(pa.float64()) if p.endswith("_i") else pa.string() if isinstance(v, str) else pa.float64())
+    fields += [(p, pa.list_(pa.float64()) if isinstance(v, list) else pa.string() if isinstance(v, str) else pa.float64())
                for p, v in paths.items()]
     fields += [("bounded", pa.bool_()), ("departure_time", pa.float64()), ("reason", pa.string())]
     fields += [(c, pa.float64()) for c in SCORE_COLUMNS]
