@@ -85,7 +85,8 @@ def test_hb_departing_more_often_is_part_of_c1s_verdict():
             r["bounded"] = False      # 11 against 1: p = 26/2^12 < ALPHA; 8 pairs left, p = 2/2^8
     c1 = claims(rows)[0]
     assert c1["bounded"]["p_sign"] == pytest.approx(26 / 2 ** 12) and c1["bounded"]["p_sign"] < ALPHA
-    assert c1["verdict"] == "holds only for RMS V error 50-100 s, ft/s, among runs both keep bounded; HB departs more often"
+    assert c1["verdict"] == "does not hold"
+    assert c1["why"].startswith("HB departs more often; among the runs both keep bounded: holds only for RMS V")
 
 
 def test_stable_region_and_step_cost_claims():

@@ -127,8 +127,8 @@ def paired_claim(rows: list, claim: str, plant: str = "flexible") -> dict:
         bc = bounded_comparison(a, b)
         out["bounded"] = bc
         if bc["p_sign"] < ALPHA and bc["only_tbc_bounded"] > bc["only_hb_bounded"]:
-            out["verdict"] = "does not hold" if verdict == "does not hold" else \
-                f"{verdict}, among runs both keep bounded; HB departs more often"
+            out["verdict"] = "does not hold"
+            out["why"] = f"HB departs more often; among the runs both keep bounded: {verdict} ({why})"
         elif bc["p_sign"] < ALPHA and bc["only_hb_bounded"] > bc["only_tbc_bounded"]:
             out["why"] += "; HB departs less often"
     return out
@@ -209,6 +209,6 @@ def table(results: list, command: str) -> str:
         else:
             text = "; ".join(f"{k}: bounded HB {d['hb']['bounded']:.0%} of {d['hb']['points']}, TBC "
                              f"{d['tbc']['bounded']:.0%} of {d['tbc']['points']}" for k, d in c["grids"].items())
-        lines.append(f"| {c['claim']} {c['title']} | {text} | **{c['verdict']}** |")
+        lines.append(f"| {c['claim']} {c['title']} | {text} | **{c['verdict']}**: {c['why']} |")
     lines.append(f"\n`{command}`")
     return "\n".join(lines)
