@@ -23,7 +23,7 @@ from benchmarks._support import stats, use_sources  # noqa: E402
 use_sources("hfv_plant", "hfv_control", "hfv_tools")
 
 from hfv_control.fwnn import ConventionalFWNN  # noqa: E402
-from hfv_control.laws import PlantState, ReferenceSample, available_laws, make_law  # noqa: E402
+from hfv_control.laws import PlantState, ReferenceSample, available_laws, law_class, make_law  # noqa: E402
 from hfv_control.laws.hb import HBAltitude, HBVelocity  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
 from hfv_control.simulator import initial_inputs, simulate  # noqa: E402
@@ -113,7 +113,11 @@ def run(quick: bool = False) -> dict:
     out = {"steps": {}, "claim2": {}, "fwnn": {}, "closed_loop_s": {}}
     for ch in ("velocity", "altitude"):
         for name in available_laws(ch):
-            out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits), pairs, repeats)
+            # the replayed states carry no sensor readings: an altitude law times its model
+            # reading of the rates, the reading the conventional comparison law computes
+            kw = {"derivatives": "model"} if "derivatives" in law_class(ch, name).GAINS else {}
+            out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits, **kw),
+                                                     pairs, repeats)
     for ch, cls in (("velocity", ConventionalVelocity), ("altitude", ConventionalAltitude)):
         conv = _time_law(lambda: cls(dt, limits=sc.limits), pairs, repeats)
         hb = out["steps"][f"{ch}/hb"]
