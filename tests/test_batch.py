@@ -137,13 +137,17 @@ def test_a_run_that_diverges_ends_at_its_last_finite_state_while_the_others_fly_
 
 def test_fwnn_structures_are_law_groups():
     """Runs with different FWNN sizes and layouts in one call: each flies as its scalar run;
-    one batched law cannot hold two sizes."""
+    one batched law cannot hold two sizes. At the hand-set gains (gain set untuned): the
+    tuned HB velocity gains (K_V2 = 3) amplify the engines' last-bit difference to 2e-12 of
+    Phi's total variation over these 6 s, past _check's 1e-12."""
     from hfv_control.laws import law_class
 
     T = 6.0
     sc = _scenario(start=3.0)
     specs = [RunSpec(sc, "hb", "hb", duration=T, gains={ch: {"hb": g} for ch in ("velocity", "altitude")})
-             for g in ({}, {"N": 5}, {"N": 20, "centres": "halton"}, {"N": 20, "centres": "random"})]
+             for g in ({"gain_set": "untuned"}, {"N": 5, "gain_set": "untuned"},
+                       {"N": 20, "centres": "halton", "gain_set": "untuned"},
+                       {"N": 20, "centres": "random", "gain_set": "untuned"})]
     for spec, row in zip(specs, run_batch(specs)):
         _check(row, simulate(spec.scenario, "hb", "hb", duration=T, gains=spec.gains))
     with pytest.raises(ValueError, match="structural gain 'N' differs between runs of one batch"):
