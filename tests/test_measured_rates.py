@@ -21,9 +21,14 @@ SC = load_scenario()
 
 @pytest.fixture(scope="module")
 def flights():
-    """The paper scenario with eq. 60, both laws under both readings (about 8 s)."""
-    return {(law, reading): simulate(SC, law, law, gains={"altitude": {law: {"derivatives": reading}}})
+    """The paper scenario with eq. 60, both laws under both readings (about 8 s), at the hand-set
+    gains (gain set untuned: the numbers below were measured with them, before the tuning)."""
+    return {(law, reading): simulate(SC, law, law, gains=_untuned(law, derivatives=reading))
             for law in ("hb", "tbc") for reading in ("measured", "model")}
+
+
+def _untuned(law, **altitude):
+    return {"velocity": {law: {"gain_set": "untuned"}}, "altitude": {law: {"gain_set": "untuned", **altitude}}}
 
 
 def test_the_measured_reading_is_the_default_and_both_fly(flights):
@@ -38,7 +43,7 @@ def test_the_measured_reading_is_the_default_and_both_fly(flights):
         assert meas["uncertain"]["h"][0] < 2.0 and model["uncertain"]["h"][0] > 5.0, law
         assert meas["uncertain"]["h"][0] < model["uncertain"]["h"][0] / 4.0
     # the default scenario flies the measured reading: the same run as pinning it
-    default = simulate(SC, "hb", "hb", duration=5.0)
+    default = simulate(SC, "hb", "hb", duration=5.0, gains=_untuned("hb"))
     np.testing.assert_array_equal(default.command["altitude"], flights["hb", "measured"].command["altitude"][:500])
 
 

@@ -168,7 +168,8 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(min(jobs, len(laws)), mp_context=multiprocessing.get_context("spawn")) as pool:
+        # fork: a spawned child would re-run an unguarded __main__ (scripts/run_tests.py runs pytest)
+        with ProcessPoolExecutor(min(jobs, len(laws)), mp_context=multiprocessing.get_context("fork")) as pool:
             found = list(pool.map(tune_law, laws, [protocol] * len(laws), [base] * len(laws),
                                   [engine] * len(laws), [say] * len(laws)))
     else:
