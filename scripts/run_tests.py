@@ -9,10 +9,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import _bootstrap  # noqa: E402
 
-_bootstrap.ensure()
-
-import pytest  # noqa: E402
-
 ROOT = Path(__file__).resolve().parents[1]
-args = sys.argv[1:] or [str(ROOT / "tests")]
-sys.exit(pytest.main(["-ra", "--rootdir", str(ROOT), *args]))
+
+# guarded: a worker process spawned by a test (a Dask LocalCluster) imports this module again
+if __name__ == "__main__":
+    _bootstrap.ensure()
+    import pytest
+
+    sys.exit(pytest.main(["-ra", "--rootdir", str(ROOT), *(sys.argv[1:] or [str(ROOT / "tests")])]))
