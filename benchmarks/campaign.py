@@ -24,7 +24,7 @@ from benchmarks._support import ROOT, use_sources  # noqa: E402
 
 use_sources("hfv_tools", "hfv_plant", "hfv_control", "hfv_campaign")
 
-from hfv_campaign.engine import DEFAULT_CHUNK  # noqa: E402
+from hfv_campaign.engine import default_chunk  # noqa: E402
 from hfv_campaign.runner import run_campaign  # noqa: E402
 from hfv_campaign.spec import load_spec, parse_spec, rescaled  # noqa: E402
 
@@ -88,9 +88,10 @@ def _stop(procs):
 
 
 def run(quick: bool = False) -> dict:
-    runs, duration = (40, 5.0) if quick else (2000, None)
+    runs, duration = (40, 5.0) if quick else (4000, None)
     spec = _spec(runs, duration)
-    chunk = DEFAULT_CHUNK["batch"] if not quick else 10
+    # the default chunk of WORKERS workers (2000), the same for every case
+    chunk = default_chunk("batch", runs, WORKERS) if not quick else 10
     out = {"cores": os.cpu_count(), "load_average": [round(v, 1) for v in os.getloadavg()],
            "study": {"runs": runs, "simulated_s_per_run": spec.duration or 100.0, "engine": "batch", "chunk": chunk}}
     out["local_1_worker"] = _measure(spec, chunk, workers=1)

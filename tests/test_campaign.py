@@ -266,3 +266,19 @@ def test_a_tiny_fwnn_size_campaign_has_the_step_cost_and_its_figure(tmp_path):
     for r in rows:
         assert r["bounded"] and 0 < r["velocity_step_us"] < 1e5 and 0 < r["altitude_step_us"] < 1e5
     assert (out / "fwnn_size.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_default_chunk_is_capped_and_gives_every_worker_a_task():
+    """At most DEFAULT_CHUNK runs per task (a larger batch is cheaper per run), never fewer
+    tasks than workers (2000 runs on 2 workers: 1000 each), at least one run; an explicit
+    scheduler's size is unknown, so one worker is planned for."""
+    from hfv_campaign.engine import DEFAULT_CHUNK, default_chunk
+    from hfv_campaign.runner import planned_workers
+
+    big = DEFAULT_CHUNK["batch"]
+    assert default_chunk("batch", 2 * big, 2) == big
+    assert default_chunk("batch", big, 2) == big // 2
+    assert default_chunk("batch", 5 * big, 2) == big
+    assert default_chunk("batch", 7, 2) == 4 and default_chunk("batch", 1, 8) == 1
+    assert default_chunk("scalar", 100, 2) == DEFAULT_CHUNK["scalar"]
+    assert planned_workers(3, None) == 3 and planned_workers(None, "tcp://h:1") == 1

@@ -13,8 +13,8 @@ import math
 import sys
 from pathlib import Path
 
-from .engine import DEFAULT_CHUNK, ENGINES
-from .spec import SpecError, load_spec, rescaled, studies
+from .engine import DEFAULT_CHUNK, ENGINES, default_chunk
+from .spec import SpecError, expand, load_spec, rescaled, studies
 
 #: a batched row equals the scalar rerun to rounding (hfv_campaign.engine)
 REL = 1e-12
@@ -29,8 +29,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: every core)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask scheduler, e.g. tcp://host:8786")
     p.add_argument("--chunk", type=int, default=None, metavar="N",
-                   help=f"runs per task and Parquet part (default {DEFAULT_CHUNK['batch']}, scalar engine "
-                        f"{DEFAULT_CHUNK['scalar']})")
+                   help=f"runs per task and Parquet part (default: at most {DEFAULT_CHUNK['batch']}, scalar "
+                        f"engine {DEFAULT_CHUNK['scalar']}, and at least one task per worker)")
     p.add_argument("--engine", choices=ENGINES, default=None,
                    help="batch: each chunk flown as one batch (hfv_control.batch); scalar: run by run, each "
                         "run's control-step cost measured (default: the spec's engine key, else batch)")
@@ -53,7 +53,6 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
     from .engine import TIMING_COLUMNS, TRACE_COLUMNS, row_from_score, step_cost_us, trace_chattering
     from .runner import RESULTS, load_manifest
-    from .spec import expand
 
     spec, _ = load_manifest(out)
     run = next((r for r in expand(spec) if r["run_id"] == run_id), None)
@@ -112,10 +111,10 @@ def main(argv=None) -> int:
         spec = load_spec(args.spec)
         if args.runs:
             spec = rescaled(spec, args.runs)
-        from .runner import Interrupted, prepare, run_campaign
-
+        from .runner import Interrupted, planned_workers, prepare, run_campaign
         engine = args.engine or spec.engine
-        prepare(spec, Path(args.out), args.chunk or DEFAULT_CHUNK[engine])
+        prepare(spec, Path(args.out), args.chunk or default_chunk(
+            engine, sum(1 for _ in expand(spec)), planned_workers(args.workers, args.scheduler)))
     except (SpecError, ValueError) as exc:
         return _fail(str(exc))
     except OSError as exc:

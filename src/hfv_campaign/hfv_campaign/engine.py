@@ -42,11 +42,18 @@ SCORE_COLUMNS = (
 TRACE_COLUMNS = ("elevator_hf_rms_nominal", "elevator_hf_rms_uncertain")
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
-#: engines of run_rows, the default first, and the default chunk (runs per task) of each:
-#: a batch pays numpy's per-call overhead once per step for all its runs, so it wants a
-#: thousand (the robustness study's runs per CPU second at 500 / 1000 / 2000 runs per chunk:
-#: about 20 / 26 / 31 on a loaded machine, ``bench.py --only batch``, robustness_chunk)
-DEFAULT_CHUNK = {"batch": 1000, "scalar": 2}
+#: engines of run_rows, the default first, and the largest default chunk (runs per task) of
+#: each: a batch pays numpy's per-call overhead once per step for all its runs, so it wants
+#: thousands (the robustness study's runs per CPU second at 500 / 1000 / 2000 runs per chunk:
+#: about 20 / 26 / 31 on a loaded machine, ``bench.py --only batch``, robustness_chunk; 4000
+#: runs on 2 local workers, quiet machine: 46.5 runs/s at 1000, 56.7 at 2000)
+DEFAULT_CHUNK = {"batch": 2000, "scalar": 2}
+
+
+def default_chunk(engine: str, runs: int, workers: int) -> int:
+    """Runs per task when the user gives none: DEFAULT_CHUNK[engine], but small enough that
+    every one of ``workers`` gets a task (2000 runs on 2 workers: two chunks of 1000)."""
+    return max(1, min(DEFAULT_CHUNK[engine], -(-runs // max(1, workers))))
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 

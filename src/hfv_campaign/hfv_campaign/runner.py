@@ -24,7 +24,7 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .engine import DEFAULT_CHUNK, ENGINES, SCORE_COLUMNS, failed_row, run_rows
+from .engine import ENGINES, SCORE_COLUMNS, default_chunk, failed_row, run_rows
 from .spec import Spec, SpecError, expand, parse_spec
 
 MANIFEST = "campaign.json"
@@ -110,10 +110,16 @@ def _client(workers: int | None, scheduler: str | None):
     return Client(cluster), cluster
 
 
+def planned_workers(workers: int | None, scheduler: str | None) -> int:
+    """The workers a default chunk is cut for: those asked for, else every local core (on a
+    scheduler's cluster, whose size is not known before connecting, one: the largest chunk)."""
+    return workers or (1 if scheduler else os.cpu_count() or 1)
+
+
 def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: str | None = None,
                  chunk: int | None = None, progress: bool = True, engine: str | None = None) -> pa.Table:
     """Run (or resume) the campaign into ``out``; returns the consolidated table. ``chunk``
-    (runs per task and part) defaults to DEFAULT_CHUNK[engine]; a resumed campaign keeps its own."""
+    (runs per task and part) defaults to engine.default_chunk; a resumed campaign keeps its own."""
     from dask.distributed import as_completed
     from tqdm import tqdm
 
@@ -121,9 +127,9 @@ def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: s
     engine = engine or spec.engine
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
-    manifest = prepare(spec, out, chunk or DEFAULT_CHUNK[engine])
-    chunk = manifest["chunk"]
     runs = list(expand(spec))
+    manifest = prepare(spec, out, chunk or default_chunk(engine, len(runs), planned_workers(workers, scheduler)))
+    chunk = manifest["chunk"]
     chunks = [runs[i:i + chunk] for i in range(0, len(runs), chunk)]
     todo = [i for i in range(len(chunks)) if not _part(out, i).exists()]
     sch = schema(spec)
