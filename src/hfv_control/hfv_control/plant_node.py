@@ -19,7 +19,8 @@ docs/architecture.md.
 
 Faults (docs/faults.md): a command is kept only from the channel's controller (its
 ``publisher_gid`` is a writer of the node <channel>_controller in the ROS graph; else
-CommandGate's 'foreign'); the watchdog (lockstep: ``command_timeout`` s of wall time for the
+CommandGate's 'foreign'; in lockstep a writer the graph does not name yet, such as a
+restarted controller's, is given IDENTITY_GRACE s before it counts as foreign); the watchdog (lockstep: ``command_timeout`` s of wall time for the
 commands of a step; realtime: the command readers' DDS deadline ``command_deadline``, with
 liveliness events as the diagnosis) acts by ``on_fault``: stop the run, fly the channel by
 the loop's Fallback rule, or (realtime 'restart') fly it so until the restarted controller
@@ -56,6 +57,10 @@ from hfv_runtime.contract import SENSED_FIELDS, STATE_X_FIELDS
 
 #: Wall-clock period of the lockstep watchdog's check (command_timeout).
 WATCHDOG_PERIOD = 0.1
+#: Lockstep: how long a command from a writer the ROS graph does not attribute yet may wait
+#: for its identity (a restarted controller's writer is matched before the graph names its
+#: node: its first command would be rejected and the plant, waiting for it, would hang), s.
+IDENTITY_GRACE = 2.0
 #: Wall-clock period of the readiness check before the start.
 READY_PERIOD = 0.005
 
@@ -135,6 +140,10 @@ class PlantNode(Node):
         self.controller_gids = {ch: set() for ch in self.commands}
         self.own_gids = set()
         self.silent_gid = {}
+        #: lockstep: channel -> (command, arrival) from a GID the graph does not attribute yet;
+        #: GIDs whose grace ran out (foreign: rejected at once from then on)
+        self.unverified = {}
+        self.foreign_gids = set()
         #: recovered fallbacks (--on-fault restart in realtime): channel, first and last step
         self.bridged = []
         qos = rt.command_qos(self.command_deadline, reader=True)
@@ -188,6 +197,19 @@ class PlantNode(Node):
             self._step_timer = self.create_timer(period, self._on_tick, clock=self.steady)
         elif self.command_timeout > 0 and not self.done:
             self._step_timer = self.create_timer(WATCHDOG_PERIOD, self._on_watchdog, clock=self.steady)
+        if self.mode == "lockstep" and not self.done:
+            self._identity_timer = self.create_timer(WATCHDOG_PERIOD / 2, self._recheck_identities, clock=self.steady)
+
+    def _recheck_identities(self, flush: bool = False) -> None:
+        """Lockstep: a deferred command is handled once the graph attributes its writer to the
+        channel's controller, or (then as foreign) after IDENTITY_GRACE s or at the end."""
+        now = time.perf_counter()
+        for channel, (msg, since) in list(self.unverified.items()):
+            if self._trusted(channel, msg.publisher_gid) or flush or now - since > IDENTITY_GRACE:
+                del self.unverified[channel]
+                if not self._trusted(channel, msg.publisher_gid):
+                    self.foreign_gids.add(msg.publisher_gid)
+                self._handle_command(channel, msg, now)
 
     def _watchdog_callbacks(self, channel: str):
         """Realtime: the DDS deadline and liveliness events of ``channel``'s command reader."""
@@ -364,11 +386,19 @@ class PlantNode(Node):
         if sent is not None:
             self.latency[channel].append(now - sent)
             self.latency_by_step.setdefault(step, []).append(now - sent)
-        gid = msg.publisher_gid
+        self._handle_command(channel, msg, now)
+
+    def _handle_command(self, channel: str, msg, now: float) -> None:
+        """A command after its latency is counted: identity, fallback, the gate's step rules."""
+        step, gid = msg.step, msg.publisher_gid
         if not self.started or gid in self.own_gids:
             return  # the plant's own fallback commands
         current = self.plant.k
         trusted = self._trusted(channel, gid)
+        if (not trusted and self.mode == "lockstep" and not self.done and gid and gid not in self.foreign_gids
+                and step >= current and channel not in self.unverified):
+            self.unverified[channel] = (msg, now)   # the graph may not name a new writer's node yet
+            return
         if trusted and channel in self.loop.fallbacks:
             if not (self.on_fault == "restart" and self.mode == "realtime" and step >= current
                     and gid != self.silent_gid.get(channel)):
@@ -435,6 +465,7 @@ class PlantNode(Node):
     def _finish(self):
         if self.wall_end is not None:
             return
+        self._recheck_identities(flush=True)   # a deferred foreign command is still counted
         self.wall_end = time.perf_counter()
         if self._step_timer is not None:
             self.destroy_timer(self._step_timer)
