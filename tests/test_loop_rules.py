@@ -228,3 +228,25 @@ def test_channel_runner_swaps_at_the_first_step_with_t_at_least_T_bumplessly():
     assert runner.step(last, ReferenceSample(10, 0.1, *res.ref[10])) is None  # x_N gets no command
     with pytest.raises(ValueError, match="unknown altitude law 'nosuch'"):
         runner.request("nosuch")
+
+
+def test_a_state_below_the_atmosphere_s_float_range_has_diverged():
+    """h below MIN_ALTITUDE: the density exp(-(h - h0)/hs) of such a state overflows near
+    -1.5e7 ft (checked here), so the rule ends the run there, scalar and array alike."""
+    import math
+
+    import numpy as np
+
+    from hfv_plant.params import load_params
+    from hfv_plant.rules import MIN_ALTITUDE, diverged
+
+    p = load_params()
+    assert math.isfinite(math.exp(-(MIN_ALTITUDE - p.h0) / p.hs))
+    with pytest.raises(OverflowError):
+        math.exp(-(-1.6e7 - p.h0) / p.hs)
+    x = [7846.4, 85000.0, 0.0, 0.02, 0.0, 0.0, 0.0, 0.0, 0.0]
+    assert not diverged(tuple(x))
+    low = tuple(x[:1] + [-1.2e7] + x[2:])
+    assert diverged(low)
+    arrays = tuple(np.array([a, b]) for a, b in zip(x, low))
+    assert diverged(arrays).tolist() == [False, True]

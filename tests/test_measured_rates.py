@@ -78,7 +78,7 @@ def test_measured_xi1_is_the_true_error_rate_along_a_trajectory(flights):
     the factor nears 1.4 and the loop oscillates at 7.5 rad/s, close to the observer's 10 rad/s),
     while the model's xi1 at the same states is off by RMS 1.5e-3 (max 2.6e-3)."""
     res = flights["hb", "measured"]
-    law = law_factory(SC, "altitude", res.dt)("hb")
+    law = law_factory(SC, "altitude", res.dt, _untuned("hb")["altitude"])("hb")   # the flight's gains
     model = law_factory(SC, "altitude", res.dt)("hb")   # only its geometry is used
     g = default_params().g
     ref = ReferenceGenerator(SC)
@@ -105,7 +105,7 @@ def test_tbc_uses_the_same_measured_rate(flights):
     """TBC's stage 1 y_dot is the same observer's: under eq. 60 (t = 56, 60, ..., 96 s) its
     estimate minus gamma_d' is the true e_dot within 1e-4 rad/s."""
     res = flights["tbc", "measured"]
-    law = law_factory(SC, "altitude", res.dt)("tbc")
+    law = law_factory(SC, "altitude", res.dt, _untuned("tbc")["altitude"])("tbc")   # the flight's gains
     g = default_params().g
     ref = ReferenceGenerator(SC)
     errs = []

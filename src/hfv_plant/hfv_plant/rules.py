@@ -51,15 +51,21 @@ def hold(value, last_good):
     return (value, False) if is_finite(value) else (last_good, True)
 
 
+#: ft: below it a state has left the model's domain (the exponential atmosphere's density
+#: overflows a float near h = -1.5e7 ft, so the state's sensors and dynamic pressure could not
+#: be evaluated; a finite state that low is reached only by a run already diverging)
+MIN_ALTITUDE = -1.0e7
+
+
 def diverged(x):
     """True where an integrated state x (its components: floats or arrays) left the model's
-    domain: NaN or inf anywhere, or V <= 0. One sum tests every component (it is not finite
-    if one is not, nor if finite ones overflow it: states of ~1e308, far outside the model).
-    Plant.step raises DivergenceError on it."""
+    domain: NaN or inf anywhere, V <= 0, or h below MIN_ALTITUDE. One sum tests every
+    component (it is not finite if one is not, nor if finite ones overflow it: states of
+    ~1e308, far outside the model). Plant.step raises DivergenceError on it."""
     s = sum(x)
     if isinstance(s, float):
-        return s - s != 0.0 or not x[0] > 0.0
-    return ~np.isfinite(s) | ~(x[0] > 0.0)
+        return s - s != 0.0 or not x[0] > 0.0 or not x[1] > MIN_ALTITUDE
+    return ~np.isfinite(s) | ~(x[0] > 0.0) | ~(x[1] > MIN_ALTITUDE)
 
 
 def outside_envelope(alpha, gamma, theta):
