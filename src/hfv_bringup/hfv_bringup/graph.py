@@ -169,10 +169,7 @@ class Graph:
         while not self.ready.issuperset(self.config.nodes):
             if self.interrupted:
                 return False
-            dead = [c for c in self.children if not c.alive()]
-            if dead:
-                raise GraphError("node(s) exited before the start: " + ", ".join(
-                    f"{c.name} (exit {c.proc.returncode})\n{c.tail()}" for c in dead))
+            self._raise_if_one_died()
             if time.monotonic() > deadline:
                 missing = sorted(set(self.config.nodes) - self.ready)
                 raise GraphError(f"peers not matched after {timeout:.0f} s: {', '.join(missing)} not ready")
@@ -187,15 +184,19 @@ class Graph:
         self.set_priorities()
         return True
 
+    def _raise_if_one_died(self) -> None:
+        """Before the start: a node that has exited ends the start-up, named with its output."""
+        dead = [c for c in self.children if not c.alive()]
+        if dead:
+            raise GraphError("node(s) exited before the start: " + ", ".join(
+                f"{c.name} (exit {c.proc.returncode})\n{c.tail()}" for c in dead))
+
     def _wait_gate(self, gate: Path) -> bool:
         """--start-gate: every node is ready; fly once ``gate`` exists (False: interrupted)."""
         while not gate.exists():
             if self.interrupted:
                 return False
-            dead = [c for c in self.children if not c.alive()]
-            if dead:
-                raise GraphError("node(s) exited before the start: " + ", ".join(
-                    f"{c.name} (exit {c.proc.returncode})\n{c.tail()}" for c in dead))
+            self._raise_if_one_died()
             self.wake.wait(0.05)
             self.wake.clear()
         return True

@@ -100,7 +100,9 @@ def _raise_interrupted(signum, frame):
     raise Interrupted(signal.Signals(signum).name)
 
 
-def _client(workers: int | None, scheduler: str | None):
+def dask_client(workers: int | None, scheduler: str | None):
+    """(client, cluster): the cluster at ``scheduler``, else a LocalCluster of ``workers``
+    processes (every core if None); the cluster is None when not ours to close."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -141,7 +143,7 @@ def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: s
     client = cluster = None
     try:
         if todo:
-            client, cluster = _client(workers, scheduler)
+            client, cluster = dask_client(workers, scheduler)
             futures = {client.submit(run_rows, spec, chunks[i], engine, key=f"{spec.name}-chunk-{i}", pure=False): i
                        for i in todo}
             for fut in as_completed(futures):

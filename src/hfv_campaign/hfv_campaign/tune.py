@@ -167,10 +167,10 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
            "laws": {}}
     say = _print if log else None
     if scheduler or (jobs > 1 and len(laws) > 1):
-        from .runner import _client
+        from .runner import dask_client
 
         # one Dask task per law, on local worker processes or the cluster at ``scheduler``
-        client, cluster = _client(min(jobs, len(laws)), scheduler)
+        client, cluster = dask_client(min(jobs, len(laws)), scheduler)
         try:
             n = len(laws)
             found = client.gather(client.map(tune_law, laws, [protocol] * n, [base] * n, [engine] * n, [say] * n,

@@ -164,6 +164,7 @@ class PlantNode(Node):
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._ready_timer = self.create_timer(READY_PERIOD, self._poll_start, clock=self.steady)
         self._step_timer = None
+        self._identity_timer = None
         self.started = False
         self.done = False
         self.published_at = {}
@@ -205,9 +206,10 @@ class PlantNode(Node):
         channel's controller, or (then as foreign) after IDENTITY_GRACE s or at the end."""
         now = time.perf_counter()
         for channel, (msg, since) in list(self.unverified.items()):
-            if self._trusted(channel, msg.publisher_gid) or flush or now - since > IDENTITY_GRACE:
+            trusted = self._trusted(channel, msg.publisher_gid)
+            if trusted or flush or now - since > IDENTITY_GRACE:
                 del self.unverified[channel]
-                if not self._trusted(channel, msg.publisher_gid):
+                if not trusted:
                     self.foreign_gids.add(msg.publisher_gid)
                 self._handle_command(channel, msg, now)
 
@@ -467,8 +469,9 @@ class PlantNode(Node):
             return
         self._recheck_identities(flush=True)   # a deferred foreign command is still counted
         self.wall_end = time.perf_counter()
-        if self._step_timer is not None:
-            self.destroy_timer(self._step_timer)
+        for timer in (self._step_timer, self._identity_timer):
+            if timer is not None:
+                self.destroy_timer(timer)
         if self.mode == "realtime":
             self.event("info", f"run over: {self.late['velocity']} late velocity and {self.late['altitude']} "
                                f"late altitude commands, {self.loop.faults} faults", step=self.plant.k)
