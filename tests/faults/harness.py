@@ -110,11 +110,7 @@ class Graph:
     def note_shm(self) -> None:
         """Remember the Fast DDS files the run's processes have mapped now."""
         for pid in self.pids():
-            try:
-                maps = Path(f"/proc/{pid}/maps").read_text()
-            except OSError:
-                continue
-            self.shm_seen |= set(re.findall(r"/dev/shm/(?:sem\.)?fastrtps_\S+", maps))
+            self.shm_seen |= shm_mapped(pid)
 
     def wait_node_pid(self, name: str, timeout: float = WAIT) -> int:
         """The pid of node ``name`` once run_graph has started it (polled: a process appearing
@@ -183,6 +179,15 @@ class Graph:
                     continue
                 left = {p for p in left if p not in maps}
         return sorted(left)
+
+
+def shm_mapped(pid: int) -> set:
+    """The Fast DDS shared-memory files process ``pid`` maps now (empty once it has exited)."""
+    try:
+        maps = Path(f"/proc/{pid}/maps").read_text()
+    except OSError:
+        return set()
+    return set(re.findall(r"/dev/shm/(?:sem\.)?fastrtps_\S+", maps))
 
 
 class Watch:
