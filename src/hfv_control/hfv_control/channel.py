@@ -23,6 +23,7 @@ the loop's own, which ends the run before a state leaves the domain (hfv_plant.l
 from __future__ import annotations
 
 import math
+from operator import itemgetter
 from typing import Callable, NamedTuple
 
 from hfv_plant.loop import is_last
@@ -39,11 +40,21 @@ REJECTED_INPUT_KINDS = ("non_finite", "out_of_range")
 _MAY_BE_NAN = frozenset({"Phi_applied", "delta_e_applied"})
 
 
+#: per sample type, the fields that must be finite, in one call (check_input's fast path)
+_FINITE = {cls: itemgetter(*[i for i, name in enumerate(cls._fields)
+                             if name != "measurement" and name not in _MAY_BE_NAN])
+           for cls in (PlantState, ReferenceSample)}
+
+
 def check_input(sample) -> tuple[str, str]:
     """('', '') for a PlantState or ReferenceSample a law may see, else (kind, why):
     ``non_finite`` (NaN or inf in any field), ``out_of_range`` (step < 0, or V <= 0: outside
     the model's domain, hfv_plant.rules.diverged; a speed reference <= 0 likewise); then a
     state's sensor readings and their derived rates (``measurement``): ``non_finite``."""
+    m = getattr(sample, "measurement", None)
+    if (sample.step >= 0 and sample.V > 0.0 and all(map(math.isfinite, _FINITE[type(sample)](sample)))
+            and (m is None or all(map(math.isfinite, m)))):
+        return "", ""   # every test below passes (they name the first that fails)
     for name, v in zip(sample._fields, sample):
         if name != "measurement" and name not in _MAY_BE_NAN and not is_finite(float(v)):
             return "non_finite", f"{name} = {v!r}"
@@ -51,7 +62,6 @@ def check_input(sample) -> tuple[str, str]:
         return "out_of_range", f"step = {sample.step} < 0"
     if not sample.V > 0.0:
         return "out_of_range", f"V = {sample.V!r} <= 0"
-    m = getattr(sample, "measurement", None)
     for sensor, v in zip(m._fields if m is not None else (), m or ()):
         if not is_finite(float(v)):
             return "non_finite", f"measurement.{sensor} = {v!r}"

@@ -22,6 +22,7 @@ from __future__ import annotations
 import functools
 import math
 import time
+from operator import attrgetter
 
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
@@ -69,16 +70,23 @@ def parse_swaps(entries, channel: str) -> list:
     return out
 
 
+#: the message fields a controller reads, each group in one call (a tuple)
+_STATE_X = attrgetter(*STATE_X_FIELDS, "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
+                      "throttle_applied", "elevator_applied")
+_SENSED = attrgetter(*SENSED_FIELDS)
+_REFERENCE = attrgetter(*REFERENCE_FIELDS)
+
+
 def plant_state(m: State, dt: float, g: float) -> PlantState:
     """x_k from a State message, with the sensors' readings (their derived rates computed here,
     with gravity ``g``, as the plant does); t_k = k*dt as the plant computes it."""
-    return PlantState(m.step, m.step * dt, *[getattr(m, name) for name in STATE_X_FIELDS], m.angle_of_attack,
-                      m.dynamic_pressure, m.uncertainty_factor, m.throttle_applied, m.elevator_applied,
-                      measurement([getattr(m, name) for name in SENSED_FIELDS], g))
+    k = m.step
+    return PlantState(k, k * dt, *_STATE_X(m), measurement(_SENSED(m), g))
 
 
 def reference_sample(m: Reference, dt: float) -> ReferenceSample:
-    return ReferenceSample(m.step, m.step * dt, *[getattr(m, name) for name in REFERENCE_FIELDS])
+    k = m.step
+    return ReferenceSample(k, k * dt, *_REFERENCE(m))
 
 
 class ControllerNode(Node):
@@ -126,11 +134,12 @@ class ControllerNode(Node):
         self.rejected = {f"{what} {kind}": 0 for what in ("state", "reference") for kind in REJECTED_INPUT_KINDS}
         self.field = COMMAND_FIELD[ch]
         self.diag_fields = DIAGNOSTICS[ch]
-        self.msg_type = COMMAND_TYPE[ch]
+        #: the one command message, refilled per step (publish serialises it at once)
+        self.command = COMMAND_TYPE[ch]()
 
         #: this node's command writer's GID (hex), stamped in each command: the plant's identity check
         self.identity = ""
-        self.pub_command = self.create_publisher(self.msg_type, rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
+        self.pub_command = self.create_publisher(COMMAND_TYPE[ch], rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
                                                   REJOIN_QOS if self.rejoin else rt.LIVE_QOS)
@@ -156,7 +165,8 @@ class ControllerNode(Node):
         if m is None or time.monotonic() - self.newest_at < quiet or m.step not in self.refs:
             return True
         k = m.step
-        law_name, applied = self.runner.rejoin(plant_state(m, self.dt, self.g), reference_sample(self.refs[k], self.dt))
+        sample = plant_state(m, self.dt, self.g)
+        law_name, applied = self.runner.rejoin(sample, self.refs[k])
         self.rejoin = False
         for kind, detail in (
                 ("node_fault", self.rejoin_detail or f"{self.get_name()} had died"),
@@ -164,7 +174,7 @@ class ControllerNode(Node):
                              f"{law_name}, initialised from the current state and the last applied command "
                              f"{applied!r}")):
             self._event(m, kind, detail)
-        self.states[k] = m
+        self.states[k] = (m, sample)
         self._compute()
         return False
 
@@ -196,7 +206,8 @@ class ControllerNode(Node):
         return True
 
     def _on_state(self, msg: State):
-        if self._rejected("state", msg, plant_state(msg, self.dt, self.g)):
+        sample = plant_state(msg, self.dt, self.g)
+        if self._rejected("state", msg, sample):
             return
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
             if self.newest is None or msg.step > self.newest.step:
@@ -204,34 +215,35 @@ class ControllerNode(Node):
             if self.realtime and self.readiness.ready:
                 self._try_rejoin()
             return
-        self.states[msg.step] = msg
+        self.states[msg.step] = (msg, sample)
         self._compute()
 
     def _on_reference(self, msg: Reference):
-        if self._rejected("reference", msg, reference_sample(msg, self.dt)):
+        sample = reference_sample(msg, self.dt)
+        if self._rejected("reference", msg, sample):
             return
-        self.refs[msg.step] = msg
+        self.refs[msg.step] = sample
         if msg.step in self.states:
             self._compute()
 
     def _compute(self):
-        """Answer every buffered state whose reference is in, in step order."""
+        """Answer every buffered state whose reference is in, in step order (buffers: step ->
+        the state's (message, PlantState), the reference's ReferenceSample)."""
         while self.states:
             k = min(self.states)
-            ref = self.refs.get(k)
+            ref = self.refs.pop(k, None)
             if ref is None:
                 return
-            m = self.states.pop(k)
-            del self.refs[k]
-            self._answer(m, ref)
+            m, sample = self.states.pop(k)
+            self._answer(m, sample, ref)
 
-    def _answer(self, m: State, ref_msg: Reference):
+    def _answer(self, m: State, sample: PlantState, ref: ReferenceSample):
         t0 = time.perf_counter()
-        out = self.runner.step(plant_state(m, self.dt, self.g), reference_sample(ref_msg, self.dt))
+        out = self.runner.step(sample, ref)
         if out is None:
             return  # the run's last state: no command, as in the offline simulator
         cmd = out.command
-        msg = self.msg_type()
+        msg = self.command
         msg.header.stamp = m.header.stamp
         msg.step = m.step
         setattr(msg, self.field, cmd.value)

@@ -57,9 +57,9 @@ class Differentiator:
         e_n[-1] = 1.0
         L = alpha @ np.linalg.solve(obs, e_n)
         self.Phi, self.L, self.pole = Phi, L, pole
-        self._phi = tuple(tuple(float(v) for v in row) for row in Phi)
-        #: the upper-triangular rows of Phi with their first index (predict's loop)
-        self._rows = tuple((self._phi[i][i:], i) for i in range(n))
+        #: Phi's superdiagonals dt^j / j! (j = 1..n-1; its diagonal is 1): Phi is Toeplitz
+        self._c = tuple(float(Phi[0, j]) for j in range(1, n))
+        self._predict = _PREDICT[n]
         self._L = tuple(float(v) for v in L)
         #: how a known input u (the rate of state order-2, besides the top, lumped state) enters
         self._gamma = tuple(dt ** (n - 1 - i) / math.factorial(n - 1 - i) for i in range(n - 1)) + (0.0,)
@@ -85,14 +85,9 @@ class Differentiator:
         """Prior of step k+1 from the posterior of step k. With a known input ``u`` (extended
         state observer), the signal model is z_{n-2}' = u + z_{n-1}: the top state is then the
         unknown part of that rate, and the input's effect is predicted instead of lagged."""
-        prior = []
-        for row, i in self._rows:      # sum_j>=i Phi_ij post_j, in that order
-            acc = row[0] * post[i]
-            for phi, p in zip(row[1:], post[i + 1:]):
-                acc = acc + phi * p
-            prior.append(acc)
+        prior = self._predict(post, self._c)
         if u is None:
-            return tuple(prior)
+            return prior
         return tuple([p + g * u for p, g in zip(prior, self._gamma)])
 
     def run(self, samples, derivatives=()) -> np.ndarray:
@@ -119,6 +114,34 @@ class Differentiator:
             if np.max(np.abs(term)) < 1e-18 * np.max(np.abs(P)):
                 break
         return np.sqrt(np.diag(P))
+
+
+# Phi @ post per order, written out (the observer's hot path): row i is
+# post_i + c_1 post_{i+1} + c_2 post_{i+2} + ..., summed left to right.
+def _predict2(p, c):
+    return (p[0] + c[0] * p[1], p[1])
+
+
+def _predict3(p, c):
+    c1, c2 = c
+    p0, p1, p2 = p
+    return (p0 + c1 * p1 + c2 * p2, p1 + c1 * p2, p2)
+
+
+def _predict4(p, c):
+    c1, c2, c3 = c
+    p0, p1, p2, p3 = p
+    return (p0 + c1 * p1 + c2 * p2 + c3 * p3, p1 + c1 * p2 + c2 * p3, p2 + c1 * p3, p3)
+
+
+def _predict5(p, c):
+    c1, c2, c3, c4 = c
+    p0, p1, p2, p3, p4 = p
+    return (p0 + c1 * p1 + c2 * p2 + c3 * p3 + c4 * p4, p1 + c1 * p2 + c2 * p3 + c3 * p4,
+            p2 + c1 * p3 + c2 * p4, p3 + c1 * p4, p4)
+
+
+_PREDICT = {2: _predict2, 3: _predict3, 4: _predict4, 5: _predict5}
 
 
 class Notch:

@@ -161,14 +161,21 @@ class FWNN:
             return num / (den * den)
         z = self.scale(l)
         es, gs = [], []
-        for row in self._c:
-            e, g = 0.0, 1.0
-            for zi, ci in zip(z, row):
-                u = b2 * (zi - ci) * (zi - ci)
-                e += u
-                g *= 1.0 - u
-            es.append(e)
-            gs.append(g)
+        if self.n == 3:   # the altitude laws' inputs, unrolled (the same operations in the same order)
+            z0, z1, z2 = z
+            for c0, c1, c2 in self._c:
+                u0, u1, u2 = b2 * (z0 - c0) * (z0 - c0), b2 * (z1 - c1) * (z1 - c1), b2 * (z2 - c2) * (z2 - c2)
+                es.append(u0 + u1 + u2)
+                gs.append((1.0 - u0) * (1.0 - u1) * (1.0 - u2))
+        else:
+            for row in self._c:
+                e, g = 0.0, 1.0
+                for zi, ci in zip(z, row):
+                    u = b2 * (zi - ci) * (zi - ci)
+                    e += u
+                    g *= 1.0 - u
+                es.append(e)
+                gs.append(g)
         emin = minimum(es)
         num = den = 0.0
         for e, g in zip(es, gs):

@@ -50,6 +50,7 @@ Readings of the printed text that are ours (each is also a gain/option of the la
 from __future__ import annotations
 
 import math
+from operator import attrgetter
 
 from hfv_plant.backend import SCALAR
 
@@ -283,8 +284,12 @@ class MeasuredRates:
         self._obs = Differentiator(order, _batch_value(self, "omega_d"), self.dt)
         zeta = _batch_value(self, "notch_zeta")
         p = self.params
-        self._notches = (Notch(p.omega1, zeta, self.dt), Notch(p.omega2, zeta, self.dt)) if zeta else ()
+        notches = (Notch(p.omega1, zeta, self.dt), Notch(p.omega2, zeta, self.dt)) if zeta else ()
         self._obs_names = {o: tuple(f"obs_{o}{j}" for j in range(order)) for o in self.OBSERVERS}
+        # per step, each filter's state attributes are read by one attrgetter (a tuple) and
+        # written by one update of the instance dict: the hot path has no loop over names
+        self._notches = tuple((nf, names, attrgetter(*names)) for nf, names in zip(notches, NOTCH_STATES))
+        self._obs_slots = tuple((o, names, attrgetter(*names), o == "y") for o, names in self._obs_names.items())
 
     def _validate_rates(self) -> None:
         if self.gains["order_d"] > MAX_ORDER:
@@ -316,29 +321,30 @@ class MeasuredRates:
         xp = self.xp
         y1 = m.gamma_dot - k * m.Q_dot
         states = []
-        for nf, names in zip(self._notches, NOTCH_STATES):
-            st = _seeded(xp, tuple([getattr(self, n) for n in names]), nf.seed, y1)
-            st, y1 = nf.update(st, y1)
+        for nf, _, get in self._notches:
+            st, y1 = nf.update(_seeded(xp, get(self), nf.seed, y1), y1)
             states.append(st)
         self._notch_states = states
-        signals = {"y": (y1, (d.g2 - k * d.Q2, 0.0)), "V": (m.V_dot, (d.V2, d.V3)),
-                   "h": (m.V_dot * xp.sin(m.gamma) + m.V * xp.cos(m.gamma) * m.gamma_dot, (d.h3,))}
-        return {o: signals[o] for o in self.OBSERVERS}
+        out = {"y": (y1, (d.g2 - k * d.Q2, 0.0))}   # every law observes y
+        if "V" in self.OBSERVERS:
+            out["V"] = (m.V_dot, (d.V2, d.V3))
+        if "h" in self.OBSERVERS:
+            out["h"] = (m.V_dot * xp.sin(m.gamma) + m.V * xp.cos(m.gamma) * m.gamma_dot, (d.h3,))
+        return out
 
     def _observe(self, inputs: dict) -> dict:
         """Posteriors of step k (kept for ``_advance_rates``); a NaN prior is seeded first."""
         xp, obs = self.xp, self._obs
         post = {}
-        for o, (y, derivs) in inputs.items():
-            prior = _seeded(xp, tuple([getattr(self, n) for n in self._obs_names[o]]), obs.seed, y, derivs)
-            post[o] = obs.correct(prior, y)
+        for o, _, get, _ in self._obs_slots:
+            y, derivs = inputs[o]
+            post[o] = obs.correct(_seeded(xp, get(self), obs.seed, y, derivs), y)
         self._posts = post
         return post
 
     def _set_notches(self) -> None:
-        for st, (a, b) in zip(self._notch_states, NOTCH_STATES):
-            setattr(self, a, st[0])
-            setattr(self, b, st[1])
+        for st, (_, names, _) in zip(self._notch_states, self._notches):
+            vars(self).update(zip(names, st))
 
     def _seed_rates(self, s: PlantState, Phi) -> None:
         """Bumpless start: this step's priors and notch states as the first step would seed them."""
@@ -353,9 +359,9 @@ class MeasuredRates:
 
     def _advance_rates(self, u_y) -> None:
         """After the command: the priors of step k+1 (the y observer driven by ``u_y``), notches."""
-        for o, post in self._posts.items():
-            for n, v in zip(self._obs_names[o], self._obs.predict(post, u_y if o == "y" else None)):
-                setattr(self, n, v)
+        posts, predict = self._posts, self._obs.predict
+        for o, names, _, driven in self._obs_slots:
+            vars(self).update(zip(names, predict(posts[o], u_y if driven else None)))
         self._set_notches()
         self._posts = self._notch_states = None
 
