@@ -11,6 +11,9 @@
   (HB's inversion, robust term and integral, the model's rates; only the approximator
   differs), and the ratio;
 * the FWNN basis alone: psi'psi fast path vs the numpy basis vector;
+* a controller node's own work per message (no ROS spinning): a State message to the checked
+  PlantState (``controller_node.plant_state`` and ``channel.check_input``), a Reference
+  likewise, over the same run's messages;
 * the 100 s offline closed loop (no bag) per law: wall time of the loop.
 """
 from __future__ import annotations
@@ -85,7 +88,8 @@ class ConventionalAltitude(HBAltitude):
 
 
 def _samples(duration: float):
-    """(PlantState, ReferenceSample) pairs of a closed-loop run (HB, uncertainty on)."""
+    """(PlantState, ReferenceSample) pairs of a closed-loop run (HB, uncertainty on), of Python
+    floats as the plant and a State message give them (numpy scalars would time numpy)."""
     sc = load_scenario()
     res = simulate(sc, "hb", "hb", duration=duration)
     before = initial_inputs(sc)
@@ -94,9 +98,9 @@ def _samples(duration: float):
     for k in range(len(res.t) - 1):
         Pa = res.Phi_applied[k] if k else before[0]
         da = res.de_applied[k] if k else before[1]
-        out.append((PlantState(k, res.t[k], *res.x[k], res.alpha[k], res.qbar[k], res.factor[k], Pa, da,
-                               measurement(res.sensed[k], g)),
-                    ReferenceSample(k, res.t[k], *res.ref[k])))
+        out.append((PlantState(k, float(res.t[k]), *res.x[k].tolist(), float(res.alpha[k]), float(res.qbar[k]),
+                               float(res.factor[k]), float(Pa), float(da), measurement(res.sensed[k].tolist(), g)),
+                    ReferenceSample(k, float(res.t[k]), *res.ref[k].tolist())))
     return sc, out
 
 
@@ -114,12 +118,40 @@ def _time_law(make, pairs, repeats: int) -> dict:
     return stats(samples)
 
 
+def _message_path(pairs, dt: float, repeats: int) -> dict:
+    """Per message, a controller node's conversion and check (the graph's environment: needs
+    the built hfv_msgs), over the run's states and references as messages."""
+    from hfv_control.channel import check_input
+    from hfv_control.controller_node import plant_state, reference_sample
+    from hfv_msgs.msg import Reference, State
+    from hfv_runtime.contract import REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS
+    states, refs = [], []
+    for s, r in pairs:
+        m = State(step=s.step, **dict(zip(STATE_X_FIELDS, s[2:11])), **dict(zip(SENSED_FIELDS, s.measurement)),
+                  angle_of_attack=s.alpha, dynamic_pressure=s.qbar, uncertainty_factor=s.factor,
+                  throttle_applied=s.Phi_applied, elevator_applied=s.delta_e_applied)
+        states.append(m)
+        refs.append(Reference(step=r.step, **dict(zip(REFERENCE_FIELDS, r[2:]))))
+    g = default_params().g
+    out = {}
+    for key, msgs, convert in (("state", states, lambda m: check_input(plant_state(m, dt, g))),
+                               ("reference", refs, lambda m: check_input(reference_sample(m, dt)))):
+        samples = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for m in msgs:
+                convert(m)
+            samples.append((time.perf_counter() - t0) / len(msgs) * 1e6)
+        out[key] = stats(samples)
+    return out
+
+
 def run(quick: bool = False) -> dict:
     """Timings in microseconds (the closed loops in seconds); ``quick``: fewer repeats, no 100 s runs."""
     sc, pairs = _samples(2.0 if quick else 10.0)
     dt = 1.0 / sc.rate
     repeats = 5 if quick else 15
-    out = {"steps": {}, "claim2": {}, "fwnn": {}, "closed_loop_s": {}}
+    out = {"steps": {}, "claim2": {}, "fwnn": {}, "message": _message_path(pairs, dt, repeats), "closed_loop_s": {}}
     for ch in ("velocity", "altitude"):
         for name in available_laws(ch):
             out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits), pairs, repeats)
@@ -160,9 +192,16 @@ def _print(res: dict) -> None:
     print("FWNN basis (us): psi'psi fast path vs numpy psi")
     for key, s in res["fwnn"].items():
         print(f"  {key:<14} {s['median_us']:7.2f}")
+    print("controller node per message (us): to the checked sample")
+    for key, s in res["message"].items():
+        print(f"  {key:<14} {s['median_us']:7.2f}")
     for law, c in res["closed_loop_s"].items():
         print(f"100 s closed loop, {law}: {c['median_s']:.2f} s wall (min {c['min_s']:.2f} s), no bag")
 
 
 if __name__ == "__main__":
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    import _bootstrap
+
+    _bootstrap.ensure()   # the message timings need the built hfv_msgs
     _print(run(quick="--quick" in sys.argv[1:]))

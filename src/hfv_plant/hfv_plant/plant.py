@@ -80,12 +80,14 @@ class _Coefficients:
     evaluations; before ``start`` the nominal tuple is returned as is.
     """
 
-    __slots__ = ("unc", "nominal", "fixed", "scaled", "common", "_t", "_f", "_c")
+    __slots__ = ("unc", "active", "nominal", "fixed", "scaled", "common", "_t", "_f", "_c")
 
     def __init__(self, p: ModelParams, unc: Uncertainty):
         self.unc = unc
+        #: Uncertainty.active, once (the schedule is frozen; the property walks every sine)
+        self.active = unc.active
         self.nominal = p.coefficient_vector()
-        names = unc.coefficients if unc.active else frozenset()
+        names = unc.coefficients if self.active else frozenset()
         self.fixed = tuple(0.0 if n in names else p.coefficients[n] for n in UNCERTAIN_COEFFICIENTS)
         self.scaled = tuple(p.coefficients[n] if n in names else 0.0 for n in UNCERTAIN_COEFFICIENTS)
         self.common = not unc.overrides
@@ -95,13 +97,13 @@ class _Coefficients:
 
     def at(self, t: float) -> tuple:
         if t != self._t:
-            f = self.unc.factor(t) if self.unc.active else 1.0
+            f = self.unc.factor(t) if self.active else 1.0
             self._t, self._f = t, f
             if self.common:
                 self._c = self.nominal if f == 1.0 else tuple(
                     [a + f * b for a, b in zip(self.fixed, self.scaled)])
             else:
-                self._c = self.nominal if t <= self.unc.start or not self.unc.active else tuple(
+                self._c = self.nominal if t <= self.unc.start or not self.active else tuple(
                     [a + fi * b for a, fi, b in zip(self.fixed, self.unc.factors(t), self.scaled)])
         return self._c
 
