@@ -11,9 +11,10 @@
   (HB's inversion, robust term and integral, the model's rates; only the approximator
   differs), and the ratio;
 * the FWNN basis alone: psi'psi fast path vs the numpy basis vector;
-* a controller node's own work per message (no ROS spinning): a State message to the checked
-  PlantState (``controller_node.plant_state`` and ``channel.check_input``), a Reference
-  likewise, over the same run's messages;
+* a controller node's own work per message (no ROS spinning): a State message's CDR bytes to
+  the checked PlantState (``controller_node.plant_state``, ``channel.check_input``), a
+  Reference likewise, over the same run's messages; and, for comparison, rclpy's
+  deserialization of the same bytes into message objects (what a non-raw subscription pays);
 * the 100 s offline closed loop (no bag) per law: wall time of the loop.
 """
 from __future__ import annotations
@@ -124,18 +125,21 @@ def _message_path(pairs, dt: float, repeats: int) -> dict:
     from hfv_control.channel import check_input
     from hfv_control.controller_node import plant_state, reference_sample
     from hfv_msgs.msg import Reference, State
+    from rclpy.serialization import deserialize_message, serialize_message
     from hfv_runtime.contract import REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS
     states, refs = [], []
     for s, r in pairs:
         m = State(step=s.step, **dict(zip(STATE_X_FIELDS, s[2:11])), **dict(zip(SENSED_FIELDS, s.measurement)),
                   angle_of_attack=s.alpha, dynamic_pressure=s.qbar, uncertainty_factor=s.factor,
                   throttle_applied=s.Phi_applied, elevator_applied=s.delta_e_applied)
-        states.append(m)
-        refs.append(Reference(step=r.step, **dict(zip(REFERENCE_FIELDS, r[2:]))))
+        states.append(serialize_message(m))
+        refs.append(serialize_message(Reference(step=r.step, **dict(zip(REFERENCE_FIELDS, r[2:])))))
     g = default_params().g
     out = {}
-    for key, msgs, convert in (("state", states, lambda m: check_input(plant_state(m, dt, g))),
-                               ("reference", refs, lambda m: check_input(reference_sample(m, dt)))):
+    for key, msgs, convert in (("state", states, lambda m: check_input(plant_state(m, dt, g)[1])),
+                               ("reference", refs, lambda m: check_input(reference_sample(m, dt)[1])),
+                               ("state_rclpy_message", states, lambda m: deserialize_message(m, State)),
+                               ("reference_rclpy_message", refs, lambda m: deserialize_message(m, Reference))):
         samples = []
         for _ in range(repeats):
             t0 = time.perf_counter()
@@ -192,9 +196,9 @@ def _print(res: dict) -> None:
     print("FWNN basis (us): psi'psi fast path vs numpy psi")
     for key, s in res["fwnn"].items():
         print(f"  {key:<14} {s['median_us']:7.2f}")
-    print("controller node per message (us): to the checked sample")
+    print("controller node per message (us): CDR bytes to the checked sample; rclpy's message object")
     for key, s in res["message"].items():
-        print(f"  {key:<14} {s['median_us']:7.2f}")
+        print(f"  {key:<24} {s['median_us']:7.2f}")
     for law, c in res["closed_loop_s"].items():
         print(f"100 s closed loop, {law}: {c['median_s']:.2f} s wall (min {c['min_s']:.2f} s), no bag")
 

@@ -192,14 +192,17 @@ def test_state_message_carries_the_readings_in_sensor_order(tmp_path):
         rows = [read(data) for _, _, data in bag.raw(["/hfv/state"])]
     assert np.array_equal(np.array([r[1:] for r in rows]), res.sensed) and not np.array_equal(res.sensed[:, 5], res.x[:, 0])
 
-    from types import SimpleNamespace
+    from hfv_msgs.msg import State
+    from rclpy.serialization import serialize_message
     from hfv_runtime.contract import STATE_X_FIELDS
     k, g = 3, default_params().g
-    msg = SimpleNamespace(step=k, **dict(zip(STATE_X_FIELDS, res.x[k])), angle_of_attack=res.alpha[k],
-                          dynamic_pressure=res.qbar[k], uncertainty_factor=res.factor[k],
-                          throttle_applied=res.Phi_applied[k], elevator_applied=res.de_applied[k],
-                          **dict(zip(SENSED_FIELDS, res.sensed[k])))
-    m = plant_state(msg, res.dt, g).measurement
+    msg = State(step=k, **dict(zip(STATE_X_FIELDS, res.x[k].tolist())), angle_of_attack=float(res.alpha[k]),
+                dynamic_pressure=float(res.qbar[k]), uncertainty_factor=float(res.factor[k]),
+                throttle_applied=float(res.Phi_applied[k]), elevator_applied=float(res.de_applied[k]),
+                **dict(zip(SENSED_FIELDS, res.sensed[k].tolist())))
+    stamp, s = plant_state(serialize_message(msg), res.dt, g)   # the controller's raw path
+    m = s.measurement
+    assert stamp.step == s.step == k and tuple(s[2:11]) == tuple(res.x[k])
     assert tuple(m[:9]) == tuple(res.sensed[k]) and m == measurement(res.sensed[k], g)
 
 

@@ -22,7 +22,8 @@ from __future__ import annotations
 import functools
 import math
 import time
-from operator import attrgetter
+from operator import itemgetter
+from typing import NamedTuple
 
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
@@ -35,6 +36,7 @@ from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available
 from hfv_control.simulator import default_params, initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
 from hfv_runtime import node_runtime as rt
+from hfv_runtime.cdr import FlatReader
 from hfv_plant.sensors import measurement
 from hfv_runtime.contract import COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS
 
@@ -70,23 +72,45 @@ def parse_swaps(entries, channel: str) -> list:
     return out
 
 
-#: the message fields a controller reads, each group in one call (a tuple)
-_STATE_X = attrgetter(*STATE_X_FIELDS, "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
-                      "throttle_applied", "elevator_applied")
-_SENSED = attrgetter(*SENSED_FIELDS)
-_REFERENCE = attrgetter(*REFERENCE_FIELDS)
+class Stamped(NamedTuple):
+    """What a controller keeps of a message besides its sample: its step and header stamp."""
+
+    step: int
+    sec: int
+    nanosec: int
 
 
-def plant_state(m: State, dt: float, g: float) -> PlantState:
-    """x_k from a State message, with the sensors' readings (their derived rates computed here,
-    with gravity ``g``, as the plant does); t_k = k*dt as the plant computes it."""
-    k = m.step
-    return PlantState(k, k * dt, *_STATE_X(m), measurement(_SENSED(m), g))
+def _picker(reader: FlatReader, *names: str):
+    return itemgetter(*[reader.index(n) for n in names])
 
 
-def reference_sample(m: Reference, dt: float) -> ReferenceSample:
-    k = m.step
-    return ReferenceSample(k, k * dt, *_REFERENCE(m))
+# The controllers subscribe raw and read the fields straight from the CDR bytes
+# (hfv_runtime.cdr: rclpy's message objects cost more than the law): each group in one call.
+_STATE = FlatReader(State)
+_STATE_STAMP = _picker(_STATE, "step", "header.stamp.sec", "header.stamp.nanosec")
+_STATE_X = _picker(_STATE, *STATE_X_FIELDS, "angle_of_attack", "dynamic_pressure", "uncertainty_factor",
+                   "throttle_applied", "elevator_applied")
+_SENSED = _picker(_STATE, *SENSED_FIELDS)
+_REFERENCE = FlatReader(Reference)
+_REFERENCE_STAMP = _picker(_REFERENCE, "step", "header.stamp.sec", "header.stamp.nanosec")
+_REFERENCE_FIELDS = _picker(_REFERENCE, *REFERENCE_FIELDS)
+
+
+def plant_state(data: bytes, dt: float, g: float) -> tuple[Stamped, PlantState]:
+    """x_k from a State message's CDR bytes, with the sensors' readings (their derived rates
+    computed here, with gravity ``g``, as the plant does); t_k = k*dt as the plant computes it."""
+    v = _STATE.read(data)
+    stamp = Stamped(*_STATE_STAMP(v))
+    k = stamp.step
+    return stamp, PlantState(k, k * dt, *_STATE_X(v), measurement(_SENSED(v), g))
+
+
+def reference_sample(data: bytes, dt: float) -> tuple[Stamped, ReferenceSample]:
+    """r_k from a Reference message's CDR bytes."""
+    v = _REFERENCE.read(data)
+    stamp = Stamped(*_REFERENCE_STAMP(v))
+    k = stamp.step
+    return stamp, ReferenceSample(k, k * dt, *_REFERENCE_FIELDS(v))
 
 
 class ControllerNode(Node):
@@ -142,9 +166,9 @@ class ControllerNode(Node):
         self.pub_command = self.create_publisher(COMMAND_TYPE[ch], rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
-                                                  REJOIN_QOS if self.rejoin else rt.LIVE_QOS)
+                                                  REJOIN_QOS if self.rejoin else rt.LIVE_QOS, raw=True)
         self.sub_ref = self.create_subscription(Reference, rt.TOPIC_REFERENCE, self._on_reference,
-                                                rt.REFERENCE_QOS)
+                                                rt.REFERENCE_QOS, raw=True)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.readiness = rt.Readiness(self)
         self.readiness.expect(self.sub_state, 1)
@@ -160,12 +184,11 @@ class ControllerNode(Node):
 
     def _try_rejoin(self) -> bool:
         """Rejoin once the newest state has settled: True while still waiting for it."""
-        m = self.newest
         quiet = 0.0 if self.realtime else REJOIN_QUIET
-        if m is None or time.monotonic() - self.newest_at < quiet or m.step not in self.refs:
+        if self.newest is None or time.monotonic() - self.newest_at < quiet or self.newest[0].step not in self.refs:
             return True
+        m, sample = self.newest
         k = m.step
-        sample = plant_state(m, self.dt, self.g)
         law_name, applied = self.runner.rejoin(sample, self.refs[k])
         self.rejoin = False
         for kind, detail in (
@@ -205,21 +228,21 @@ class ControllerNode(Node):
         self._event(msg, "bad_message", f"{kind} {what} for step {msg.step} ({why}): rejected, not fed to the law")
         return True
 
-    def _on_state(self, msg: State):
-        sample = plant_state(msg, self.dt, self.g)
+    def _on_state(self, data: bytes):
+        msg, sample = plant_state(data, self.dt, self.g)
         if self._rejected("state", msg, sample):
             return
         if self.rejoin:  # history first: keep the newest, answer it once it has settled
-            if self.newest is None or msg.step > self.newest.step:
-                self.newest, self.newest_at = msg, time.monotonic()
+            if self.newest is None or msg.step > self.newest[0].step:
+                self.newest, self.newest_at = (msg, sample), time.monotonic()
             if self.realtime and self.readiness.ready:
                 self._try_rejoin()
             return
         self.states[msg.step] = (msg, sample)
         self._compute()
 
-    def _on_reference(self, msg: Reference):
-        sample = reference_sample(msg, self.dt)
+    def _on_reference(self, data: bytes):
+        msg, sample = reference_sample(data, self.dt)
         if self._rejected("reference", msg, sample):
             return
         self.refs[msg.step] = sample
@@ -228,7 +251,7 @@ class ControllerNode(Node):
 
     def _compute(self):
         """Answer every buffered state whose reference is in, in step order (buffers: step ->
-        the state's (message, PlantState), the reference's ReferenceSample)."""
+        the state's (Stamped, PlantState), the reference's ReferenceSample)."""
         while self.states:
             k = min(self.states)
             ref = self.refs.pop(k, None)
@@ -237,14 +260,14 @@ class ControllerNode(Node):
             m, sample = self.states.pop(k)
             self._answer(m, sample, ref)
 
-    def _answer(self, m: State, sample: PlantState, ref: ReferenceSample):
+    def _answer(self, m: Stamped, sample: PlantState, ref: ReferenceSample):
         t0 = time.perf_counter()
         out = self.runner.step(sample, ref)
         if out is None:
             return  # the run's last state: no command, as in the offline simulator
         cmd = out.command
         msg = self.command
-        msg.header.stamp = m.header.stamp
+        msg.header.stamp.sec, msg.header.stamp.nanosec = m.sec, m.nanosec
         msg.step = m.step
         setattr(msg, self.field, cmd.value)
         msg.law = out.law
@@ -259,9 +282,9 @@ class ControllerNode(Node):
         if out.switch is not None:
             self._switch_event(m, out.switch)
 
-    def _event(self, m, kind: str, detail: str, **fields) -> None:
+    def _event(self, m: Stamped, kind: str, detail: str, **fields) -> None:
         e = Event()
-        e.header.stamp = m.header.stamp
+        e.header.stamp.sec, e.header.stamp.nanosec = m.sec, m.nanosec
         e.step = m.step
         e.source = self.get_name()
         e.kind = kind
@@ -272,7 +295,7 @@ class ControllerNode(Node):
         self.pub_events.publish(e)
         self.get_logger().info(detail)
 
-    def _switch_event(self, m: State, sw):
+    def _switch_event(self, m: Stamped, sw):
         self._event(m, "switch", sw.detail(), from_law=sw.from_law, to_law=sw.to_law,
                     command_before=sw.command_before, command_after=sw.command_after)
 
