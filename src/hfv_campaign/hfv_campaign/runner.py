@@ -19,6 +19,7 @@ import logging
 import os
 import signal
 import sys
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 
 import pyarrow as pa
@@ -32,10 +33,11 @@ RESULTS = "results.parquet"
 PARTS = "parts"
 
 
-def schema(spec: Spec) -> pa.Schema:
-    """Columns of the results table: identity, every varied parameter, the score."""
+def schema(spec: Spec, runs: list | None = None) -> pa.Schema:
+    """Columns of the results table: identity, every varied parameter, the score (``runs``:
+    the spec's expanded runs, if at hand)."""
     paths = {}    # path -> a value (its type: list, name or number)
-    for run in expand(spec):
+    for run in expand(spec) if runs is None else runs:
         for path, value in run["params"].items():
             paths.setdefault(path, value)
     fields = [("run_id", pa.int64()), ("sample", pa.int64()), ("seed", pa.int64()),
@@ -100,15 +102,30 @@ def _raise_interrupted(signum, frame):
     raise Interrupted(signal.Signals(signum).name)
 
 
+#: Dask settings of the worker processes a campaign starts (a LocalCluster's here, and
+#: scripts/dask_worker.py's). The nanny's default MALLOC_TRIM_THRESHOLD_=65536 makes glibc
+#: hand freed memory back at once and turns its adaptive mmap threshold off, so every
+#: temporary above 128 KiB (a batch's (27, B) coefficient arrays, its (256, B) score blocks)
+#: is a fresh mmap whose pages fault in again: a (27, 2000) product costs 6x, a (256, 2000)
+#: reduction 3x, and a chunk of the robustness study about 1.3x the CPU of the same chunk
+#: outside Dask (docs/campaigns.md, "Throughput"). None unsets it (the other pinned
+#: variables, OMP/MKL/OPENBLAS_NUM_THREADS=1, stay: one thread per worker).
+WORKER_CONFIG = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
+#: imported by every local worker as it starts, while this process plans the campaign
+WORKER_PRELOAD = ("hfv_campaign.engine",)
+
+
 def dask_client(workers: int | None, scheduler: str | None):
     """(client, cluster): the cluster at ``scheduler``, else a LocalCluster of ``workers``
     processes (every core if None); the cluster is None when not ours to close."""
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
         return Client(scheduler), None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=":0", silence_logs=logging.ERROR)
+    with dask.config.set(WORKER_CONFIG):
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                               dashboard_address=":0", silence_logs=logging.ERROR, preload=list(WORKER_PRELOAD))
     return Client(cluster), cluster
 
 
@@ -116,6 +133,34 @@ def planned_workers(workers: int | None, scheduler: str | None) -> int:
     """The workers a default chunk is cut for: those asked for, else every local core (on a
     scheduler's cluster, whose size is not known before connecting, one: the largest chunk)."""
     return workers or (1 if scheduler else os.cpu_count() or 1)
+
+
+def _close(client, cluster) -> None:
+    for closable in (client, cluster):
+        if closable is not None:
+            try:
+                closable.close()
+            except Exception:  # closing a cluster being torn down can fail; the parts are safe
+                pass
+
+
+def _start_client(workers: int | None, scheduler: str | None) -> Future:
+    """dask_client(workers, scheduler) on a thread of its own: the workers start (and import
+    the engine, WORKER_PRELOAD) while this process expands and plans the campaign."""
+    pool = ThreadPoolExecutor(1, thread_name_prefix="hfv-campaign-dask")
+    try:
+        return pool.submit(dask_client, workers, scheduler)
+    finally:
+        pool.shutdown(wait=False)
+
+
+def _close_started(starting: Future) -> None:
+    """Close what ``_start_client`` started (once it is up; a start that failed has nothing)."""
+    try:
+        client, cluster = starting.result()
+    except Exception:
+        return
+    _close(client, cluster)
 
 
 def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: str | None = None,
@@ -129,21 +174,25 @@ def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: s
     engine = engine or spec.engine
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
-    runs = list(expand(spec))
-    manifest = prepare(spec, out, chunk or default_chunk(engine, len(runs), planned_workers(workers, scheduler)))
+    starting = _start_client(workers, scheduler)
+    try:
+        runs = list(expand(spec))
+        manifest = prepare(spec, out, chunk or default_chunk(engine, len(runs), planned_workers(workers, scheduler)))
+    except BaseException:
+        _close_started(starting)
+        raise
     chunk = manifest["chunk"]
     chunks = [runs[i:i + chunk] for i in range(0, len(runs), chunk)]
     todo = [i for i in range(len(chunks)) if not _part(out, i).exists()]
-    sch = schema(spec)
     done = len(runs) - sum(len(chunks[i]) for i in todo)
     bar = tqdm(total=len(runs), initial=done, unit="run", file=sys.stderr, disable=not progress,
                desc=spec.name, dynamic_ncols=True)
     counts = {"departed": 0, "errors": 0}
     old = {s: signal.signal(s, _raise_interrupted) for s in (signal.SIGTERM, signal.SIGINT)}
-    client = cluster = None
     try:
+        sch = schema(spec, runs)
         if todo:
-            client, cluster = dask_client(workers, scheduler)
+            client = starting.result()[0]
             futures = {client.submit(run_rows, spec, chunks[i], engine, key=f"{spec.name}-chunk-{i}", pure=False): i
                        for i in todo}
             for fut in as_completed(futures):
@@ -161,11 +210,6 @@ def run_campaign(spec: Spec, out: Path, workers: int | None = None, scheduler: s
         for s, h in old.items():
             signal.signal(s, h)
         bar.close()
-        for closable in (client, cluster):
-            if closable is not None:
-                try:
-                    closable.close()
-                except Exception:  # closing a cluster being torn down can fail; the parts are safe
-                    pass
+        _close_started(starting)
         table = consolidate(spec, out)
     return table

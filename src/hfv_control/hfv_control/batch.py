@@ -315,22 +315,14 @@ class _Score:
         m = self.rows
         if not m:
             return
-        ids = self.ids
-
-        def full(a):   # the block as B columns; the inactive runs' are masked out (False/0)
-            if ids is None:
-                return a[:m]
-            out = np.zeros((m, self.B), dtype=a.dtype)
-            out[:, ids] = a[:m]
-            return out
-
+        cols = self.ids      # the active runs' columns: the accumulators of the others are left as they are
         t = stamp_time(np.arange(self.k0, self.k0 + m), self.dt)
-        sm, cm = full(self.s_mask), full(self.c_mask)
-        self.states.add(t, {name: full(a) for name, a in self.s.items()}, sm)
+        sm, cm = self.s_mask[:m], self.c_mask[:m]
+        self.states.add(t, {name: a[:m] for name, a in self.s.items()}, sm, cols)
         for ch in CHANNELS:
-            self.errors[ch].add(t, {"error": full(self.e[ch])}, sm)
+            self.errors[ch].add(t, {"error": self.e[ch][:m]}, sm, cols)
             v, sat, err = self.c[ch]
-            self.commands[ch].add(t, {COMMAND[ch]: full(v), "saturated": full(sat), "tracking_error": full(err)}, cm)
+            self.commands[ch].add(t, {COMMAND[ch]: v[:m], "saturated": sat[:m], "tracking_error": err[:m]}, cm, cols)
         self.k0 += m
         self.rows = 0
 

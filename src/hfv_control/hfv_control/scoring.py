@@ -55,6 +55,32 @@ def stamp_time(step, dt: float):
     return (ns // 1_000_000_000).astype(float) + (ns % 1_000_000_000).astype(float) * 1e-9
 
 
+def _columns(value, cols):
+    """The entries ``cols`` (last axis) of a Signals state value (see Signals.STATE)."""
+    if isinstance(value, dict):
+        return {k: _columns(v, cols) for k, v in value.items()}
+    if isinstance(value, list) and value and isinstance(value[0], np.ndarray):
+        return [v[..., cols] for v in value]
+    if isinstance(value, list):
+        return [value[j] for j in cols]
+    return value[..., cols]
+
+
+def _put(value, cols, part) -> None:
+    """Write ``part`` (``_columns`` of ``value``) back into ``value`` at ``cols``, in place."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _put(v, cols, part[k])
+    elif isinstance(value, list) and value and isinstance(value[0], np.ndarray):
+        for v, p in zip(value, part):
+            v[..., cols] = p
+    elif isinstance(value, list):
+        for j, p in zip(cols, part):
+            value[j] = p
+    else:
+        value[..., cols] = part
+
+
 class Signals:
     """Running sums of some signals, by phase, for ``width`` independent runs at once.
 
@@ -74,7 +100,8 @@ class Signals:
         zeros = lambda: np.zeros(width)  # noqa: E731
         self.acc = {(name, p): [zeros(), zeros(), zeros(), zeros()] for name in names for p in PHASES[:2]}
         self.tv_sum = {(name, p): zeros() for name in tv for p in PHASES[:2]}
-        self.last = {}
+        self.last = {name: np.full(width, np.nan) for name in tv}   # each run's last sample of a tv signal
+        self.started = np.zeros(width, dtype=bool)                     # ... once it has had a block
         self.t_first = np.full(width, np.nan)
         self.t_last = np.full(width, np.nan)
         self.v_t = np.full(width, np.inf)      # time of the first sample outside the limits
@@ -87,44 +114,82 @@ class Signals:
         self.rows.clear()
         self.add(a[:, 0] + a[:, 1] * 1e-9, {name: a[:, j, None] for j, name in enumerate(self.names, 2)})
 
-    def add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None = None) -> None:
-        """Fold a block in: ``t`` (n,) times, ``columns`` name -> (n, width) values,
-        ``mask`` (n, width) True where a run has a sample (None: every run at every row)."""
+    def add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None = None, cols=None) -> None:
+        """Fold a block in: ``t`` (n,) times, ``columns`` name -> (n, k) values, ``mask``
+        (n, k) True where a run has a sample (None: every run at every row); ``cols`` the
+        positions among ``width`` of the k runs (None: all of them, k = width): the batched
+        engine's active runs, so that runs that have ended cost nothing."""
+        if cols is None:
+            self._add(t, columns, mask)
+            return
+        sub = Signals(self.t_u, self.names, self.tv, self.limits, width=len(cols))
+        for name in self.STATE:
+            setattr(sub, name, _columns(getattr(self, name), cols))
+        sub._add(t, columns, mask)
+        for name in self.STATE:
+            _put(getattr(self, name), cols, getattr(sub, name))
+
+    #: the per-run state (arrays, lists of arrays, dicts of them, a list), in ``add(cols=...)``
+    STATE = ("acc", "tv_sum", "last", "started", "t_first", "t_last", "v_t", "v_what")
+
+    def _fold(self, name: str, x: np.ndarray, phase: str, sel) -> None:
+        """n, sum, sum of squares and max |x| of one signal's rows ``sel`` (None: every row,
+        the common block of active runs, without the masking)."""
+        acc = self.acc[name, phase]
+        if sel is None:
+            xs, peak = x, np.abs(x).max(axis=0)
+            acc[0] += x.shape[0]
+        else:
+            xs, peak = np.where(sel, x, 0.0), np.where(sel, np.abs(x), -np.inf).max(axis=0)
+            acc[0] += sel.sum(axis=0)
+        acc[1] += xs.sum(axis=0)
+        acc[2] += (xs * xs).sum(axis=0)
+        acc[3] = _max_abs(acc[3], peak)
+
+    def _add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None) -> None:
         n = t.shape[0]
         if n == 0:
             return
-        valid = np.ones((n, self.width), dtype=bool) if mask is None else mask
-        seen = valid.any(axis=0)
-        first = np.argmax(valid, axis=0)
-        lastrow = n - 1 - np.argmax(valid[::-1], axis=0)
-        self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
-        self.t_last = np.where(seen, t[lastrow], self.t_last)
-        nominal = (t <= self.t_u)[:, None]
-        masks = [(phase, rows & valid) for phase, rows in (("nominal", nominal), ("uncertain", ~nominal))
-                 if rows.any()]   # a block within one phase reduces once
+        every = mask is None or bool(mask.all())
+        valid = None if every else mask
+        if every:
+            self.t_first = np.where(np.isnan(self.t_first), t[0], self.t_first)
+            self.t_last = np.full(self.width, t[-1])
+        else:
+            seen = mask.any(axis=0)
+            first, lastrow = np.argmax(valid, axis=0), n - 1 - np.argmax(valid[::-1], axis=0)
+            self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
+            self.t_last = np.where(seen, t[lastrow], self.t_last)
+        nominal = t <= self.t_u
+        if every and (nominal.all() or not nominal.any()):   # one phase, every sample: no masking
+            masks = [("nominal" if nominal[0] else "uncertain", None)]
+        else:
+            nominal = nominal[:, None]
+            valid = np.ones((n, self.width), dtype=bool) if every else mask
+            masks = [(phase, rows & valid) for phase, rows in (("nominal", nominal), ("uncertain", ~nominal))
+                     if rows.any()]   # a block within one phase reduces once
         v_idx, v_name = np.full(self.width, n), [None] * self.width
         for name in self.names:
             x = columns[name]
+            if x.dtype != np.float64:
+                x = x.astype(float)
             for phase, sel in masks:
-                acc = self.acc[name, phase]
-                xs = np.where(sel, x, 0.0)
-                acc[0] += sel.sum(axis=0)
-                acc[1] += xs.sum(axis=0)
-                acc[2] += (xs * xs).sum(axis=0)
-                acc[3] = _max_abs(acc[3], np.where(sel, np.abs(x), -np.inf).max(axis=0))
+                self._fold(name, x, phase, sel)
             if name in self.tv:
-                prev = self.last.get(name)
-                prev = x[0] if prev is None else prev
+                prev = np.where(self.started, self.last[name], x[0])
                 d = np.abs(np.diff(x, axis=0, prepend=prev[None, :]))
                 self.last[name] = np.array(x[-1])   # a copy: x may be a view of a reused buffer
                 for phase, sel in masks:
-                    self.tv_sum[name, phase] += np.where(sel, d, 0.0).sum(axis=0)
+                    self.tv_sum[name, phase] += d.sum(axis=0) if sel is None else np.where(sel, d, 0.0).sum(axis=0)
             if name in self.limits:
                 lo, hi = self.limits[name]
-                bad = ~((x >= lo) & (x <= hi)) & valid   # NaN is outside too
+                bad = ~((x >= lo) & (x <= hi))   # NaN is outside too
+                if not every:
+                    bad &= valid
                 idx = np.where(bad.any(axis=0), np.argmax(bad, axis=0), n)
                 for j in np.flatnonzero(idx < v_idx):
                     v_idx[j], v_name[j] = idx[j], name
+        self.started[:] = True
         for j in np.flatnonzero(v_idx < n):
             tj = float(t[v_idx[j]])
             if tj < self.v_t[j]:
