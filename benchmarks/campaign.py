@@ -5,7 +5,12 @@ started with scripts/dask_scheduler.py and scripts/dask_worker.py. Reported: run
 and simulated seconds per wall second (wall times include starting the cluster and writing
 the Parquet parts, as a user sees them), parallel efficiency = throughput on N workers /
 (N x throughput on 1), and the CPU time of the worker processes (runs per CPU second: what
-the machine's other users do not change). The machine is shared: wall figures are loaded ones.
+the machine's other users do not change). Each case also reports its batches' own wall time
+(``batch_s``: per chunk, the sum of its rows' wall_time, i.e. run_batch's stepping, set-up and
+results) and ``outside_batch_s`` = wall - sum(batch_s) / workers: what the campaign costs
+beyond stepping its batches on balanced workers (cluster start-up, worker imports, the
+chunks' scenarios, transfer, Parquet, shutdown, a worker left idle at the end). The machine is
+shared: wall figures are loaded ones.
 """
 from __future__ import annotations
 
@@ -43,20 +48,24 @@ def _children_cpu() -> float:
     return t.children_user + t.children_system
 
 
-def _measure(spec, chunk: int, on_exit=None, **where) -> dict:
+def _measure(spec, chunk: int, workers: int, on_exit=None, **where) -> dict:
     """One campaign; CPU time of the worker processes from the rusage of reaped children
     (``on_exit`` stops an external cluster so that its processes are reaped too)."""
     cpu0 = _children_cpu()
     with tempfile.TemporaryDirectory(prefix="hfv-bench-campaign-") as tmp:
         t0 = time.perf_counter()
-        table = run_campaign(spec, Path(tmp) / "out", progress=False, chunk=chunk, **where)
+        table = run_campaign(spec, Path(tmp) / "out", progress=False, chunk=chunk,
+                             **({"workers": workers} if "scheduler" not in where else {}), **where)
         wall = time.perf_counter() - t0
     if on_exit:
         on_exit()
     cpu = _children_cpu() - cpu0
     simulated = sum(table.column("simulated_s").to_pylist())
     n = len(table)
-    return {"runs": n, "bounded": sum(table.column("bounded").to_pylist()), "wall_s": round(wall, 2),
+    walls = table.column("wall_time").to_pylist()
+    batch = [sum(walls[i:i + chunk]) for i in range(0, n, chunk)]
+    return {"runs": n, "batch_s": [round(b, 2) for b in batch],
+            "outside_batch_s": round(wall - sum(batch) / workers, 2), "bounded": sum(table.column("bounded").to_pylist()), "wall_s": round(wall, 2),
             "runs_per_s": round(n / wall, 2), "simulated_s_per_wall_s": round(simulated / wall, 1),
             "worker_cpu_s": round(cpu, 1), "runs_per_cpu_s": round(n / cpu, 2) if cpu > 0 else None}
 
@@ -94,11 +103,11 @@ def run(quick: bool = False) -> dict:
     chunk = default_chunk("batch", runs, WORKERS) if not quick else 10
     out = {"cores": os.cpu_count(), "load_average": [round(v, 1) for v in os.getloadavg()],
            "study": {"runs": runs, "simulated_s_per_run": spec.duration or 100.0, "engine": "batch", "chunk": chunk}}
-    out["local_1_worker"] = _measure(spec, chunk, workers=1)
-    out[f"local_{WORKERS}_workers"] = _measure(spec, chunk, workers=WORKERS)
+    out["local_1_worker"] = _measure(spec, chunk, 1)
+    out[f"local_{WORKERS}_workers"] = _measure(spec, chunk, WORKERS)
     address, procs = _cluster(WORKERS)
     try:
-        out[f"dask_scheduler_{WORKERS}_workers"] = _measure(spec, chunk, on_exit=lambda: _stop(procs),
+        out[f"dask_scheduler_{WORKERS}_workers"] = _measure(spec, chunk, WORKERS, on_exit=lambda: _stop(procs),
                                                             scheduler=address)
     finally:
         if any(p.poll() is None for p in procs):

@@ -269,16 +269,42 @@ def test_a_tiny_fwnn_size_campaign_has_the_step_cost_and_its_figure(tmp_path):
 
 
 def test_the_default_chunk_is_capped_and_gives_every_worker_a_task():
-    """At most DEFAULT_CHUNK runs per task (a larger batch is cheaper per run), never fewer
-    tasks than workers (2000 runs on 2 workers: 1000 each), at least one run; an explicit
-    scheduler's size is unknown, so one worker is planned for."""
+    """At most DEFAULT_CHUNK runs per task (a larger batch is cheaper per run), a multiple of
+    the workers' number of tasks, as equal as can be (2000 runs on 2 workers: 1000 each; 10000:
+    six tasks, none flown alone at the end), at least one run; an explicit scheduler's size is
+    unknown, so one worker is planned for."""
     from hfv_campaign.engine import DEFAULT_CHUNK, default_chunk
     from hfv_campaign.runner import planned_workers
 
     big = DEFAULT_CHUNK["batch"]
     assert default_chunk("batch", 2 * big, 2) == big
     assert default_chunk("batch", big, 2) == big // 2
-    assert default_chunk("batch", 5 * big, 2) == big
+    for runs, workers in ((5 * big, 2), (5 * big + 1, 2), (3 * big, 1), (7 * big, 3)):
+        chunk = default_chunk("batch", runs, workers)
+        tasks = -(-runs // chunk)
+        assert chunk <= big and tasks % workers == 0, (runs, workers, chunk)
+        assert runs - (tasks - 1) * chunk > chunk - tasks     # the last chunk is (nearly) as large as the others
+    assert default_chunk("batch", 5 * big, 2) == -(-5 * big // 6)
     assert default_chunk("batch", 7, 2) == 4 and default_chunk("batch", 1, 8) == 1
     assert default_chunk("scalar", 100, 2) == DEFAULT_CHUNK["scalar"]
     assert planned_workers(3, None) == 3 and planned_workers(None, "tcp://h:1") == 1
+
+
+def _worker_view():
+    return os.environ.get("MALLOC_TRIM_THRESHOLD_"), os.environ.get("OMP_NUM_THREADS"), "hfv_campaign.engine" in sys.modules
+
+
+def test_local_workers_keep_the_adaptive_allocator_one_thread_and_the_engine_imported(monkeypatch):
+    """A LocalCluster's worker: no MALLOC_TRIM_THRESHOLD_ (the nanny's default, which makes every
+    large numpy temporary a fresh mmap; runner.WORKER_CONFIG), BLAS/OpenMP pinned to one
+    thread (the nanny's own setting, kept), the engine imported as it started (WORKER_PRELOAD)."""
+    from hfv_campaign.runner import dask_client
+
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_", raising=False)
+    client, cluster = dask_client(1, None)
+    try:
+        assert list(client.run(_worker_view).values()) == [(None, "1", True)]
+    finally:
+        client.close()
+        cluster.close()
+    assert "MALLOC_TRIM_THRESHOLD_" not in os.environ      # not left in this process's environment either

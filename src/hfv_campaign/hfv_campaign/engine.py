@@ -51,9 +51,15 @@ DEFAULT_CHUNK = {"batch": 2000, "scalar": 2}
 
 
 def default_chunk(engine: str, runs: int, workers: int) -> int:
-    """Runs per task when the user gives none: DEFAULT_CHUNK[engine], but small enough that
-    every one of ``workers`` gets a task (2000 runs on 2 workers: two chunks of 1000)."""
-    return max(1, min(DEFAULT_CHUNK[engine], -(-runs // max(1, workers))))
+    """Runs per task when the user gives none: at most DEFAULT_CHUNK[engine], in a number of
+    tasks that is a multiple of ``workers``, as equal as they can be, so that the workers get
+    as many runs each and finish together (no chunk flown alone at the end): 4000 runs on 2
+    workers are two tasks of 2000, 2000 runs two of 1000, 10000 runs six of 1667."""
+    workers = max(1, workers)
+    tasks = workers * max(1, -(-runs // (workers * DEFAULT_CHUNK[engine])))
+    return max(1, -(-runs // tasks))
+
+
 _AT = re.compile(r"at t = ([0-9.eE+-]+) s")
 
 
