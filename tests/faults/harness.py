@@ -124,6 +124,12 @@ class Graph:
             assert self.proc.poll() is None, f"run_graph ended before {name} started:\n{self.text()}"
             time.sleep(0.02)
 
+    def nodes_shm(self) -> dict:
+        """node -> the Fast DDS shared-memory files its process maps now (the nodes running, not
+        the tests' own participants, such as clock_watch.py's)."""
+        pids = {name: self._node_pids(name) for name in NODES}
+        return {name: set().union(*map(shm_mapped, found)) for name, found in pids.items() if found}
+
     def _node_pids(self, name: str) -> list:
         module = NODES[name]
         return [pid for pid, cmd in self.pids().items() if f"-m {module} " in cmd + " "]

@@ -3,7 +3,7 @@ continuation of the same bag, which ends complete (no recovery needed), every me
 exactly once, equal to the offline simulator, with the fault and the recovery as events."""
 import pytest
 
-from faults.harness import Graph, bag_messages, shm_mapped
+from faults.harness import Graph, bag_messages
 from ros.support import require_ros
 
 DURATION = 40.0
@@ -18,18 +18,19 @@ def killed_recorder(tmp_path_factory):
     watch = g.signal_at("recorder", 20.0, "SIGKILL")
     g.wait_line(r"all nodes matched their peers")
     g.note_shm()
-    g.recorder_shm = shm_mapped(watch.pid)
+    g.nodes_shm = g.nodes_shm()
     kill_t, _ = watch.wait()
     g.note_shm()
     rc = g.finish()
     return g, rc, kill_t
 
 
-def test_the_recorder_talks_udp_only(killed_recorder):
-    """No shared memory: a recorder killed while a writer pushes into its port could leave the
-    port unusable for the round trip's writers (hfv_bringup.processes.UDP_ONLY_NODES)."""
+def test_the_nodes_talk_udp_only(killed_recorder):
+    """No shared memory: a node killed at the wrong instant could leave a peer's shared-memory
+    port unusable (hfv_bringup.processes.FASTDDS_PROFILE)."""
     g, _, _ = killed_recorder
-    assert g.recorder_shm == set()
+    assert set(g.nodes_shm) >= {"plant", "recorder", "reference", "velocity_controller", "altitude_controller"}
+    assert g.nodes_shm == {name: set() for name in g.nodes_shm}
 
 
 def test_the_run_completes_with_exit_0_and_says_what_happened(killed_recorder):

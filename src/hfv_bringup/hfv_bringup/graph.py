@@ -37,7 +37,7 @@ from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file
 from .domains import RunFile
 from .errors import GraphError
-from .processes import Child, child_env, describe_exit, node_env, remove_shm_of, stop_groups
+from .processes import Child, child_env, describe_exit, remove_shm_of, stop_groups
 from .report import Progress, load_scorer, print_score
 
 READY_TIMEOUT = 60.0
@@ -113,7 +113,7 @@ class Graph:
         else:
             for name in self.config.nodes:
                 self.commands[name] = [sys.executable, "-m", NODES[name]] + ros_args
-                self.children.append(Child(name, self.commands[name], node_env(name, env), self._on_line))
+                self.children.append(Child(name, self.commands[name], env, self._on_line))
         if self.config.foxglove is not None:
             self.children.append(Child(foxglove_live.NODE, [sys.executable, "-m", foxglove_live.MODULE] + ros_args,
                                        env, self._on_line))
@@ -144,8 +144,7 @@ class Graph:
             self.replaced.append((c, how, sim_time))
             with self.lock:
                 self.ready.discard(c.name)
-            self.children.append(Child(c.name, self.commands[c.name] + extra, node_env(c.name, self.env),
-                                       self._on_line))
+            self.children.append(Child(c.name, self.commands[c.name] + extra, self.env, self._on_line))
 
     def set_priorities(self):
         """Once every child is ready (see hfv_bringup.scheduling)."""

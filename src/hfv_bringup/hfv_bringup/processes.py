@@ -35,29 +35,23 @@ TAIL_LINES = 25
 #: (default 20 s; announced every 0.5 s): the endpoints of a node that was killed are dropped
 #: by its peers within 2 s, so that their reliable writers stop waiting for its
 #: acknowledgements and the recorder for its publishers (a stop after a SIGKILLed
-#: controller took 33 s with the default, 2.5 s with this: tests/faults). fastdds_profile()
-#: writes it; its discovery part:
-_DISCOVERY = """<discovery_config>
-            <initialAnnouncements>
-              <count>30</count>
-              <period><sec>0</sec><nanosec>100000000</nanosec></period>
-            </initialAnnouncements>
-            <leaseDuration><sec>2</sec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
-          </discovery_config>"""
-#: What ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST sets up (rmw_fastrtps: unicast discovery of
-#: 32 participant ids on 127.0.0.1, no multicast), over UDPv4 alone: rmw_fastrtps adds shared
-#: memory under LOCALHOST whatever the profile says, so a UDP-only node runs with the range
-#: SYSTEM_DEFAULT and this profile (node_env).
-_LOCALHOST = """<locator><udpv4><address>127.0.0.1</address></udpv4></locator>"""
-UDP_PARTICIPANT = f"""
-          <metatrafficUnicastLocatorList>{_LOCALHOST}</metatrafficUnicastLocatorList>
-          <initialPeersList>{_LOCALHOST}</initialPeersList>
-        </builtin>
-        <defaultUnicastLocatorList>{_LOCALHOST}</defaultUnicastLocatorList>
-        <userTransports><transport_id>hfv_udp</transport_id></userTransports>
-        <useBuiltinTransports>false</useBuiltinTransports>"""
-_UDP_TRANSPORT = """
+#: controller took 33 s with the default, 2.5 s with this: tests/faults).
+#:
+#: UDPv4 on 127.0.0.1 only, no shared memory: with Fast DDS 2.14's shared-memory transport a
+#: process SIGKILLed at the wrong instant can leave a peer's port unusable (eProsima/
+#: Fast-DDS#5469: killing one subscriber with kill -9 affects the others). In the fault tests
+#: about 1 run in 15 stalled so: after the recorder's kill a controller received nothing more
+#: and the lockstep watchdog ended the run; after a controller's kill the other controller
+#: went silent for good; or a restarted recorder missed data. Over UDP a dead process's port
+#: only drops datagrams. Cost for the graph: none measurable (docs/graph.md). The rest is
+#: what ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST sets up (rmw_fastrtps: unicast discovery of
+#: 32 participant ids on 127.0.0.1, no multicast); rmw_fastrtps adds shared memory under
+#: LOCALHOST whatever a profile says, so the children run with the range SYSTEM_DEFAULT and
+#: this profile, and reach only this machine all the same (child_env).
+_LOCALHOST = "<locator><udpv4><address>127.0.0.1</address></udpv4></locator>"
+FASTDDS_PROFILE = f"""<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
     <transport_descriptors>
       <transport_descriptor>
         <transport_id>hfv_udp</transport_id>
@@ -65,19 +59,24 @@ _UDP_TRANSPORT = """
         <maxInitialPeersRange>32</maxInitialPeersRange>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
       </transport_descriptor>
-    </transport_descriptors>"""
-
-
-def fastdds_profile(udp_only: bool = False) -> str:
-    """The graph's Fast DDS profile (FASTDDS_PROFILE), or its UDPv4-only variant."""
-    builtin = f"{_DISCOVERY}{UDP_PARTICIPANT}" if udp_only else f"{_DISCOVERY}\n        </builtin>"
-    return f"""<?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
-  <profiles>{_UDP_TRANSPORT if udp_only else ""}
+    </transport_descriptors>
     <participant profile_name="hfv_graph_participant" is_default_profile="true">
       <rtps>
         <builtin>
-          {builtin}
+          <discovery_config>
+            <initialAnnouncements>
+              <count>30</count>
+              <period><sec>0</sec><nanosec>100000000</nanosec></period>
+            </initialAnnouncements>
+            <leaseDuration><sec>2</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>{_LOCALHOST}</metatrafficUnicastLocatorList>
+          <initialPeersList>{_LOCALHOST}</initialPeersList>
+        </builtin>
+        <defaultUnicastLocatorList>{_LOCALHOST}</defaultUnicastLocatorList>
+        <userTransports><transport_id>hfv_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>
     </participant>
     <data_writer profile_name="hfv_graph_writer" is_default_profile="true">
@@ -88,20 +87,7 @@ def fastdds_profile(udp_only: bool = False) -> str:
   </profiles>
 </dds>
 """
-
-
-FASTDDS_PROFILE = fastdds_profile()
 PROFILE_VARS = ("FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE")
-#: Nodes whose participant talks UDPv4 only, not shared memory (UDP_PARTICIPANT). Why: the
-#: recorder is the node the graph expects to lose and restart (a SIGKILL while flying), and
-#: with Fast DDS 2.14's shared-memory transport a reader process killed at the wrong instant
-#: can leave its port unusable for its writers: the round trip stalled (a controller's
-#: command never reached the plant, the lockstep watchdog ended the run) or the restarted
-#: recorder missed data, in about 1 of 15 recorder faults (eProsima/Fast-DDS#5469: killing
-#: one subscriber with kill -9 affects the others). Over UDP a dead reader's port only drops
-#: datagrams. The recorder is off the round trip: the cost is a loopback send per message
-#: of the plant and the controllers (docs/graph.md).
-UDP_ONLY_NODES = ("recorder",)
 
 _PR_SET_PDEATHSIG = 1
 
@@ -115,34 +101,21 @@ def _child_setup():
 
 
 def child_env(domain: int, workdir: Path) -> dict:
+    """The children's environment: the run's domain, only this machine (FASTDDS_PROFILE, or
+    the range LOCALHOST with the user's own profile file), unbuffered, the checkout's sources."""
     env = dict(os.environ)
+    env["ROS_DOMAIN_ID"] = str(domain)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     if not any(env.get(v) for v in PROFILE_VARS):
         profile = workdir / "fastdds.xml"
         profile.write_text(FASTDDS_PROFILE)
-        udp_profile(profile).write_text(fastdds_profile(udp_only=True))
         env[PROFILE_VARS[0]] = str(profile)
-    env["ROS_DOMAIN_ID"] = str(domain)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SYSTEM_DEFAULT"   # the profile keeps it on 127.0.0.1
     env.pop("ROS_LOCALHOST_ONLY", None)
     env["PYTHONUNBUFFERED"] = "1"
     src = [str(REPO / "src" / pkg) for pkg in SOURCE_PACKAGES] if REPO is not None else []
     env["PYTHONPATH"] = os.pathsep.join(src + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     return env
-
-
-def udp_profile(profile: Path) -> Path:
-    """Where the UDPv4-only variant of the graph's profile file ``profile`` is."""
-    return profile.with_name("fastdds-udp.xml")
-
-
-def node_env(name: str, env: dict) -> dict:
-    """The environment of node ``name``: ``env``, for UDP_ONLY_NODES with the UDPv4-only
-    profile and discovery range SYSTEM_DEFAULT (its profile then sets up the localhost-only
-    discovery); unchanged if the user gave their own profile file."""
-    if name not in UDP_ONLY_NODES or any(os.environ.get(v) for v in PROFILE_VARS):
-        return env
-    return {**env, PROFILE_VARS[0]: str(udp_profile(Path(env[PROFILE_VARS[0]]))),
-            "ROS_AUTOMATIC_DISCOVERY_RANGE": "SYSTEM_DEFAULT"}
 
 
 class Child:
