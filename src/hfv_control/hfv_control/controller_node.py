@@ -165,8 +165,14 @@ class ControllerNode(Node):
         self.identity = ""
         self.pub_command = self.create_publisher(COMMAND_TYPE[ch], rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
-        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state,
-                                                  REJOIN_QOS if self.rejoin else rt.LIVE_QOS, raw=True)
+        self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state, rt.LIVE_QOS, raw=True)
+        #: a rejoin's reader of the plant's newest past state, destroyed once rejoined: kept for
+        #: the rest of a realtime run, its depth of 1 lost a state whenever two came before the
+        #: executor took one (a command missing from the bag)
+        self.sub_rejoin = (self.create_subscription(State, rt.TOPIC_STATE, self._on_state, REJOIN_QOS, raw=True)
+                           if self.rejoin else None)
+        #: the last step answered: a state at or before it (a rejoin's second copy) is not answered
+        self.answered = -1
         self.sub_ref = self.create_subscription(Reference, rt.TOPIC_REFERENCE, self._on_reference,
                                                 rt.REFERENCE_QOS, raw=True)
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -191,6 +197,7 @@ class ControllerNode(Node):
         k = m.step
         law_name, applied = self.runner.rejoin(sample, self.refs[k])
         self.rejoin = False
+        self.destroy_subscription(self.sub_rejoin)   # rclpy defers it if its callback is running
         for kind, detail in (
                 ("node_fault", self.rejoin_detail or f"{self.get_name()} had died"),
                 ("recovery", f"{self.get_name()} rejoined at t = {k * self.dt:.6g} s (step {k}) with law "
@@ -238,6 +245,8 @@ class ControllerNode(Node):
             if self.realtime and self.readiness.ready:
                 self._try_rejoin()
             return
+        if msg.step <= self.answered:
+            return
         self.states[msg.step] = (msg, sample)
         self._compute()
 
@@ -263,6 +272,7 @@ class ControllerNode(Node):
     def _answer(self, m: Stamped, sample: PlantState, ref: ReferenceSample):
         t0 = time.perf_counter()
         out = self.runner.step(sample, ref)
+        self.answered = m.step
         if out is None:
             return  # the run's last state: no command, as in the offline simulator
         cmd = out.command
