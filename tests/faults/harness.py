@@ -64,6 +64,8 @@ class Graph:
         self._waiter.start()
         self.domain = int(self.wait_line(r"ROS domain (\d+)", "stdout").group(1))
         self.shm_seen: set = set()
+        #: node -> the shared-memory files it mapped once flying (``fault_at``)
+        self.shm_by_node: dict = {}
 
     def _wait_exit(self):
         self.proc.wait()
@@ -140,11 +142,12 @@ class Graph:
         return Watch(self, self.wait_node_pid(name), sim_time, sig)
 
     def fault_at(self, name: str, sim_time: float, sig: str) -> tuple[float, float]:
-        """``signal_at`` with the run's Fast DDS files noted once it flies: (sim time,
-        CLOCK_MONOTONIC time) of the signal."""
+        """``signal_at`` with the run's Fast DDS files noted once it flies (``note_shm``, and
+        per node in ``shm_by_node``): (sim time, CLOCK_MONOTONIC time) of the signal."""
         watch = self.signal_at(name, sim_time, sig)
         self.wait_line(r"all nodes matched their peers")
         self.note_shm()
+        self.shm_by_node = self.nodes_shm()
         return watch.wait()
 
     def open_gate(self) -> None:

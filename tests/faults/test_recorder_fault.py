@@ -15,11 +15,7 @@ def killed_recorder(tmp_path_factory):
     require_ros()
     tmp = tmp_path_factory.mktemp("recorder_fault")
     g = Graph(tmp, "--duration", f"{DURATION:g}")
-    watch = g.signal_at("recorder", 20.0, "SIGKILL")
-    g.wait_line(r"all nodes matched their peers")
-    g.note_shm()
-    g.nodes_shm = g.nodes_shm()
-    kill_t, _ = watch.wait()
+    kill_t, _ = g.fault_at("recorder", 20.0, "SIGKILL")
     g.note_shm()
     rc = g.finish()
     return g, rc, kill_t
@@ -29,8 +25,8 @@ def test_the_nodes_talk_udp_only(killed_recorder):
     """No shared memory: a node killed at the wrong instant could leave a peer's shared-memory
     port unusable (hfv_bringup.processes.FASTDDS_PROFILE)."""
     g, _, _ = killed_recorder
-    assert set(g.nodes_shm) >= {"plant", "recorder", "reference", "velocity_controller", "altitude_controller"}
-    assert g.nodes_shm == {name: set() for name in g.nodes_shm}
+    assert set(g.shm_by_node) >= {"plant", "recorder", "reference", "velocity_controller", "altitude_controller"}
+    assert g.shm_by_node == {name: set() for name in g.shm_by_node}
 
 
 def test_the_run_completes_with_exit_0_and_says_what_happened(killed_recorder):

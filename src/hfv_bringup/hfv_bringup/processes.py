@@ -105,12 +105,13 @@ def child_env(domain: int, workdir: Path) -> dict:
     the range LOCALHOST with the user's own profile file), unbuffered, the checkout's sources."""
     env = dict(os.environ)
     env["ROS_DOMAIN_ID"] = str(domain)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    if not any(env.get(v) for v in PROFILE_VARS):
+    ours = not any(env.get(v) for v in PROFILE_VARS)
+    if ours:
         profile = workdir / "fastdds.xml"
         profile.write_text(FASTDDS_PROFILE)
         env[PROFILE_VARS[0]] = str(profile)
-        env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SYSTEM_DEFAULT"   # the profile keeps it on 127.0.0.1
+    # our profile keeps the nodes on 127.0.0.1 itself (LOCALHOST would add shared memory)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SYSTEM_DEFAULT" if ours else "LOCALHOST"
     env.pop("ROS_LOCALHOST_ONLY", None)
     env["PYTHONUNBUFFERED"] = "1"
     src = [str(REPO / "src" / pkg) for pkg in SOURCE_PACKAGES] if REPO is not None else []

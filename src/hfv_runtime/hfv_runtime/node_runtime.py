@@ -66,6 +66,7 @@ def command_qos(deadline: float, reader: bool) -> QoSProfile:
                       liveliness=LivelinessPolicy.AUTOMATIC,
                       liveliness_lease_duration=Duration(seconds=LIVELINESS_LEASE))
 
+
 def publisher_gids(node, topic: str, node_name: str) -> set:
     """The GIDs (hex, the command messages' publisher_gid) of the publishers on ``topic``
     that the ROS graph (as ``node`` sees it) attributes to the node ``node_name``."""
