@@ -28,7 +28,10 @@ def detection(msgs) -> tuple:
     """(the plant's node_fault event, the last step the altitude controller answered)."""
     from hfv_plant.loop import FALLBACK_LAW
 
-    (fault,) = [e for e in msgs["/hfv/events"] if e.kind == "node_fault" and e.source == "plant"]
+    faults = [e for e in msgs["/hfv/events"] if e.kind == "node_fault" and e.source == "plant"]
+    assert len(faults) == 1, "the plant's node_fault events: " + repr(faults) + "\nall events:\n" + "\n".join(
+        f"{e.step} {e.source} {e.kind} {e.channel}: {e.detail}" for e in msgs["/hfv/events"] if e.kind != "late_command")
+    (fault,) = faults
     answered = [m.step for m in msgs["/hfv/altitude/command"] if m.law != FALLBACK_LAW and m.step < fault.step]
     return fault, answered[-1]
 
@@ -91,6 +94,7 @@ def test_a_killed_controller_is_restarted_and_the_fallback_bridges_meanwhile(tmp
 
     g, rc, _, msgs = fly(tmp_path, "SIGKILL", "restart")
     assert rc == 0, g.text()
+    print(g.text())
     k = assert_detected_within_the_bound(msgs)
     assert [m.step for m in msgs["/hfv/state"]] == list(range(STEPS + 1))
     events = msgs["/hfv/events"]

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import os
-import random
 import signal
 import subprocess
 import sys
@@ -32,9 +31,12 @@ def require_ros():
 
 
 def ros_env(domain: int | None = None) -> dict:
-    """Environment for a private graph: its own domain, discovery kept on this machine."""
+    """Environment for a private graph: its own domain (one no participant here uses),
+    discovery kept on this machine."""
+    from hfv_bringup.domains import pick_domain
+
     env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(domain if domain is not None else random.randint(100, 230))
+    env["ROS_DOMAIN_ID"] = str(pick_domain(domain))
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     env.pop("ROS_LOCALHOST_ONLY", None)
     env["PYTHONUNBUFFERED"] = "1"

@@ -57,9 +57,33 @@ def port_files() -> dict:
     return out
 
 
-def _domains_on_shm() -> set:
-    """Domains with Fast DDS port segments in /dev/shm."""
-    return set(port_files().values())
+#: RTPS well-known ports (DDS-RTPS 9.6.1.1): 7400 + 250*domain + 0/1 (multicast), + 10/11 + 2*id
+#: (a participant's unicast ports)
+PORT_BASE, DOMAIN_GAIN = 7400, 250
+
+
+def _domains_on_udp() -> set:
+    """Domains whose RTPS ports some socket here has bound (/proc/net/udp*): the graph's nodes
+    talk UDP only (processes.FASTDDS_PROFILE) and leave no port files in /dev/shm. Fast DDS's
+    ephemeral sending sockets may mark a domain or two taken that is free: only fewer choices."""
+    out = set()
+    for table in ("/proc/net/udp", "/proc/net/udp6"):
+        try:
+            lines = Path(table).read_text().splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            port = int(line.split()[1].rsplit(":", 1)[1], 16)
+            domain, offset = divmod(port - PORT_BASE, DOMAIN_GAIN)
+            if port >= PORT_BASE and (offset < 2 or offset >= 10):
+                out.add(domain)
+    return out
+
+
+def domains_in_use() -> set:
+    """Domains with a Fast DDS participant on this machine: port files in /dev/shm (shared
+    memory), bound RTPS ports (UDP)."""
+    return set(port_files().values()) | _domains_on_udp()
 
 
 def pick_domain(requested: int | None) -> int:
@@ -69,7 +93,7 @@ def pick_domain(requested: int | None) -> int:
             raise GraphError(f"--domain must be in 1..{MAX_DOMAIN}, got {requested}")
         return requested
     env_domain = os.environ.get("ROS_DOMAIN_ID", "")
-    taken = {int(g["domain"]) for g in active_graphs()} | _domains_on_shm()
+    taken = {int(g["domain"]) for g in active_graphs()} | domains_in_use()
     if env_domain.isdigit():
         taken.add(int(env_domain))
     free = [d for d in range(1, MAX_DOMAIN + 1) if d not in taken]
