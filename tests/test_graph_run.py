@@ -137,7 +137,7 @@ def test_help_describes_every_option():
     assert res.returncode == 0
     for option in ("--scenario", "--law", "--velocity-law", "--altitude-law", "--no-uncertainty", "--duration",
                    "--rate", "--bag", "--swap", "--realtime", "--rate-factor", "--clock-rate", "--domain", "--composed",
-                   "--no-rt-priority", "--no-record", "--quiet", "--stats-json"):
+                   "--no-rt-priority", "--no-record", "--quiet", "--stats-json", "--on-fault", "--restart-delay"):
         assert option in res.stdout, option
 
 
@@ -153,6 +153,14 @@ def test_clock_rate_outside_1_hz_to_the_plant_rate_is_refused(tmp_path):
         res = run_script("run_graph.py", "--clock-rate", rate, "--bag", str(tmp_path / "b"), timeout=30)
         assert res.returncode == 2
         assert "--clock-rate must be between 1 Hz and the plant rate (100 Hz)" in res.stderr
+    assert not (tmp_path / "b").exists()
+
+
+def test_a_negative_or_non_finite_restart_delay_is_refused(tmp_path):
+    for delay in ("-1", "nan", "inf"):
+        res = run_script("run_graph.py", "--restart-delay", delay, "--bag", str(tmp_path / "b"), timeout=30)
+        assert res.returncode == 2
+        assert f"--restart-delay must be a number of seconds >= 0, got {float(delay)}" in res.stderr
     assert not (tmp_path / "b").exists()
 
 

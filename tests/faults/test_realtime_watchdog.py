@@ -14,12 +14,22 @@ STEPS = 1000
 RATE = 100.0
 #: wall time a loaded 2-core machine may add to the deadline before the event is handled
 DETECT_SLACK = 0.5
+#: how much later than DDS received it (where the deadline counts from) a loaded machine may
+#: have the plant handle the last command (where the plant's own measure counts from): 15 ms
+#: seen without SCHED_FIFO beside two busy loops
+HANDLING_SLACK = 0.25
 #: the issue's bound for what the user sees: the stop ends within 5 s of the fault
 STOP_BOUND = 5.0
 
 
 def fly(tmp, sig: str, on_fault: str):
-    g = Graph(tmp, "--realtime", "--duration", str(DURATION), "--on-fault", on_fault)
+    """The run; with --on-fault restart the restart waits until the plant must have found the
+    controller silent (D + DETECT_SLACK): a fast machine restarts a controller within D (the
+    plant then holds its last command, and no fault is seen)."""
+    from hfv_runtime.contract import command_deadline
+
+    delay = ["--restart-delay", f"{command_deadline(RATE, 1.0) + DETECT_SLACK:g}"] if on_fault == "restart" else []
+    g = Graph(tmp, "--realtime", "--duration", str(DURATION), "--on-fault", on_fault, *delay)
     _, sent_wall = g.fault_at("altitude_controller", 3.0, sig)
     return g, g.finish(), sent_wall, bag_messages(g.bag)
 
@@ -52,7 +62,7 @@ def assert_detected_within_the_bound(msgs) -> int:
     silent = float(re.search(r"came (\d+) ms ago", fault.detail).group(1)) * 1e-3
     steps = fault.step - last
     print(f"detected {silent:.3f} s, {steps} steps after the last command")
-    assert deadline - 0.01 <= silent <= deadline + DETECT_SLACK, fault.detail
+    assert deadline - HANDLING_SLACK <= silent <= deadline + DETECT_SLACK, fault.detail
     assert 1 <= steps <= (deadline + DETECT_SLACK) * RATE, steps
     return fault.step
 
@@ -94,7 +104,6 @@ def test_a_killed_controller_is_restarted_and_the_fallback_bridges_meanwhile(tmp
 
     g, rc, _, msgs = fly(tmp_path, "SIGKILL", "restart")
     assert rc == 0, g.text()
-    print(g.text())
     k = assert_detected_within_the_bound(msgs)
     assert [m.step for m in msgs["/hfv/state"]] == list(range(STEPS + 1))
     events = msgs["/hfv/events"]
@@ -110,6 +119,7 @@ def test_a_killed_controller_is_restarted_and_the_fallback_bridges_meanwhile(tmp
     assert {m.step for m in elevator} == set(range(STEPS)) - held
     late = {e.step for e in events if e.kind == "late_command" and e.channel == "altitude"}
     assert held <= late
+    assert "node altitude_controller died (killed by SIGKILL) at t = 3.00 s; restarting it in 1 s" in g.text("stderr")
     assert "the plant's fallback bridged the altitude channel over steps" in g.text("stderr")
     # what the plant integrated after the recovery is the restarted controller's
     states = msgs["/hfv/state"]

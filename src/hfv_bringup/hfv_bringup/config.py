@@ -97,6 +97,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "and the last applied command (in lockstep at the step the plant waits for; in realtime the "
                         "plant bridges with the fallback meanwhile), and the run flies on. A dead recorder is always "
                         "restarted into a continuation of the bag. Not with --composed (one process). Default: stop")
+    p.add_argument("--restart-delay", type=float, default=0.0, metavar="S",
+                   help="wait S s of wall time after a node's death before restarting it (a restarted recorder, "
+                        "a controller with --on-fault restart; as ros2 launch's respawn_delay): a node that dies "
+                        "at once again is not restarted in a tight loop. Default: 0")
     p.add_argument("--start-gate", metavar="FILE",
                    help="once every node is ready, start flying only when FILE exists: an observer of your own "
                         "(a fault injector, a recorder) joins the domain first, since a lockstep flight lasts "
@@ -170,6 +174,11 @@ class RunConfig:
         self.on_fault = args.on_fault
         if self.on_fault != "stop" and self.composed:
             raise GraphError(f"--on-fault {self.on_fault} needs process mode (--composed has one process)")
+        self.restart_delay = float(args.restart_delay)
+        if not (self.restart_delay >= 0 and math.isfinite(self.restart_delay)):
+            raise GraphError(f"--restart-delay must be a number of seconds >= 0, got {args.restart_delay}")
+        if self.restart_delay and self.composed:
+            raise GraphError("--restart-delay needs process mode (--composed has one process)")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)

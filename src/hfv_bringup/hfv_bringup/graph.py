@@ -79,6 +79,8 @@ class Graph:
         self.controller_done = {}
         #: controllers that died while flying with --on-fault fallback (the plant flies their channel)
         self.fallen = []
+        #: dead children to restart -> CLOCK_MONOTONIC time their death was seen (--restart-delay)
+        self.dead_since = {}
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -119,9 +121,11 @@ class Graph:
                                        env, self._on_line))
 
     def restart_dead(self, sim_time: float) -> None:
-        """A node that died while flying and can be restarted is started again: the recorder
-        always (it continues the same bag: recorder_node continue_bag), a controller with
-        --on-fault restart (it rejoins at the step the plant waits for: controller_node rejoin)."""
+        """A node that died while flying and can be restarted is started again, --restart-delay
+        s after its death was seen: the recorder always (it continues the same bag:
+        recorder_node continue_bag), a controller with --on-fault restart (it rejoins at the
+        step the plant waits for: controller_node rejoin)."""
+        now = time.monotonic()
         for c in list(self.children):
             if c.alive() or c.signalled is not None or c in self.fallen:
                 continue
@@ -137,8 +141,13 @@ class Graph:
                 extra = ["-p", "rejoin:=true", "-p", f"rejoin_detail:={c.name} {how}, restarted by run_graph"]
             else:
                 continue
-            print(f"run_graph: fault: node {c.name} died ({how}) at t = {sim_time:.2f} s; restarting it",
-                  file=sys.stderr, flush=True)
+            if c not in self.dead_since:
+                self.dead_since[c] = now
+                delay = self.config.restart_delay
+                print(f"run_graph: fault: node {c.name} died ({how}) at t = {sim_time:.2f} s; restarting it"
+                      + (f" in {delay:g} s" if delay else ""), file=sys.stderr, flush=True)
+            if now - self.dead_since[c] < self.config.restart_delay:
+                continue
             c.wait_threads()
             self.children.remove(c)
             self.replaced.append((c, how, sim_time))
@@ -162,7 +171,7 @@ class Graph:
 
     def failed_children(self) -> list:
         return [c for c in self.children if not c.alive() and c.proc.returncode != 0 and c.signalled is None
-                and not c.teardown_timed_out() and c not in self.fallen]
+                and not c.teardown_timed_out() and c not in self.fallen and c not in self.dead_since]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT):
         deadline = time.monotonic() + timeout
