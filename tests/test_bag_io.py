@@ -3,6 +3,7 @@ import hashlib
 import importlib.util
 import random
 import shutil
+from operator import attrgetter
 from pathlib import Path
 
 import pytest
@@ -138,12 +139,30 @@ def test_field_reader_matches_full_decoding(tmp_path):
             msg = store.deserialize_cdr(data, msgtype)
             values = dict(zip(names, reader.read(data)))
             for name in names:
-                obj = msg
-                for part in name.split("."):
-                    obj = getattr(obj, part)
-                assert values[name] == obj, (msgtype, name)
+                assert values[name] == attrgetter(name)(msg), (msgtype, name)
     with pytest.raises(ValueError, match="no field"):
         bag_io.FieldReader("hfv_msgs/msg/State", ["speed"])
+
+
+def test_field_reader_reads_any_choice_of_fields_in_any_order_and_either_endianness():
+    """Subsets (strings among them or skipped), reordered, repeated; little- and big-endian
+    CDR (the encapsulation header's byte 1 tells): against rosbags' decoder."""
+    rng = random.Random(11)
+    store = bag_io.typestore()
+    for topic, msgtype in TOPICS.items():
+        declared = [n for n, _ in bag_io._flatten(store, msgtype)]
+        for _ in range(20):
+            names = rng.sample(declared, rng.randint(1, len(declared)))
+            names += rng.sample(names, min(len(names), rng.randint(0, 2)))
+            reader = bag_io.FieldReader(msgtype, names)
+            msg = store.deserialize_cdr(bag_io.serialize(topic, rng.randint(0, 10**12), _random_fields(msgtype, rng)),
+                                        msgtype)
+            want = [attrgetter(name)(msg) for name in names]
+            for little in (True, False):
+                data = bytes(store.serialize_cdr(msg, msgtype, little_endian=little))
+                assert list(reader.read(data)) == want, (msgtype, names, little)
+    with pytest.raises(ValueError, match="at least one field"):
+        bag_io.FieldReader("hfv_msgs/msg/State", [])
 
 
 @pytest.mark.skipif(importlib.util.find_spec("hfv_msgs") is None, reason="hfv_msgs (rosidl) not built/sourced")

@@ -2,6 +2,7 @@
 deserialization does (its C typesupport), whatever the strings' lengths, in either byte order
 (big-endian bytes from rosbags' serializer); a message that is not flat is refused."""
 import random
+from operator import attrgetter
 
 import pytest
 
@@ -31,13 +32,7 @@ def _fill(msg, rng, prefix=""):
 
 
 def _values(msg, names):
-    out = []
-    for dotted in names:
-        v = msg
-        for part in dotted.split("."):
-            v = getattr(v, part)
-        out.append(v)
-    return tuple(out)
+    return tuple(attrgetter(dotted)(msg) for dotted in names)
 
 
 def _same(a, b):

@@ -20,6 +20,7 @@ from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, Qo
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
+from hfv_runtime.cdr import PRIMITIVES, CdrReader
 from hfv_runtime.contract import QOS, TOPICS
 
 HFV_TYPES = ("State", "Reference", "VelocityCommand", "AltitudeCommand", "Event")
@@ -164,18 +165,10 @@ def cdr_stamp_ns(data) -> int:
 
 # ---------------------------------------------------------------------------------------
 # fast field extraction
-_UINT32 = struct.Struct("<I")
-_BASE = {
-    "bool": ("?", 1), "byte": ("B", 1), "char": ("B", 1), "int8": ("b", 1), "uint8": ("B", 1),
-    "int16": ("h", 2), "uint16": ("H", 2), "int32": ("i", 4), "uint32": ("I", 4),
-    "int64": ("q", 8), "uint64": ("Q", 8), "float32": ("f", 4), "float64": ("d", 8),
-}
-
-
 def _flatten(store, msgtype: str, prefix: str = "") -> list[tuple[str, str]]:
     out = []
     for name, typ in fields_of(msgtype, store):
-        if typ in _BASE or typ == "string":
+        if typ in PRIMITIVES or typ == "string":
             out.append((prefix + name, typ))
         elif typ in store.fielddefs:
             out.extend(_flatten(store, typ, f"{prefix}{name}."))
@@ -184,72 +177,14 @@ def _flatten(store, msgtype: str, prefix: str = "") -> list[tuple[str, str]]:
     return out
 
 
-class FieldReader:
-    """Reads chosen fields straight from little-endian CDR bytes with struct.
-
-    The byte layout of a flat message depends only on the lengths of its strings, so
-    each combination of string lengths met (in practice one per bag) gets one
-    precompiled Struct covering the message up to its last chosen field: a read is a
-    couple of dict lookups and two or three unpack_from calls. Far faster than full
-    decoding; validated against rosbags' decoder in the tests.
-    """
+class FieldReader(CdrReader):
+    """Reads chosen fields of a bag's message type straight from its CDR bytes, the layout
+    from the typestore (no rclpy): the controllers' reader (hfv_runtime.cdr), far faster
+    than full decoding; validated against rosbags' decoder in the tests."""
 
     def __init__(self, msgtype: str, names: Iterable[str], store=None):
-        store = store or typestore()
-        flat = _flatten(store, msgtype)
+        super().__init__(_flatten(store or typestore(), msgtype), tuple(names), msgtype)
         self.msgtype = msgtype
-        self.names = tuple(names)
-        known = [n for n, _ in flat]
-        missing = [n for n in self.names if n not in known]
-        if missing:
-            raise ValueError(f"{msgtype} has no field(s) {', '.join(missing)}")
-        self._flat = flat[: max(known.index(n) for n in self.names) + 1]
-        self._strings = [i for i, name in enumerate(self.names) if dict(flat)[name] == "string"]
-        self._plans = {}
-
-    def _plan(self, lengths: tuple):
-        """("len", offset of the next string length to read) or ("done", unpack, pick)."""
-        fmt, pos, item, where = "<", 0, 0, {}
-        k = 0
-        for name, typ in self._flat:
-            if typ == "string":
-                pad = -pos % 4
-                if k == len(lengths):
-                    return ("len", 4 + pos + pad)
-                n = lengths[k]
-                k += 1
-                fmt += f"{pad}xI" + (f"{n - 1}sx" if name in self.names else f"{n}x")
-                item += 1
-                if name in self.names:
-                    where[name] = item
-                    item += 1
-                pos += pad + 4 + n
-            else:
-                code, size = _BASE[typ]
-                pad = -pos % size
-                fmt += f"{pad}x{code}"
-                where[name] = item
-                item += 1
-                pos += pad + size
-        order = [where[name] for name in self.names]
-        pick = itemgetter(*order) if len(order) > 1 else (lambda values, i=order[0]: (values[i],))
-        return ("done", struct.Struct(fmt).unpack_from, pick)
-
-    def read(self, data) -> tuple:
-        """Values of the chosen fields, in the order given."""
-        plans, lengths = self._plans, ()
-        while True:
-            plan = plans.get(lengths) or plans.setdefault(lengths, self._plan(lengths))
-            if plan[0] == "len":
-                lengths += _UINT32.unpack_from(data, plan[1])
-                continue
-            values = plan[2](plan[1](data, 4))
-            if self._strings:
-                values = list(values)
-                for i in self._strings:
-                    values[i] = values[i].decode()
-                values = tuple(values)
-            return values
 
 
 # ---------------------------------------------------------------------------------------
