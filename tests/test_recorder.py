@@ -6,7 +6,6 @@ recorder that lags far behind a burst loses nothing when it is stopped.
 """
 import os
 import threading
-import random
 import signal
 import shutil
 import subprocess
@@ -111,8 +110,12 @@ FAILING_RECORDER = textwrap.dedent("""
 
 
 def _env():
+    """The recorder alone, with the range LOCALHOST (shared memory too: what it leaves in
+    /dev/shm is checked), in a domain no participant here uses."""
+    from hfv_bringup.domains import pick_domain
+
     env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(random.randint(150, 200))
+    env["ROS_DOMAIN_ID"] = str(pick_domain(None))
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     env.pop("ROS_LOCALHOST_ONLY", None)
     paths = [str(ROOT / "src" / p) for p in ("hfv_tools", "hfv_plant", "hfv_control")]

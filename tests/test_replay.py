@@ -2,8 +2,6 @@
 --rerun of the recording's own laws (reproduces the commands) on a simulator bag."""
 import importlib.util
 import json
-import os
-import random
 import signal
 import subprocess
 import sys
@@ -11,7 +9,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from ros.support import ros_missing
+from ros.support import ros_env, ros_missing
 
 from hfv_bringup import replay
 from hfv_tools import bag_io, synthetic
@@ -83,8 +81,7 @@ SUBSCRIBER = textwrap.dedent("""
 
 @pytest.mark.skipif(bool(ros_missing()), reason=ros_missing() or "-")
 def test_replay_received_by_another_process(small_bag):
-    env = dict(os.environ, ROS_DOMAIN_ID=str(random.randint(150, 200)), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src" / "hfv_tools"), env.get("PYTHONPATH", "")])
+    env = ros_env()
     with bag_io.open_bag(small_bag) as bag:
         expected = [(topic, t) for topic, t, _ in bag.raw()]
     listener = subprocess.Popen([sys.executable, "-c", SUBSCRIBER, str(len(expected))], env=env,

@@ -34,6 +34,7 @@ from pathlib import Path
 
 from hfv_bringup.graph import NODES
 from ros.graph_support import kill_group, processes_in_domain, start_script
+from ros.support import ros_env
 
 HERE = Path(__file__).resolve().parent
 #: Bound of any one wait (s): far above what a loaded 2-core machine needs, so that only a
@@ -203,9 +204,7 @@ class Watch:
     """tests/faults/clock_watch.py against one graph: a signal at a sim time."""
 
     def __init__(self, graph: Graph, pid: int, sim_time: float, sig: str):
-        env = dict(os.environ, ROS_DOMAIN_ID=str(graph.domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-                   PYTHONUNBUFFERED="1")
-        env.pop("ROS_LOCALHOST_ONLY", None)
+        env = ros_env(graph.domain)
         self.graph = graph
         self.pid = pid
         self.proc = subprocess.Popen([sys.executable, str(HERE / "clock_watch.py"), repr(sim_time), str(pid), sig],

@@ -3,7 +3,6 @@ controllers' check_input (hfv_control.channel) alone, and against the real graph
 foreign publisher in the domain: each rejected message is never integrated nor fed to a
 law, counted per kind, recorded as a 'bad_message' event and reported at the end."""
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -11,7 +10,7 @@ from pathlib import Path
 from hfv_plant.loop import CommandGate
 from faults.harness import WAIT, Graph, bag_messages
 from ros.graph_support import kill_group
-from ros.support import require_ros
+from ros.support import require_ros, ros_env
 
 
 def fly_with_foreign(tmp_path, script: str, at: float) -> tuple:
@@ -19,10 +18,8 @@ def fly_with_foreign(tmp_path, script: str, at: float) -> tuple:
 
     The foreign participant is up before the graph starts and the flight waits (--start-gate)
     until its writers have matched: it cannot miss a lockstep flight of a few seconds."""
-    from hfv_bringup.domains import pick_domain
-
-    domain = pick_domain(None)
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    env = ros_env()
+    domain = int(env["ROS_DOMAIN_ID"])
     foreign = subprocess.Popen([sys.executable, str(Path(__file__).parent / script), repr(at)], env=env,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:

@@ -1,10 +1,14 @@
 """Helpers for tests that start real rclpy processes over Fast DDS."""
 from __future__ import annotations
 
+import atexit
+import functools
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -31,16 +35,21 @@ def require_ros():
 
 
 def ros_env(domain: int | None = None) -> dict:
-    """Environment for a private graph: its own domain (one no participant here uses),
-    discovery kept on this machine."""
+    """Environment for a test's own participants: the graph's children's (hfv_bringup.processes
+    .child_env: UDP on 127.0.0.1 only, no shared memory, the checkout's sources), in a domain
+    no participant here uses, or ``domain`` (a graph's, to join it)."""
     from hfv_bringup.domains import pick_domain
+    from hfv_bringup.processes import child_env
 
-    env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(pick_domain(domain))
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    env.pop("ROS_LOCALHOST_ONLY", None)
-    env["PYTHONUNBUFFERED"] = "1"
-    return env
+    return child_env(pick_domain(domain), _profile_dir())
+
+
+@functools.lru_cache(maxsize=None)
+def _profile_dir() -> Path:
+    """Where child_env writes the Fast DDS profile of the tests' participants (one per run)."""
+    path = Path(tempfile.mkdtemp(prefix="hfv-tests-dds-"))
+    atexit.register(shutil.rmtree, path, True)
+    return path
 
 
 def start(script: str, *args: str, env: dict) -> subprocess.Popen:
