@@ -305,6 +305,24 @@ def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
     assert all(a["final_state"] != b["final_state"] for a, b in zip(out[-6:], clean))
 
 
+def test_observer_bandwidths_and_notch_dampings_mixed_in_one_call_equal_scalar_runs():
+    """omega_d and notch_zeta build a measured reading's estimator constants (per_batch gains):
+    runs that differ in them are law groups of their own, in one run_batch call (a call with
+    them mixed used to raise, and a campaign chunk then flew run by run on the scalar engine)."""
+    T = 4.0
+    rows = [RunSpec(_carrying(_independent(4)), law, law, duration=T,
+                    gains={"altitude": {law: {"omega_d": omega, "notch_zeta": zeta}}})
+            for law in ("hb", "tbc") for omega, zeta in ((10.0, None), (5.0, None), (20.0, None), (10.0, 0.3))]
+    for r in rows:
+        g = r.gains["altitude"][r.altitude_law]
+        if g["notch_zeta"] is None:
+            del g["notch_zeta"]
+    out = run_batch(rows)
+    for spec, row in zip(rows, out):
+        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains), REL)
+    assert len({row["final_state"] for row in out}) == len(rows)   # every setting flew its own run
+
+
 def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, monkeypatch):
     """Runs ending at different steps (diverging at once, kicks that diverge, one that leaves
     the envelope, before the first score flush and between the first and the second): at each

@@ -132,6 +132,22 @@ def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
     assert json.loads(json.dumps(score["metadata"]))["seed"] == row["seed"]
 
 
+def test_a_chunk_the_batch_refuses_flies_on_the_scalar_engine_and_says_so(monkeypatch, capsys):
+    from hfv_campaign import engine
+
+    def refuse(specs):
+        raise ValueError("a refusal for the test")
+
+    monkeypatch.setattr(engine, "run_batch", refuse)
+    spec = parse_spec({**TINY, "duration": 1.0, "samples": 1}, "t")
+    runs = list(expand(spec))
+    rows = run_rows(spec, runs)
+    assert [r["run_id"] for r in rows] == [r["run_id"] for r in runs]
+    assert all(math.isfinite(r["elevator_hf_rms_nominal"]) for r in rows)   # the scalar engine's trace column
+    err = capsys.readouterr().err
+    assert f"batched engine refused a chunk of {len(runs)} runs (a refusal for the test)" in err
+
+
 def test_the_batched_engine_gives_the_scalar_rows():
     """Both laws, independent per-coefficient factors with onset ramp and phase, rigid and flexible
     plants in one chunk, strong draws that make runs depart mid-batch: the default (batched)

@@ -168,7 +168,11 @@ def test_bad_altitude_gains_and_dt():
         available_laws("roll")
 
 
-def test_a_third_law_is_one_registered_class():
+def test_a_third_law_is_one_registered_class(monkeypatch):
+    from hfv_control.laws import base
+    # registered for this test only: the registry is global and other tests list the laws it holds
+    monkeypatch.setattr(base, "_REGISTRY", {ch: dict(laws) for ch, laws in base._REGISTRY.items()})
+
     @register_law
     class HoldVelocity(ControlLaw):
         channel, name = "velocity", "hold_for_test"

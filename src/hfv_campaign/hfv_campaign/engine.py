@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 import time
 import traceback
 from pathlib import Path
@@ -187,7 +188,9 @@ def _batch_rows(spec: Spec, runs: list) -> list:
         return rows
     try:
         results = run_batch(specs)
-    except Exception:       # a row the batch refuses or cannot trim: the chunk goes scalar, row by row
+    except Exception as exc:   # a row the batch refuses or cannot trim: the chunk goes scalar, row by row
+        print(f"campaign: the batched engine refused a chunk of {len(specs)} runs ({exc}); flying them one "
+              "by one on the scalar engine (same rows, tens of times slower)", file=sys.stderr, flush=True)
         return rows
     for i, rs, res in zip(where, specs, results):
         dep = res["departure"]

@@ -143,7 +143,8 @@ class Signals:
             xs, peak = np.where(sel, x, 0.0), np.where(sel, np.abs(x), -np.inf).max(axis=0)
             acc[0] += sel.sum(axis=0)
         acc[1] += xs.sum(axis=0)
-        acc[2] += (xs * xs).sum(axis=0)
+        with np.errstate(over="ignore"):   # a run that diverged within the block: inf, as it is
+            acc[2] += (xs * xs).sum(axis=0)
         acc[3] = _max_abs(acc[3], peak)
 
     def _add(self, t: np.ndarray, columns: dict, mask: np.ndarray | None) -> None:
@@ -258,7 +259,8 @@ def chattering(u, dt: float, t_start: float = -math.inf, t_end: float = math.inf
         return {"tv_per_s": tv, "hf_rms": math.nan}
     x = u[sel]
     x = x - (x[0] + (x[-1] - x[0]) * np.arange(x.size) / (x.size - 1))
-    power = np.abs(np.fft.rfft(x)) ** 2
+    with np.errstate(over="ignore"):       # a diverged command: inf, as it is
+        power = np.abs(np.fft.rfft(x)) ** 2
     weight = np.full(power.size, 2.0)
     weight[0] = 1.0
     if x.size % 2 == 0:

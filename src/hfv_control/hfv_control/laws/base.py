@@ -115,11 +115,15 @@ class Gain:
     doc: str = ""
     low: int = 0              # integer: the smallest value allowed
     choices: tuple = ()       # choice: the names allowed
+    #: a number the law's constants are built from (an estimator's discretisation), so one
+    #: value per batched law, as a structural choice: the batched engine groups runs by it
+    per_batch: bool = False
 
     @property
     def structural(self) -> bool:
-        """A choice of the law's structure (bool, integer, choice): one value per batched law."""
-        return self.check in ("bool", "integer", "choice")
+        """A choice of the law's structure (bool, integer, choice) or a ``per_batch`` number:
+        one value per batched law."""
+        return self.check in ("bool", "integer", "choice") or self.per_batch
 
     def validate(self, law: str, name: str, value):
         if self.check == "bool":

@@ -224,11 +224,11 @@ def rate_gains(notch_zeta: float) -> dict:
     return {
         "derivatives": Gain(DERIVATIVES[0], "choice", "where the law's rates come from: the sensors "
                             "(measured) or the nominal model's prediction (model)", choices=DERIVATIVES),
-        "omega_d": Gain(10.0, "positive", "measured: bandwidth of the derivative observers, rad/s"),
+        "omega_d": Gain(10.0, "positive", "measured: bandwidth of the derivative observers, rad/s", per_batch=True),
         "order_d": Gain(3, "integer", f"measured: states of each observer (value and order_d - 1 "
                         f"derivatives), 2..{MAX_ORDER}", low=2),
         "notch_zeta": Gain(notch_zeta, "nonnegative", "measured: damping of the notches at the two bending "
-                           "frequencies on y_dot_m (0: none)"),
+                           "frequencies on y_dot_m (0: none)", per_batch=True),
     }
 
 
@@ -247,17 +247,6 @@ def _seeded(xp, state: tuple, seed, *args) -> tuple:
     if not xp.any(xp.isnan(state[0])):
         return state
     return tuple([xp.where(xp.isnan(a), b, a) for a, b in zip(state, seed(*args))])
-
-
-def _batch_value(law, name: str) -> float:
-    """A gain the estimator's constants are built from: one value for all runs of a batch."""
-    v = law.gains[name]
-    if law.xp is SCALAR:
-        return v
-    if not (v == v.flat[0]).all():
-        raise ValueError(f"{law.channel} law '{law.name}': gain '{name}' differs between runs of one batch; "
-                         "group the runs by it")
-    return float(v.flat[0])
 
 
 class MeasuredRates:
@@ -281,8 +270,8 @@ class MeasuredRates:
         g = self.gains
         self._measured = g["derivatives"] == "measured"
         order = g["order_d"]
-        self._obs = Differentiator(order, _batch_value(self, "omega_d"), self.dt)
-        zeta = _batch_value(self, "notch_zeta")
+        self._obs = Differentiator(order, g["omega_d"], self.dt)
+        zeta = g["notch_zeta"]
         p = self.params
         notches = (Notch(p.omega1, zeta, self.dt), Notch(p.omega2, zeta, self.dt)) if zeta else ()
         self._obs_names = {o: tuple(f"obs_{o}{j}" for j in range(order)) for o in self.OBSERVERS}
