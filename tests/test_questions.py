@@ -1,6 +1,8 @@
-"""Issue 13's open questions (studies sampling, flex_sweep, noise): their spec keys refused in
-one line, the flexible-data scales against the linearised plant's modes (closed forms), the
-chattering metric against closed forms, and each study's spec loaded and a slice flown."""
+"""Issue 13's open questions (studies sampling, flex_sweep, noise, readings): their spec keys
+refused in one line, the flexible-data scales against the linearised plant's modes (closed
+forms), the chattering metric against closed forms, the measured y_dot's elevator feedthrough
+against its closed form, and each study's spec loaded and a slice flown."""
+import dataclasses
 import math
 
 import numpy as np
@@ -9,15 +11,18 @@ import yaml
 
 from hfv_campaign import cli
 from hfv_campaign.engine import TRACE_COLUMNS, run_rows
-from hfv_campaign.figures import draw
+from hfv_campaign.figures import draw, elevator_ratio_excess
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, plant_of, scenario_of
+from hfv_control.nominal import NominalModel
 from hfv_control.scoring import chattering, score_result
 from hfv_control.simulator import simulate
 from hfv_control.stability import closed_loop_modes, largest_stable_gain, max_real
 from hfv_plant.linearize import linearize
-from hfv_plant.params import ModelDataError, load_params
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelDataError, load_params
+from hfv_plant.plant import Plant
 from hfv_plant.sensors import TYPICAL_ERRORS
 from hfv_plant.trim import trim
+from hfv_plant.uncertainty import Uncertainty
 
 BASE = {"name": "q", "scenario": "paper", "duration": 1.0, "laws": [{"velocity": "hb", "altitude": "hb"}]}
 
@@ -193,11 +198,74 @@ def test_chattering_counts_a_phase_as_the_score_does():
     assert chattering(u, res.dt, 1.0, math.inf)["tv_per_s"] * 99 * res.dt == pytest.approx(tv["uncertain"], rel=1e-12)
 
 
-@pytest.mark.parametrize("study", ["sampling", "flex_sweep", "noise"])
+def _lift_scaled(f: float):
+    p = load_params()
+    return dataclasses.replace(p, coefficients=dict(p.coefficients, CL_delta_e=p.coefficients["CL_delta_e"] * f))
+
+
+@pytest.mark.parametrize("f_lift", [0.7, 1.3])
+def test_the_measured_y_dot_keeps_the_elevator_lift_the_nominal_synthetic_gain_does_not_cancel(f_lift):
+    """y_dot = gamma_dot - k Q_dot from the sensors (k: the nominal C_L^de I_yy / (m V c_bar c_e))
+    at the trim: scaling the true C_L^de by f changes d y_dot / d delta_e by exactly
+    (f - 1) qbar S C_L^de / (m V), the lift's share of gamma_dot (the accelerometers' combination
+    a_x sin(alpha) + a_n cos(alpha) = (T sin(alpha) + L) / m; Q_dot does not see C_L^de)."""
+    p0 = load_params()
+    tr = trim(7846.4, 85000.0, p0)
+    V, h = tr.x[0], tr.x[1]
+    nominal = NominalModel(p0)
+    k = nominal.synthetic_gain(V)
+
+    def slope(params) -> float:
+        def y_dot(de):
+            m = Plant(params, uncertainty=Uncertainty.off()).reset(tr.x, held=(tr.Phi, de)).measurement
+            return m.gamma_dot - k * m.Q_dot
+        d = 1e-4
+        return (y_dot(tr.delta_e + d) - y_dot(tr.delta_e - d)) / (2 * d)
+
+    qbar = 0.5 * nominal.rho(h) * V * V
+    want = (f_lift - 1.0) * qbar * p0.S * p0.coefficients["CL_delta_e"] / (p0.m * V)
+    assert slope(_lift_scaled(f_lift)) - slope(p0) == pytest.approx(want, rel=1e-6)
+
+
+@pytest.mark.parametrize("law", ["hb", "tbc"])
+def test_measured_rates_lose_the_loop_when_the_elevator_lift_outgrows_the_synthetic_gain(law):
+    """The sampled closed loop at the trim (tuned gains): on measured rates stable at the
+    nominal C_L^de and below it, unstable at 1.3x; on the model's rates stable at 1.3x."""
+    def worst(f, reading):
+        return max_real(closed_loop_modes(law, law, altitude_gains={"derivatives": reading},
+                                          plant_params=_lift_scaled(f)))
+
+    assert worst(1.0, "measured") < 0 and worst(0.8, "measured") < 0
+    assert worst(1.3, "measured") > 0.5
+    assert worst(1.3, "model") < 0
+
+
+def test_the_elevator_ratio_excess_of_a_draw_in_closed_form():
+    """C_L^de and c_e on the same sine, amplitudes 0.3 and 0.2, peaking at t = 60 s (after the
+    2 s onset ramp from 50 s): the largest f_L / f_e - 1 is 1.3 / 1.2 - 1, whether the run
+    departed or not (a property of the draw); a window that ends at 55 s, before the peak,
+    gives less; no perturbation gives 0."""
+    n = len(UNCERTAIN_COEFFICIENTS)
+    iL, ie = UNCERTAIN_COEFFICIENTS.index("CL_delta_e"), UNCERTAIN_COEFFICIENTS.index("c_e")
+    amp = [0.0] * n
+    amp[iL], amp[ie] = 0.3, 0.2
+    w, phase = 0.5, math.pi / 2 - 0.5 * 60.0
+    rows = [(amp, True, math.nan), (amp, False, 55.0), ([0.0] * n, True, math.nan)]
+    c = {"run_id": np.arange(3), "bounded": np.array([r[1] for r in rows]),
+         "departure_time": np.array([r[2] for r in rows]), "uncertainty.ramp": np.full(3, 2.0),
+         "uncertainty.amplitude_i": [r[0] for r in rows], "uncertainty.frequency_i": [[w] * n] * 3,
+         "uncertainty.phase_i": [[phase] * n] * 3}
+    got = elevator_ratio_excess(c, 50.0, 100.0, samples=48001)
+    assert got[0] == pytest.approx(1.3 / 1.2 - 1.0, rel=1e-7) and got[1] == got[0]
+    assert got[2] == 0.0
+    assert 0.0 < elevator_ratio_excess(c, 50.0, 55.0)[0] < got[0] - 0.02
+
+
+@pytest.mark.parametrize("study", ["sampling", "flex_sweep", "noise", "readings"])
 def test_each_question_study_loads_and_a_slice_flies(tmp_path, study):
     spec = load_spec(study)
     runs = list(expand(spec))
-    assert len(runs) == {"sampling": 96, "flex_sweep": 210, "noise": 32}[study]
+    assert len(runs) == {"sampling": 96, "flex_sweep": 210, "noise": 32, "readings": 1600}[study]
     short = parse_spec({**spec.raw, "duration": 1.5}, study)
     pick = [r for r in expand(short) if r["run_id"] in (0, len(runs) - 1)]
     rows = run_rows(short, pick, short.engine)

@@ -487,13 +487,96 @@ def noise(table, spec: Spec, out: Path) -> list:
     return [path]
 
 
+#: C_L^de factors of the readings figure's linear panel (the other coefficients nominal)
+LIFT_FACTORS = tuple(round(0.8 + 0.05 * i, 2) for i in range(13))
+
+
+def elevator_ratio_excess(c: dict, start: float, end: float, samples: int = 2001) -> np.ndarray:
+    """Per row: the largest f_CL_de(t) / f_c_e(t) - 1 its draws reach over the uncertain phase
+    (``start`` to ``end``, whether or not the run departed: a property of the draw, the same
+    for every law flying it), evaluated by hfv_plant.uncertainty.sine_factor. Why: the
+    synthetic output's gain k = C_L^de I_yy / (m V c_bar c_e) is the nominal ratio; above it the
+    measured y_dot keeps part of the elevator's lift, a one-step loop (docs/questions.md §4)."""
+    from hfv_plant.params import UNCERTAIN_COEFFICIENTS
+    from hfv_plant.uncertainty import sine_factor
+
+    i_lift, i_moment = UNCERTAIN_COEFFICIENTS.index("CL_delta_e"), UNCERTAIN_COEFFICIENTS.index("c_e")
+    t = np.linspace(start, max(end, start), samples)
+    out = np.empty(len(c["run_id"]))
+    for r in range(len(out)):
+        a, w, p = (c[f"uncertainty.{k}_i"][r] for k in ("amplitude", "frequency", "phase"))
+        ramp = float(c["uncertainty.ramp"][r])
+        f = [sine_factor(t, start, a[i], w[i], p[i], ramp) for i in (i_lift, i_moment)]
+        out[r] = float(np.max(f[0] / f[1])) - 1.0
+    return out
+
+
+def readings(table, spec: Spec, out: Path) -> list:
+    """Each law on each reading of its rates (``gains.altitude.<law>.derivatives``): the
+    fraction bounded against the run's largest C_L^de / c_e excess (elevator_ratio_excess,
+    binned); the sampled closed loop's max Re s at the trim against C_L^de alone scaled
+    (hfv_control.stability; the laws keep the nominal model); and, measured, the fraction
+    bounded against the observers' bandwidth (``gains.altitude.<law>.omega_d``)."""
+    import dataclasses
+
+    from hfv_control.scenario import load_scenario
+    from hfv_control.simulator import default_params
+    from hfv_control.stability import closed_loop_modes, max_real
+
+    c = columns(table)
+    sc = load_scenario(spec.scenario)
+    excess = elevator_ratio_excess(c, sc.uncertainty.start, spec.duration or sc.duration)
+    edges = np.array([0.0, 0.1, 0.2, 0.3, 0.4, 0.5])
+    names = ["<= 0", "0-0.1", "0.1-0.2", "0.2-0.3", "0.3-0.4", "0.4-0.5", "> 0.5"]
+    bins = np.digitize(excess, edges, right=True)
+    fig, axes = plt.subplots(1, 3, figsize=(17, 5))
+    base = default_params()
+    for law in dict.fromkeys(c["altitude_law"]):
+        reading, sel_law = _reading(c, law), c["altitude_law"] == law
+        for rd in sorted({r for r in reading[sel_law] if r is not None}):
+            sel = sel_law & (reading == rd)
+            counts = [int(np.sum(sel & (bins == b))) for b in range(len(names))]
+            frac = [np.mean(c["bounded"][sel & (bins == b)]) if k else np.nan for b, k in enumerate(counts)]
+            style = "-" if rd == "measured" else "--"
+            axes[0].plot(range(len(names)), frac, style, marker="o",
+                         label=f"{law}, {rd} rates: bounded {np.mean(c['bounded'][sel]):.0%} of {int(sel.sum())}")
+            lift = [max_real(closed_loop_modes(law, law, altitude_gains={"derivatives": rd}, plant_params=dataclasses.replace(
+                base, coefficients=dict(base.coefficients, CL_delta_e=base.coefficients["CL_delta_e"] * f))))
+                for f in LIFT_FACTORS]
+            axes[1].plot(LIFT_FACTORS, lift, style, marker=".", label=f"{law}, {rd} rates")
+        omega = c.get(f"gains.altitude.{law}.omega_d")
+        if omega is not None:
+            omega = np.array([np.nan if v is None else float(v) for v in omega])
+            omega[sel_law & (reading == "measured")] = _default(f"gains.altitude.{law}.omega_d")
+            values = sorted({v for v in omega[sel_law] if np.isfinite(v)})
+            frac = [np.mean(c["bounded"][sel_law & (omega == v)]) for v in values]
+            axes[2].plot(values, frac, marker="o", label=f"{law}, measured rates")
+    axes[0].set_xticks(range(len(names)), [f"{t}\n({k} draws)" for t, k in zip(names, counts)], fontsize=8)
+    axes[0].set_xlabel("largest f_CL_de / f_c_e - 1 of the draw over the uncertain phase")
+    axes[0].set_ylabel("fraction bounded")
+    axes[0].set_title("Held-out draws: departures against the elevator's lift / moment ratio", fontsize=9)
+    axes[1].axhline(0, color="k", lw=0.6)
+    axes[1].set_xlabel("C_L^de factor (the other coefficients nominal), frozen")
+    axes[1].set_ylabel("max Re s of the sampled closed loop at the trim (1/s)")
+    axes[1].set_title("Linearised loop: the measured y_dot's elevator feedthrough", fontsize=9)
+    axes[2].set_xscale("log")
+    axes[2].set_xlabel("omega_d, the derivative observers' bandwidth (rad/s)")
+    axes[2].set_ylabel("fraction bounded")
+    axes[2].set_title("Held-out draws, measured rates: the observers' bandwidth", fontsize=9)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+    return [_save(fig, out / "readings.png")]
+
+
 def draw(table, spec: Spec, out: Path) -> list:
     """The spec's figures (``figures`` key): robustness, stability, fwnn_size, sampling,
-    flex_sweep, noise or none."""
+    flex_sweep, noise, readings or none."""
     if len(table) == 0 or spec.figures == "none":
         return []
     return {"robustness": robustness, "stability": stability, "fwnn_size": fwnn_size, "sampling": sampling,
-            "flex_sweep": flex_sweep, "noise": noise}[spec.figures](table, spec, Path(out))
+            "flex_sweep": flex_sweep, "noise": noise, "readings": readings}[spec.figures](table, spec, Path(out))
 
 
 def claims_differences(rows: list, out: Path, title: str) -> Path:

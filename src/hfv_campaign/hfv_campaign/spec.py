@@ -53,7 +53,7 @@ KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws"
 FORMS = ("uniform", "grid", "linspace", "logspace")
 SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
 PER_COEFFICIENT = ("amplitude", "frequency", "phase")
-FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "noise", "none")
+FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "noise", "readings", "none")
 #: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
 #: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
 ENGINES = ("batch", "scalar")
