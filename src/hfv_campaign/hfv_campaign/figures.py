@@ -529,14 +529,17 @@ def readings(table, spec: Spec, out: Path) -> list:
     edges = np.array([0.0, 0.1, 0.2, 0.3, 0.4, 0.5])
     names = ["<= 0", "0-0.1", "0.1-0.2", "0.2-0.3", "0.3-0.4", "0.4-0.5", "> 0.5"]
     bins = np.digitize(excess, edges, right=True)
+    draw_bin = dict(zip(c["sample"], bins))   # a draw's bin is the same for every law flying it
+    bandwidths: set = set()
+    counts = [sum(1 for v in draw_bin.values() if v == b) for b in range(len(names))]
     fig, axes = plt.subplots(1, 3, figsize=(17, 5))
     base = default_params()
     for law in dict.fromkeys(c["altitude_law"]):
         reading, sel_law = _reading(c, law), c["altitude_law"] == law
         for rd in sorted({r for r in reading[sel_law] if r is not None}):
             sel = sel_law & (reading == rd)
-            counts = [int(np.sum(sel & (bins == b))) for b in range(len(names))]
-            frac = [np.mean(c["bounded"][sel & (bins == b)]) if k else np.nan for b, k in enumerate(counts)]
+            frac = [np.mean(c["bounded"][sel & (bins == b)]) if np.any(sel & (bins == b)) else np.nan
+                    for b in range(len(names))]
             style = "-" if rd == "measured" else "--"
             axes[0].plot(range(len(names)), frac, style, marker="o",
                          label=f"{law}, {rd} rates: bounded {np.mean(c['bounded'][sel]):.0%} of {int(sel.sum())}")
@@ -551,6 +554,7 @@ def readings(table, spec: Spec, out: Path) -> list:
             values = sorted({v for v in omega[sel_law] if np.isfinite(v)})
             frac = [np.mean(c["bounded"][sel_law & (omega == v)]) for v in values]
             axes[2].plot(values, frac, marker="o", label=f"{law}, measured rates")
+            bandwidths |= set(values)
     axes[0].set_xticks(range(len(names)), [f"{t}\n({k} draws)" for t, k in zip(names, counts)], fontsize=8)
     axes[0].set_xlabel("largest f_CL_de / f_c_e - 1 of the draw over the uncertain phase")
     axes[0].set_ylabel("fraction bounded")
@@ -560,6 +564,8 @@ def readings(table, spec: Spec, out: Path) -> list:
     axes[1].set_ylabel("max Re s of the sampled closed loop at the trim (1/s)")
     axes[1].set_title("Linearised loop: the measured y_dot's elevator feedthrough", fontsize=9)
     axes[2].set_xscale("log")
+    axes[2].set_xticks(sorted(bandwidths), [f"{v:g}" for v in sorted(bandwidths)])
+    axes[2].minorticks_off()
     axes[2].set_xlabel("omega_d, the derivative observers' bandwidth (rad/s)")
     axes[2].set_ylabel("fraction bounded")
     axes[2].set_title("Held-out draws, measured rates: the observers' bandwidth", fontsize=9)
