@@ -32,6 +32,7 @@ import threading
 import time
 from pathlib import Path
 
+from hfv_bringup.domains import domain_of_port
 from hfv_bringup.graph import NODES
 from ros.graph_support import kill_group, processes_in_domain, start_script
 from ros.support import ros_env
@@ -172,10 +173,10 @@ class Graph:
 
     def _ours(self, path: str) -> bool:
         """A participant's own segment (fastrtps_<16 hex>), or a port file of this domain's
-        ports (7400 + 250 * domain + offset): port files of other ports are shared with the
-        other graphs and tests on this machine, which may come and go meanwhile."""
+        ports (hfv_bringup.domains.domain_of_port): port files of other ports are shared with
+        the other graphs and tests on this machine, which may come and go meanwhile."""
         m = re.search(r"fastrtps_port(\d+)", path)
-        return m is None or (int(m.group(1)) - 7400) // 250 == self.domain
+        return m is None or domain_of_port(int(m.group(1))) == self.domain
 
     def shm_leftovers(self) -> list:
         """Fast DDS files of this run that are still in /dev/shm although no live process maps

@@ -47,19 +47,25 @@ def active_graphs() -> list:
     return out
 
 
+#: RTPS well-known ports (DDS-RTPS 9.6.1.1): 7400 + 250*domain + 0/1 (multicast), + 10/11 + 2*id
+#: (a participant's unicast ports)
+PORT_BASE, DOMAIN_GAIN = 7400, 250
+
+
+def domain_of_port(port: int) -> int:
+    """The domain whose block of RTPS ports holds ``port`` (UDP, and Fast DDS's shared-memory
+    port files, which are numbered alike)."""
+    return (port - PORT_BASE) // DOMAIN_GAIN
+
+
 def port_files() -> dict:
-    """/dev/shm path -> domain of the Fast DDS port files there (ports 7400 + 250*d + ...)."""
+    """/dev/shm path -> domain of the Fast DDS port files there (domain_of_port)."""
     out = {}
     for name in os.listdir("/dev/shm") if os.path.isdir("/dev/shm") else []:
         m = re.fullmatch(r"(?:sem\.)?fastrtps_port(\d+)(?:_el|_mutex)?", name)
         if m:
-            out[f"/dev/shm/{name}"] = (int(m.group(1)) - 7400) // 250
+            out[f"/dev/shm/{name}"] = domain_of_port(int(m.group(1)))
     return out
-
-
-#: RTPS well-known ports (DDS-RTPS 9.6.1.1): 7400 + 250*domain + 0/1 (multicast), + 10/11 + 2*id
-#: (a participant's unicast ports)
-PORT_BASE, DOMAIN_GAIN = 7400, 250
 
 
 def _domains_on_udp() -> set:
@@ -74,9 +80,9 @@ def _domains_on_udp() -> set:
             continue
         for line in lines:
             port = int(line.split()[1].rsplit(":", 1)[1], 16)
-            domain, offset = divmod(port - PORT_BASE, DOMAIN_GAIN)
+            offset = (port - PORT_BASE) % DOMAIN_GAIN
             if port >= PORT_BASE and (offset < 2 or offset >= 10):
-                out.add(domain)
+                out.add(domain_of_port(port))
     return out
 
 
