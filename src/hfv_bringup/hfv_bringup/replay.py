@@ -238,12 +238,8 @@ def format_rerun(result: dict) -> str:
     return line + f"; {'PASS' if result['passed'] else 'FAIL'} (tolerance {result['tolerance']:g})"
 
 
-def main(argv=None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    ros_args = None
-    if "--ros-args" in argv:
-        i = argv.index("--ros-args")
-        ros_args, argv = ["replay", *argv[i:]], argv[:i]
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     parser = argparse.ArgumentParser(prog="replay_bag.py", description=(
         "Publish a recorded hfv run back onto a ROS graph at the recorded timing (scaled by --rate), "
         "or with --rerun CHANNEL=LAW rerun a control law offline on the recorded states and references "
@@ -262,6 +258,16 @@ def main(argv=None) -> int:
     parser.add_argument("--tolerance", type=float, default=DEFAULT_TOLERANCE,
                         help="--rerun: largest accepted |command difference| (command units)")
     parser.add_argument("--scenario", help="--rerun: scenario file (default: the one named in the bag)")
+    return parser
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    ros_args = None
+    if "--ros-args" in argv:
+        i = argv.index("--ros-args")
+        ros_args, argv = ["replay", *argv[i:]], argv[:i]
+    parser = build_parser()
     args = parser.parse_args(argv)
     if not (args.rate > 0 and math.isfinite(args.rate)):
         parser.error("--rate must be a positive number")

@@ -2,22 +2,8 @@
 
 A spec (YAML) names a scenario and lists law pairs; every pair is flown on every plant
 (flexible, rigid), every point of the grid and every seeded sample, so the same sample seed
-is flown by each pair (paired comparisons). Parameters are dotted paths:
-
-  gains.<channel>.<law>.<gain>          any gain of a law (checked against the law's GAINS);
-                                        channel * : the gain of every channel flying <law>
-  gains.<channel>.<law>.gain_set        one of the law's named gain sets (e.g. hb's paper)
-  rate | substeps                       the control rate (Hz; the plant steps at it too) and
-                                        the plant's RK4 sub-steps per period
-  sensors.typical | sensors.seed        the sensors' errors: TYPICAL_ERRORS times a factor, and
-                                        the seed of their streams (the scenario's sensors section)
-  plant.psi_scale | plant.omega2_scale  the plant's flexible data scaled (ModelParams.scaled_flexible:
-                                        both couplings psi_i, the second mode's omega2)
-  initial.velocity | initial.altitude | initial.flight_path_deg     the trim condition
-  reference.<channel>.steps.<i>.<start|change|duration>             the command steps
-  uncertainty.<start|amplitude|frequency|phase|ramp>                the schedule's numbers
-
-each a number (fixed; a name for a choice gain such as HB's ``centres``), ``{uniform: [lo,
+is flown by each pair (paired comparisons). The spec's keys are SPEC_KEYS; the varied
+parameters are dotted paths (VARY_PATHS), each a number (fixed; a name for a choice gain such as HB's ``centres``), ``{uniform: [lo,
 hi]}`` (drawn per sample), ``{grid: [v, ...]}``, ``{linspace: [lo, hi, n]}`` or
 ``{logspace: [lo, hi, n]}`` (grid axes); a gain's values are checked by the law's rule. ``uncertainty_mode:
 independent`` draws the uncertainty's amplitude, frequency and phase once per coefficient
@@ -41,15 +27,15 @@ import numpy as np
 import yaml
 
 from hfv_control.laws.base import CHANNELS, Gain, available_laws, law_class
-from hfv_control.scenario import DEFAULT_SCENARIO, UNCERTAINTY_KEYS, parse_scenario
+from hfv_control.scenario import DEFAULT_SCENARIO
+from hfv_control.scenario import KEYS as SCENARIO_KEYS
+from hfv_control.scenario import UNCERTAINTY_KEYS, Key, parse_scenario
 from hfv_plant.params import (FLEXIBLE_SCALES, UNCERTAIN_COEFFICIENTS, ModelDataError, check_flexible_scale,
                               load_params)
 
 STUDIES_DIR = Path(__file__).with_name("studies")
 PLANTS = ("flexible", "rigid")
 MODES = ("common", "independent")
-KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws", "plants", "vary",
-        "uncertainty_mode", "figures", "engine")
 FORMS = ("uniform", "grid", "linspace", "logspace")
 SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
 PER_COEFFICIENT = ("amplitude", "frequency", "phase")
@@ -57,6 +43,28 @@ FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "no
 #: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
 #: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
 ENGINES = ("batch", "scalar")
+#: Every key of a spec, what it means and its default: parse_spec refuses any other key and
+#: takes the defaults from here; docs/reference/campaign-spec.md is generated from it.
+SPEC_KEYS = {
+    "name": Key("the campaign's name (default: the file's stem)"),
+    "description": Key("free text", ""),
+    "scenario": Key("'paper' (the shipped scenario) or a scenario file", "paper"),
+    "duration": Key("s of every run (> 0; default: the scenario's)"),
+    "seed": Key("the spec's seed (integer >= 0): every sample's seed derives from it", 0),
+    "samples": Key("number of seeded samples (integer >= 1); every pair and plant flies each", 1),
+    "laws": Key("list of law pairs {velocity: LAW, altitude: LAW[, vary: {PATH: VALUE}]} (a pair's own vary: "
+                "its own gains' grid)", [{"velocity": "hb", "altitude": "hb"}]),
+    "plants": Key(f"list of plants, of {', '.join(PLANTS)}", ["flexible"]),
+    "vary": Key("PATH -> a number, {uniform: [lo, hi]}, {grid: [v, ...]}, {linspace: [lo, hi, n]} or "
+                "{logspace: [lo, hi, n]} (PATH: the table below)"),
+    "uncertainty_mode": Key(f"{' or '.join(MODES)}: independent draws the uncertainty's amplitude, frequency and "
+                            "phase once per coefficient instead of once per run", MODES[0]),
+    "figures": Key(f"which figures to draw: {', '.join(FIGURES)}", "none"),
+    "engine": Key(f"how a chunk flies: {' or '.join(ENGINES)} (scalar measures each run's control-step cost)",
+                  ENGINES[0]),
+}
+KEYS = tuple(SPEC_KEYS)
+_STEP_KEYS = tuple(SCENARIO_KEYS["reference.<channel>.steps[i]"])
 
 
 class SpecError(ValueError):
@@ -70,6 +78,7 @@ class Rule:
 
     check: str
     test: object     # value -> None, or raise ValueError with the reason
+    doc: str = ""
 
     def validate(self, where: str, name: str, value):
         self.test(value)
@@ -104,9 +113,25 @@ def _flexible_scale(name: str):
 #: parameters of the scenario's top level, its sensors' errors (hfv_control.scenario: typical =
 #: hfv_plant.sensors.TYPICAL_ERRORS times a factor, seed of their streams) and of the plant's
 #: data: path -> its Rule
-RULES = {"rate": Rule("number", _positive_rate), "substeps": Rule("integer", _integer(1)),
-         "sensors.typical": Rule("number", _nonnegative), "sensors.seed": Rule("integer", _integer(0)),
-         **{f"plant.{name}": Rule("number", _flexible_scale(name)) for name in FLEXIBLE_SCALES}}
+RULES = {"rate": Rule("number", _positive_rate, "the control rate, Hz (the plant steps at it too)"),
+         "substeps": Rule("integer", _integer(1), "the plant's RK4 sub-steps per period (integer >= 1)"),
+         "sensors.typical": Rule("number", _nonnegative,
+                                 "the sensors' errors: hfv_plant.sensors.TYPICAL_ERRORS times this factor"),
+         "sensors.seed": Rule("integer", _integer(0), "the seed of the sensors' error streams"),
+         **{f"plant.{name}": Rule("number", _flexible_scale(name),
+                                  f"the plant's {FLEXIBLE_SCALES[name][0]} scaled (ModelParams.scaled_flexible)")
+            for name in FLEXIBLE_SCALES}}
+
+#: The parameters a spec may vary (a dotted path into the run's scenario, or the plant's data).
+VARY_PATHS = {
+    "gains.<channel>.<law>.<gain>": "any numeric gain of a law, checked by the law's rule; channel * : the gain "
+                                    "of every channel flying <law>",
+    "gains.<channel>.<law>.gain_set": "one of the law's named gain sets (e.g. hb's paper)",
+    **{path: rule.doc for path, rule in RULES.items()},
+    f"initial.<{'|'.join(SCENARIO_KEYS['initial'])}>": "the trim condition",
+    f"reference.<channel>.steps.<i>.<{'|'.join(_STEP_KEYS)}>": "a command step of the scenario's profile",
+    f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>": "the uncertainty schedule's numbers",
+}
 
 
 def studies() -> tuple:
@@ -185,9 +210,7 @@ def _check_path(path: str, laws: dict, where: str):
     Returns the law's Gain for a gains path (channel * : the first channel that has it)."""
     parts = path.split(".")
     head = parts[0]
-    allowed = ("gains.<channel>.<law>.<gain|gain_set>, initial.<velocity|altitude|flight_path_deg>, "
-               "reference.<channel>.steps.<i>.<start|change|duration>, "
-               f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>, {', '.join(RULES)}")
+    allowed = ", ".join(VARY_PATHS)
     if path in RULES:
         return RULES[path]
     if head == "plant":
@@ -217,11 +240,11 @@ def _check_path(path: str, laws: dict, where: str):
                             f"{', '.join(sorted(k for k, g in cls.GAINS.items() if g.check != 'bool'))}")
         return cls.GAINS[gain]
     elif head == "initial" and len(parts) == 2:
-        if parts[1] not in ("velocity", "altitude", "flight_path_deg"):
-            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: velocity, altitude, flight_path_deg")
+        if parts[1] not in SCENARIO_KEYS["initial"]:
+            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: {', '.join(SCENARIO_KEYS['initial'])}")
     elif head == "reference" and len(parts) == 5 and parts[2] == "steps":
-        if parts[1] not in CHANNELS or not parts[3].isdigit() or parts[4] not in ("start", "change", "duration"):
-            raise SpecError(f"{where}: allowed: reference.<{'|'.join(CHANNELS)}>.steps.<i>.<start|change|duration>")
+        if parts[1] not in CHANNELS or not parts[3].isdigit() or parts[4] not in _STEP_KEYS:
+            raise SpecError(f"{where}: allowed: reference.<{'|'.join(CHANNELS)}>.steps.<i>.<{'|'.join(_STEP_KEYS)}>")
     elif head == "uncertainty" and len(parts) == 2:
         if parts[1] not in SCALAR_UNCERTAINTY:
             raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: {', '.join(SCALAR_UNCERTAINTY)}")
@@ -283,7 +306,7 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
     unknown = sorted(set(map(str, data)) - set(KEYS))
     if unknown:
         raise SpecError(f"{source}: unknown key '{unknown[0]}'; allowed: {', '.join(KEYS)}")
-    scenario = str(data.get("scenario", "paper"))
+    scenario = str(data.get("scenario", SPEC_KEYS["scenario"].default))
     scen_path = DEFAULT_SCENARIO if scenario == "paper" else Path(scenario)
     if not scen_path.is_file():
         raise SpecError(f"{source}: scenario '{scenario}' is neither 'paper' nor a readable file")
@@ -292,25 +315,25 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
         duration = _number(duration, f"{source}: duration")
         if duration <= 0:
             raise SpecError(f"{source}: duration must be > 0 s, got {duration:g}")
-    seed = data.get("seed", 0)
+    seed = data.get("seed", SPEC_KEYS["seed"].default)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise SpecError(f"{source}: seed must be an integer >= 0, got {seed!r}")
-    samples = data.get("samples", 1)
+    samples = data.get("samples", SPEC_KEYS["samples"].default)
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
         raise SpecError(f"{source}: samples must be an integer >= 1, got {samples!r}")
-    mode = data.get("uncertainty_mode", "common")
+    mode = data.get("uncertainty_mode", SPEC_KEYS["uncertainty_mode"].default)
     if mode not in MODES:
         raise SpecError(f"{source}: uncertainty_mode '{mode}' unknown; allowed: {', '.join(MODES)}")
-    figures = data.get("figures", "none")
+    figures = data.get("figures", SPEC_KEYS["figures"].default)
     if figures not in FIGURES:
         raise SpecError(f"{source}: figures '{figures}' unknown; allowed: {', '.join(FIGURES)}")
-    engine = data.get("engine", ENGINES[0])
+    engine = data.get("engine", SPEC_KEYS["engine"].default)
     if engine not in ENGINES:
         raise SpecError(f"{source}: engine '{engine}' unknown; allowed: {', '.join(ENGINES)}")
-    plants = data.get("plants", ["flexible"])
+    plants = data.get("plants", copy.deepcopy(SPEC_KEYS["plants"].default))
     if not isinstance(plants, list) or not plants or any(p not in PLANTS for p in plants):
         raise SpecError(f"{source}: plants must be a non-empty list of {', '.join(PLANTS)}, got {plants!r}")
-    raw_pairs = data.get("laws", [{"velocity": "hb", "altitude": "hb"}])
+    raw_pairs = data.get("laws", copy.deepcopy(SPEC_KEYS["laws"].default))
     if not isinstance(raw_pairs, list) or not raw_pairs:
         raise SpecError(f"{source}: laws must be a non-empty list of {{velocity: LAW, altitude: LAW[, vary: ...]}}")
     pairs = []
@@ -329,7 +352,8 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
                 getattr(pair, ch) == p.path.split(".")[2] for pair in pairs
                 for ch in (CHANNELS if p.path.split(".")[1] == "*" else (p.path.split(".")[1],))):
             raise SpecError(f"{source}: vary.{p.path}: no law pair flies {p.path.split('.')[2]}")
-    spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", "")), str(scen_path),
+    spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", SPEC_KEYS["description"].default)),
+                str(scen_path),
                 duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data), engine)
     first = next(expand(spec), None)   # the scenario with the first run's values must parse
     if first is not None:

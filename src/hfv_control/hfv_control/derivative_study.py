@@ -96,9 +96,15 @@ def observer_error_on_a_known_signal(sigma: float, omega_d: float = 10.0, order:
     return float(np.sqrt(np.mean(e0 ** 2))), float(np.sqrt(np.mean(e1 ** 2)))
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     ap = argparse.ArgumentParser(prog="python scripts/derivative_study.py", description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="skip the frozen-factor modes and the noisy flights")
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
     args = ap.parse_args(argv)
     print("1. paper scenario, 100 s (altitude RMS per phase, ft; uncertain phase max |h err| ft, V RMS ft/s, "
           "elevator total variation rad)")

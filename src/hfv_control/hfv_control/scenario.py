@@ -28,6 +28,87 @@ DEFAULT_SCENARIO = Path(__file__).with_name("scenarios") / "paper.yaml"
 DEG = math.pi / 180.0
 
 
+@dataclass(frozen=True)
+class Key:
+    """One key of a scenario file: what it means, and its default (None: required, or a
+    section that may be left out)."""
+
+    doc: str
+    default: object = None
+
+
+_LIM = ActuatorLimits()
+#: Every key of a scenario file, per section (``<channel>``, ``<name>``: any channel, any
+#: coefficient or sensor; ``[i]``: an item of a list). The loader refuses a key that is not
+#: here, takes its defaults from here, and docs/reference/scenario.md is generated from it.
+KEYS = {
+    "": {"name": Key("the scenario's name (default: the file's stem)"),
+         "description": Key("free text", ""),
+         "initial": Key("section: the trimmed start (required)"),
+         "rate": Key("plant and control rate, Hz (> 0)", 100.0),
+         "duration": Key("length of the run, s (> 0, at least one period; required)"),
+         "substeps": Key("RK4 sub-steps per period (integer >= 1)", 2),
+         "uncertainty": Key("section: the plant's uncertainty (default: eq. 60 with its defaults)"),
+         "limits": Key("section: actuator limits (default: hfv_plant.actuators.ActuatorLimits)"),
+         "reference": Key("section: the command profile of each channel (required)"),
+         "laws": Key("section: the law of each channel (required)"),
+         "gains": Key("section: gain overrides, channel -> law -> gain -> value"),
+         "swaps": Key("list of scheduled swaps (default none)"),
+         "sensors": Key("section: the sensors' errors (default noise-free)")},
+    "initial": {"velocity": Key("V, ft/s (> 0; required)"),
+                "altitude": Key("h, ft (required)"),
+                "flight_path_deg": Key("gamma, deg", 0.0)},
+    "limits": {"Phi_min": Key("lowest throttle Phi, -", _LIM.Phi_min),
+               "Phi_max": Key("highest throttle Phi, -", _LIM.Phi_max),
+               "delta_e_min_deg": Key("lowest elevator delta_e, deg", round(_LIM.delta_e_min / DEG, 9)),
+               "delta_e_max_deg": Key("highest elevator delta_e, deg", round(_LIM.delta_e_max / DEG, 9))},
+    "reference": {"<channel>": Key("section: that channel's profile (velocity and altitude both required)")},
+    "reference.<channel>": {"order": Key("order of the smooth-step prefilter (>= 2 for velocity, >= 4 for "
+                                         "altitude; default the minimum)"),
+                            "steps": Key("list of commanded changes (default none: hold the trim)")},
+    "reference.<channel>.steps[i]": {"start": Key("when the change starts, s (>= 0; required)"),
+                                     "change": Key("the change, ft/s or ft (required)"),
+                                     "duration": Key("over how long it is shaped, s (> 0; required)")},
+    "uncertainty": {"enabled": Key("eq. 60 on or off", True),
+                    "start": Key("onset, s (>= 0)", Uncertainty.start),
+                    "amplitude": Key("relative amplitude of every factor (>= 0)", Uncertainty.amplitude),
+                    "frequency": Key("rad/s (>= 0)", Uncertainty.frequency),
+                    "phase": Key("rad", Uncertainty.phase),
+                    "ramp": Key("smooth onset over this many s (0: a step)", Uncertainty.ramp),
+                    "coefficients": Key("list of the perturbed coefficients' names (default all the paper lists)"),
+                    "per_coefficient": Key("section: coefficient name -> a factor of its own")},
+    "uncertainty.per_coefficient.<name>": {
+        "amplitude": Key("that coefficient's amplitude (default the common one)"),
+        "frequency": Key("its frequency, rad/s (default the common one)"),
+        "phase": Key("its phase, rad (default the common one)")},
+    "laws": {"<channel>": Key("the law's name (hb, tbc or any registered law; velocity and altitude both "
+                              "required)")},
+    "gains.<channel>.<law>": {"<gain>": Key("any of the law's GAINS (checked by its rule)"),
+                              "gain_set": Key("one of the law's named gain sets (e.g. untuned, paper)")},
+    "swaps[i]": {"t": Key("sim time of the swap, s (>= 0): the first step with t_k >= t"),
+                 "channel": Key("velocity or altitude"),
+                 "law": Key("the incoming law")},
+    "sensors": {"seed": Key("seed of the error streams (integer >= 0)", 0),
+                "typical": Key("hfv_plant.sensors.TYPICAL_ERRORS times this factor (>= 0)", 0.0),
+                "errors": Key("section: sensor name (hfv_plant.sensors.SENSORS) -> its errors, overriding typical")},
+    "sensors.errors.<name>": {"noise": Key("white noise std per sample, the sensor's unit (>= 0)", 0.0),
+                              "bias": Key("constant bias, the sensor's unit", 0.0),
+                              "bias_std": Key("std of a random bias drawn per seed (>= 0)", 0.0)},
+}
+
+
+def _check_keys(d: dict, section: str, where: str) -> None:
+    """Refuse a key of ``d`` that KEYS[section] does not list."""
+    known = [k for k in KEYS[section] if not k.startswith("<")]
+    unknown = sorted(set(map(str, d)) - set(known))
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(known)}")
+
+
+def _default(section: str, key: str):
+    return KEYS[section][key].default
+
+
 class ScenarioError(ValueError):
     """A scenario file that cannot be used, with the file and the offending key."""
 
@@ -65,29 +146,26 @@ class UncertaintySettings:
 
 
 #: keys of a scenario's ``uncertainty`` section
-UNCERTAINTY_KEYS = ("enabled", "start", "amplitude", "frequency", "phase", "ramp", "coefficients", "per_coefficient")
+UNCERTAINTY_KEYS = tuple(KEYS["uncertainty"])
 
 
 def _uncertainty(u: dict, where: str) -> UncertaintySettings:
-    unknown = sorted(set(u) - set(UNCERTAINTY_KEYS))
-    if unknown:
-        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(UNCERTAINTY_KEYS)}")
-    enabled = u.get("enabled", True)
+    _check_keys(u, "uncertainty", where)
+    enabled = u.get("enabled", _default("uncertainty", "enabled"))
     if not isinstance(enabled, bool):
         raise ScenarioError(f"{where}.enabled must be true or false, got {enabled!r}")
     names = u.get("coefficients", [])
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         raise ScenarioError(f"{where}.coefficients must be a list of coefficient names")
-    common = {k: _num(u, k, where, default=d, nonneg=k != "phase")
-              for k, d in (("start", Uncertainty.start), ("amplitude", Uncertainty.amplitude),
-                           ("frequency", Uncertainty.frequency), ("phase", Uncertainty.phase),
-                           ("ramp", Uncertainty.ramp))}
+    common = {k: _num(u, k, where, default=_default("uncertainty", k), nonneg=k != "phase")
+              for k in ("start", "amplitude", "frequency", "phase", "ramp")}
     per = _section(u, "per_coefficient", where, required=False)
     overrides = []
     for name, o in per.items():
         w = f"{where}.per_coefficient.{name}"
-        if not isinstance(o, dict) or set(o) - {"amplitude", "frequency", "phase"}:
+        if not isinstance(o, dict):
             raise ScenarioError(f"{w}: must be a mapping of amplitude, frequency, phase")
+        _check_keys(o, "uncertainty.per_coefficient.<name>", w)
         overrides.append((name, *(_num(o, k, w, default=common[k]) for k in ("amplitude", "frequency", "phase"))))
     unc = UncertaintySettings(enabled, common["start"], common["amplitude"], common["frequency"], common["phase"],
                               common["ramp"], tuple(names), tuple(overrides))
@@ -164,28 +242,25 @@ def _num(d: dict, key: str, where: str, default=None, positive=False, nonneg=Fal
 
 
 #: keys of a scenario's ``sensors`` section and of one sensor's errors
-SENSOR_KEYS = ("seed", "typical", "errors")
-SENSOR_ERROR_KEYS = ("noise", "bias", "bias_std")
+SENSOR_KEYS = tuple(KEYS["sensors"])
+SENSOR_ERROR_KEYS = tuple(KEYS["sensors.errors.<name>"])
 
 
 def _sensors(d: dict, where: str) -> SensorConfig:
-    unknown = sorted(set(d) - set(SENSOR_KEYS))
-    if unknown:
-        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(SENSOR_KEYS)}")
-    seed = d.get("seed", 0)
+    _check_keys(d, "sensors", where)
+    seed = d.get("seed", _default("sensors", "seed"))
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ScenarioError(f"{where}.seed must be an integer >= 0, got {seed!r}")
-    typical = _num(d, "typical", where, default=0.0, nonneg=True)
+    typical = _num(d, "typical", where, default=_default("sensors", "typical"), nonneg=True)
     errors = {n: SensorError(e.noise * typical, e.bias * typical, e.bias_std * typical)
               for n, e in TYPICAL_ERRORS.items()} if typical else {}
     for name, e in _section(d, "errors", where, required=False).items():
         w = f"{where}.errors.{name}"
         if not isinstance(e, dict):
             raise ScenarioError(f"{w} must be a mapping with {', '.join(SENSOR_ERROR_KEYS)}")
-        bad = sorted(set(e) - set(SENSOR_ERROR_KEYS))
-        if bad:
-            raise ScenarioError(f"{w}: unknown key(s) {', '.join(bad)}; known: {', '.join(SENSOR_ERROR_KEYS)}")
-        errors[name] = {k: _num(e, k, w, default=0.0, nonneg=k != "bias") for k in SENSOR_ERROR_KEYS}
+        _check_keys(e, "sensors.errors.<name>", w)
+        errors[name] = {k: _num(e, k, w, default=_default("sensors.errors.<name>", k), nonneg=k != "bias")
+                        for k in SENSOR_ERROR_KEYS}
     try:
         return SensorConfig(errors, seed)
     except ValueError as exc:
@@ -204,6 +279,7 @@ def _section(d: dict, key: str, where: str, required=True) -> dict:
 
 
 def _profile(d: dict, where: str, min_order: int) -> ChannelProfile:
+    _check_keys(d, "reference.<channel>", where)
     order = d.get("order", min_order)
     if isinstance(order, bool) or not isinstance(order, int) or order < min_order:
         raise ScenarioError(f"{where}: 'order' must be an integer >= {min_order}, got {order!r}")
@@ -215,9 +291,7 @@ def _profile(d: dict, where: str, min_order: int) -> ChannelProfile:
         w = f"{where}.steps[{i}]"
         if not isinstance(s, dict):
             raise ScenarioError(f"{w}: must be a mapping with start, change, duration")
-        unknown = set(s) - {"start", "change", "duration"}
-        if unknown:
-            raise ScenarioError(f"{w}: unknown key(s) {', '.join(sorted(unknown))}")
+        _check_keys(s, "reference.<channel>.steps[i]", w)
         steps.append(Step(_num(s, "start", w, nonneg=True), _num(s, "change", w),
                           _num(s, "duration", w, positive=True)))
     return ChannelProfile(order, tuple(steps))
@@ -227,29 +301,27 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     """Scenario from the YAML's content (a dict)."""
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: the file must hold a mapping")
-    known = {"name", "description", "initial", "rate", "duration", "substeps", "uncertainty",
-             "limits", "reference", "laws", "gains", "swaps", "sensors"}
-    unknown = set(data) - known
-    if unknown:
-        raise ScenarioError(f"{source}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(known))}")
+    _check_keys(data, "", source)
     ini = _section(data, "initial", source)
+    _check_keys(ini, "initial", f"{source}: initial")
     initial = Initial(_num(ini, "velocity", f"{source}: initial", positive=True),
                       _num(ini, "altitude", f"{source}: initial"),
-                      _num(ini, "flight_path_deg", f"{source}: initial", default=0.0) * DEG)
-    rate = _num(data, "rate", source, default=100.0, positive=True)
+                      _num(ini, "flight_path_deg", f"{source}: initial", default=_default("initial", "flight_path_deg")) * DEG)
+    rate = _num(data, "rate", source, default=_default("", "rate"), positive=True)
     duration = _num(data, "duration", source, positive=True)
     if round(duration * rate) < 1:
         raise ScenarioError(f"{source}: 'duration' {duration:g} s is shorter than one period (1/rate = {1 / rate:g} s)")
-    substeps = data.get("substeps", 2)
+    substeps = data.get("substeps", _default("", "substeps"))
     if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
         raise ScenarioError(f"{source}: 'substeps' must be an integer >= 1, got {substeps!r}")
     unc = _uncertainty(_section(data, "uncertainty", source, required=False), f"{source}: uncertainty")
     lim = _section(data, "limits", source, required=False)
     w = f"{source}: limits"
+    _check_keys(lim, "limits", w)
+    lims = {k: _num(lim, k, w, default=_default("limits", k)) for k in KEYS["limits"]}
     try:
-        limits = ActuatorLimits(_num(lim, "Phi_min", w, default=0.05), _num(lim, "Phi_max", w, default=1.5),
-                                _num(lim, "delta_e_min_deg", w, default=-20.0) * DEG,
-                                _num(lim, "delta_e_max_deg", w, default=20.0) * DEG)
+        limits = ActuatorLimits(lims["Phi_min"], lims["Phi_max"], lims["delta_e_min_deg"] * DEG,
+                                lims["delta_e_max_deg"] * DEG)
     except ValueError as exc:
         raise ScenarioError(f"{w}: {exc}") from None
     ref = _section(data, "reference", source)
@@ -301,7 +373,7 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     swaps = []
     for i, s in enumerate(raw_swaps):
         w = f"{source}: swaps[{i}]"
-        if not isinstance(s, dict) or set(s) != {"t", "channel", "law"}:
+        if not isinstance(s, dict) or set(s) != set(KEYS["swaps[i]"]):
             raise ScenarioError(f"{w}: must be a mapping with exactly t, channel, law")
         if not isinstance(s["law"], str):
             raise ScenarioError(f"{w}: law must name a law, got {s['law']!r}")
@@ -314,7 +386,7 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
         swaps.append(Swap(_num(s, "t", w, nonneg=True), s["channel"], s["law"]))
     name = str(data.get("name", Path(source).stem))
     sensors = _sensors(_section(data, "sensors", source, required=False), f"{source}: sensors")
-    return Scenario(name, str(data.get("description", "")), initial, rate, duration, substeps, unc, limits,
+    return Scenario(name, str(data.get("description", _default("", "description"))), initial, rate, duration, substeps, unc, limits,
                     reference, laws, gains, tuple(sorted(swaps, key=lambda s: s.t)), source, sensors)
 
 

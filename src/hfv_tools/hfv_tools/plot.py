@@ -192,13 +192,19 @@ def plot_runs(runs: list, out_dir, max_points: int = 4000) -> list:
     return written
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     parser = argparse.ArgumentParser(prog="plot_bag.py", description=(
         "Plot hfv bags as the paper's Figs. 3-8 (PNG): velocity, altitude, controls, attitude, flexible "
         "modes, weight-norm estimates; several bags overlaid."))
     parser.add_argument("bags", nargs="+", help="bag directories")
     parser.add_argument("--out", required=True, help="directory for the PNG files")
     parser.add_argument("--max-points", type=int, default=4000, help="points per curve (min/max reduction)")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     try:
         runs = [load_run(path) for path in args.bags]

@@ -95,12 +95,18 @@ def recover(path_in, path_out, storage: str = "mcap") -> dict:
             "metadata": writer.metadata}
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     parser = argparse.ArgumentParser(prog="recover_bag.py", description=(
         "Recover an MCAP bag cut by SIGKILL (no footer, no metadata.yaml) into a new valid bag "
         "holding every message up to the last flushed chunk."))
     parser.add_argument("bag", help="bag directory (or its .mcap file)")
     parser.add_argument("--out", help="output bag directory (default: BAG_recovered)")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     out = Path(args.out) if args.out else Path(str(Path(args.bag)).rstrip("/") + "_recovered")
     try:

@@ -168,13 +168,19 @@ def _json_safe(value):
     return value if isinstance(value, (str, int, bool, type(None))) else str(value)
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     parser = argparse.ArgumentParser(prog="score_bag.py", description=(
         "Score hfv bags per channel and phase (nominal t <= uncertainty onset, uncertain after, whole): "
         "rms and max tracking errors, command effort and total variation, saturation, flexible peaks, "
         "boundedness. Several bags: side by side, with the best bag of each line."))
     parser.add_argument("bags", nargs="+", help="bag directories")
     parser.add_argument("--json", action="store_true", help="print JSON (one object, or a list for several bags)")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     try:
         results = [score_bag(path) for path in args.bags]

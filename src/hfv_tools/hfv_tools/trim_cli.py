@@ -69,7 +69,8 @@ def _human(r: dict) -> str:
     return "\n".join(lines)
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (also read by scripts/docs.py for the reference pages)."""
     ap = argparse.ArgumentParser(prog="trim.py", description="Trim and linearize the hypersonic vehicle model.")
     ap.add_argument("--V", type=float, default=7846.4, help="speed [ft/s] (default 7846.4)")
     ap.add_argument("--h", type=float, default=85000.0, help="altitude [ft] (default 85000)")
@@ -77,6 +78,11 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--plot", metavar="FILE.png", help="write a pole-zero map (like the paper's Fig. 2)")
     ap.add_argument("--model-data", metavar="FILE", help="model data JSON (default: the shipped file)")
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = build_parser()
     args = ap.parse_args(argv)
     try:
         r, tp = report(args.V, args.h, args.rigid, args.model_data)
