@@ -32,6 +32,15 @@ def test_figures_written(bags, tmp_path, capsys, names):
     assert printed == [str(out / f"{name}.png") for name in plot.FIGURES]
 
 
+def test_the_overview_has_a_panel_of_each_figure(bags, tmp_path, capsys):
+    overview = tmp_path / "panel" / "overview.png"
+    assert plot.main([str(bags / "hb"), str(bags / "tbc"), "--out", str(tmp_path / "figs"),
+                      "--overview", str(overview)]) == 0
+    assert capsys.readouterr().out.split()[-1] == str(overview)
+    assert overview.read_bytes()[:8] == PNG and overview.stat().st_size > 10_000
+    assert sorted(name for name, _ in plot.OVERVIEW) == sorted(plot.FIGURES)
+
+
 def test_run_data(bags):
     run = plot.load_run(bags / "tbc")
     assert run["label"] == "tbc +swap" and run["t_u"] == 6.0

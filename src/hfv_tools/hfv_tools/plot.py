@@ -147,18 +147,10 @@ def _finish(fig, axes, runs, colors, path: Path):
     fig.savefig(path, dpi=110)
 
 
-def plot_runs(runs: list, out_dir, max_points: int = 4000) -> list:
-    """Write the six figures of the given runs (from load_run) into out_dir; their paths."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]
+def _specs() -> dict:
+    """Each figure: its title and panels (series, y label, scale, transform, reference)."""
     sqrt_pos = lambda x: np.sqrt(np.maximum(x, 0.0))  # noqa: E731
-    specs = {
+    return {
         "fig3_velocity": ("Fig. 3 - velocity tracking", [
             (("t", "velocity"), "V (ft/s)", 1.0, None, "velocity_ref"),
             (("t_ref", "velocity_error"), "V - V_ref (ft/s)", 1.0, None, None)]),
@@ -179,6 +171,28 @@ def plot_runs(runs: list, out_dir, max_points: int = 4000) -> list:
             (("t_throttle", "throttle_phi_hat"), "sqrt(phi_hat_V) (-)", 1.0, sqrt_pos, None),
             (("t_elevator", "elevator_phi_hat"), "sqrt(phi_hat_h) (-)", 1.0, sqrt_pos, None)]),
     }
+
+
+#: The overview: one panel of each of Figs. 3-8 (figure, index of its panel), two columns.
+OVERVIEW = (("fig3_velocity", 1), ("fig4_altitude", 1), ("fig5_controls", 1), ("fig6_attitude", 1),
+            ("fig7_flexible", 0), ("fig8_weight_norms", 1))
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def plot_runs(runs: list, out_dir, max_points: int = 4000) -> list:
+    """Write the six figures of the given runs (from load_run) into out_dir; their paths."""
+    plt = _pyplot()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]
+    specs = _specs()
     written = []
     for name in FIGURES:
         title, panels = specs[name]
@@ -192,6 +206,29 @@ def plot_runs(runs: list, out_dir, max_points: int = 4000) -> list:
     return written
 
 
+def plot_overview(runs: list, path, max_points: int = 2000) -> Path:
+    """One PNG with a panel of each of Figs. 3-8 (OVERVIEW): the front page's figure."""
+    plt = _pyplot()
+    colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]
+    specs = _specs()
+    fig, axes = plt.subplots(3, 2, sharex=True, figsize=(11, 7.4), squeeze=False)
+    fig.suptitle("Figs. 3-8, one panel each", fontsize=12, y=0.995)
+    for ax, (name, i) in zip(axes.flat, OVERVIEW):
+        series, ylabel, scale, transform, ref = specs[name][1][i]
+        _panel(ax, runs, colors, series, ylabel, max_points, scale, transform, ref)
+        ax.set_title(specs[name][0].split(" - ")[0], fontsize=9, loc="left")
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper right", ncol=len(labels), fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The command line (also read by scripts/docs.py for the reference pages)."""
     parser = argparse.ArgumentParser(prog="plot_bag.py", description=(
@@ -200,6 +237,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("bags", nargs="+", help="bag directories")
     parser.add_argument("--out", required=True, help="directory for the PNG files")
     parser.add_argument("--max-points", type=int, default=4000, help="points per curve (min/max reduction)")
+    parser.add_argument("--overview", metavar="FILE.png",
+                        help="also write one figure with a panel of each of Figs. 3-8 (the README's figure)")
     return parser
 
 
@@ -213,4 +252,6 @@ def main(argv=None) -> int:
         return 2
     for path in plot_runs(runs, args.out, args.max_points):
         print(path)
+    if args.overview:
+        print(plot_overview(runs, args.overview))
     return 0
