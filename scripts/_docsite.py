@@ -202,6 +202,8 @@ def cli_page() -> str:
             module = importlib.import_module(target)
         if hasattr(module, "build_parser"):
             out += _parser_section(script.name, module.build_parser())
+        elif not hasattr(module.main, "get_help"):   # no parser to read: say so, the test sees it
+            out += ["Its module has no `build_parser()`: give it one so that this page shows its options.", ""]
         else:   # a click command (Dask's): its own help, the options it passes through
             import click
             os.environ["COLUMNS"] = USAGE_COLUMNS
