@@ -23,6 +23,20 @@ ROOT = Path(__file__).resolve().parents[1]
 MODULES = ("plant_step", "control_step", "batch", "bag_tools", "graph", "foxglove", "campaign")
 
 
+#: The speed targets, written once: figure (dotted key of the results) -> (at least | at most, bound, what).
+TARGETS = {
+    "derived.offline_hb_rtf": ("at least", 100, "offline closed loop (HB, 100 s), x real time"),
+    "graph.lockstep.default.rtf.median": ("at least", 12, "five-process lockstep graph in flight, x real time"),
+    "graph.lockstep.default.run_graph_wall_s.median": ("at most", 10, "a whole run_graph.py, start-up and score "
+                                                                      "included, s"),
+    "graph.realtime.latency_ms.p99": ("at most", 2, "realtime 100 Hz, state-to-command p99, ms"),
+    "graph.realtime.late_commands.velocity": ("at most", 0, "realtime 100 Hz, late velocity commands"),
+    "graph.realtime.late_commands.altitude": ("at most", 0, "realtime 100 Hz, late altitude commands"),
+    "bag_tools.score_100s_1MiB_chunks.score_s": ("at most", 0.5, "scoring a 100 s bag, s"),
+    "campaign.local_2_workers.runs_per_s": ("at least", 50, "campaign on two local workers, runs/s"),
+}
+
+
 def machine() -> dict:
     cpu, mem_gib = "", None
     try:
@@ -148,6 +162,17 @@ def markdown(results: dict, modules) -> str:
             f"| software | Python {m['python']}, {m['platform']} |",
             f"| SCHED_FIFO permitted | {'yes' if m['sched_fifo'] else 'no'} |",
             f"| mode | {'quick' if quick else 'full'} |", ""]
+    flat = {}
+    for name in [*modules, "derived"]:
+        if name in results:
+            flatten(name, results[name], flat)
+    out += ["## Against the targets", "", "| target | bound | measured | met |", "|---|---|---|---|"]
+    for key, (sense, bound, what) in TARGETS.items():
+        value = flat.get(key)
+        met = "not measured" if value is None else \
+            ("yes" if (value >= bound if sense == "at least" else value <= bound) else "**no**")
+        out.append(f"| {what} (`{key}`) | {sense} {bound} | {'' if value is None else _shown(value)} | {met} |")
+    out.append("")
     for name in modules:
         prov = results["provenance"][name]
         rows = {}
