@@ -100,6 +100,7 @@ nav:
       - Earlier campaign readings: results/campaign-readings.md
       - Open questions: questions.md
       - Performance: results/performance.md
+      - Measured by hand, earlier: results/performance-history.md
   - Development:
       - Tests, benchmarks, a new study: development.md
       - Changelog: changelog.md
