@@ -169,7 +169,7 @@ def markdown(results: dict, modules) -> str:
     out += ["## Against the targets", "", "| target | bound | measured | met |", "|---|---|---|---|"]
     for key, (sense, bound, what) in TARGETS.items():
         value = flat.get(key)
-        met = "not measured" if value is None else \
+        met = "not measured" if value is None else "quick run: not judged" if quick else \
             ("yes" if (value >= bound if sense == "at least" else value <= bound) else "**no**")
         out.append(f"| {what} (`{key}`) | {sense} {bound} | {'' if value is None else _shown(value)} | {met} |")
     out.append("")
