@@ -43,6 +43,11 @@ def test_paper_scenario():
     (lambda d: d.update(swaps={"t": 3.0}), "'swaps' must be a list"),
     (lambda d: d.update(swaps=[{"t": 3.0, "channel": "altitude", "law": ["tbc"]}]), "law must name a law"),
     (lambda d: d.update(rate=1.0, duration=0.4), "shorter than one period"),
+    (lambda d: d["initial"].update(mach=6.0), r"initial: unknown key.s. mach; known: velocity, altitude"),
+    (lambda d: d.update(limits={"Phi_maxx": 1.0}), r"limits: unknown key.s. Phi_maxx; known: Phi_min"),
+    (lambda d: d["reference"].update(pitch={}), r"reference: unknown key.s. pitch; known: velocity, altitude"),
+    (lambda d: d["reference"]["velocity"].update(shape="ramp"), r"reference.velocity: unknown key.s. shape"),
+    (lambda d: d["laws"].update(roll="hb"), r"laws: unknown key.s. roll"),
 ])
 def test_bad_scenarios(edit, match):
     d = base()
@@ -91,3 +96,21 @@ def test_uncertainty_keys_of_the_generalisation():
     with pytest.raises(ScenarioError, match="uncertainty: unknown key.s. wobble; known: enabled, start"):
         parse_scenario(data)
     assert parse_scenario(yaml.safe_load(DEFAULT_SCENARIO.read_text())).uncertainty.make() == Uncertainty()
+
+
+def test_the_key_table_gives_the_loaders_defaults():
+    """KEYS (the generated reference's source) holds the defaults the loader applies."""
+    from hfv_control.scenario import KEYS
+    d = base()
+    for section in ("uncertainty", "limits", "sensors"):
+        d.pop(section, None)
+    d.pop("rate", None)
+    d.pop("substeps", None)
+    d["initial"].pop("flight_path_deg", None)
+    sc = parse_scenario(d, "defaults.yaml")
+    assert sc.rate == KEYS[""]["rate"].default and sc.substeps == KEYS[""]["substeps"].default
+    assert sc.initial.gamma == KEYS["initial"]["flight_path_deg"].default
+    assert sc.limits.Phi_min == KEYS["limits"]["Phi_min"].default
+    assert sc.limits.delta_e_max == pytest.approx(math.radians(KEYS["limits"]["delta_e_max_deg"].default), rel=1e-15)
+    assert sc.uncertainty.start == KEYS["uncertainty"]["start"].default
+    assert sc.uncertainty.amplitude == KEYS["uncertainty"]["amplitude"].default

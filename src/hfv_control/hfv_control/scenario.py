@@ -105,6 +105,13 @@ def _check_keys(d: dict, section: str, where: str) -> None:
         raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(known)}")
 
 
+def _check_channels(d: dict, where: str) -> None:
+    """A section keyed by channel (``<channel>`` in KEYS): refuse any other key."""
+    unknown = sorted(set(map(str, d)) - set(CHANNELS))
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(CHANNELS)}")
+
+
 def _default(section: str, key: str):
     return KEYS[section][key].default
 
@@ -325,11 +332,13 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     except ValueError as exc:
         raise ScenarioError(f"{w}: {exc}") from None
     ref = _section(data, "reference", source)
+    _check_channels(ref, f"{source}: reference")
     reference = ReferenceProfile(_profile(_section(ref, "velocity", f"{source}: reference"),
                                           f"{source}: reference.velocity", 2),
                                  _profile(_section(ref, "altitude", f"{source}: reference"),
                                           f"{source}: reference.altitude", 4))
     laws_raw = _section(data, "laws", source)
+    _check_channels(laws_raw, f"{source}: laws")
     laws = {}
     for ch in CHANNELS:
         name = laws_raw.get(ch)
