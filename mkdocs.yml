@@ -12,7 +12,6 @@ theme:
     - navigation.tabs
     - navigation.sections
     - navigation.top
-    - navigation.indexes
     - search.suggest
     - content.code.copy
   palette:
