@@ -123,3 +123,8 @@ def test_a_tour_command_runs(command, tour_dir):
     done = subprocess.run([sys.executable, str(ROOT / words[1]), *words[2:]], cwd=tour_dir, env=env,
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, f"{short}: exit {done.returncode}\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
+
+
+def test_every_readme_link_resolves():
+    targets = re.findall(r"\]\(([^)#\s]+)", README.read_text())
+    assert [t for t in targets if not t.startswith("http") and not (ROOT / t).exists()] == []
