@@ -225,11 +225,15 @@ def _ensure_build(venv: Path, system: bool) -> dict:
 
 
 def _workspace_env(venv: Path, system: bool, build_env: dict) -> dict:
-    """The variables that sourcing install/setup.bash sets, plus the venv's own paths."""
+    """The variables that sourcing install/setup.bash sets, plus the venv's own paths.
+
+    Sourced without the caller's PYTHONPATH: the stored environment holds the workspace's
+    paths only, and ``environment`` puts the user's own (of each run) after them."""
     dump = "import json, os; print(json.dumps(dict(os.environ)))"
     setup = WS / "install" / "setup.bash"
+    clean = {k: v for k, v in build_env.items() if k != "PYTHONPATH"}
     out = subprocess.run(["bash", "-c", f'. "{setup}" && "{_venv_python(venv)}" -c "{dump}"'],
-                         capture_output=True, text=True, env=build_env, check=True).stdout
+                         capture_output=True, text=True, env=clean, check=True).stdout
     after = json.loads(out.strip().splitlines()[-1])
     keys = ("AMENT_PREFIX_PATH", "CMAKE_PREFIX_PATH", "COLCON_PREFIX_PATH", "PYTHONPATH", "LD_LIBRARY_PATH")
     env = {k: after[k] for k in keys if k in after}
@@ -244,6 +248,12 @@ def _workspace_env(venv: Path, system: bool, build_env: dict) -> dict:
     return env
 
 
+def prepend_paths(first: str, then: str) -> str:
+    """A path list: ``first``'s entries, then those of ``then`` not among them (the user's
+    PYTHONPATH survives the re-execution, after the workspace's)."""
+    return os.pathsep.join(dict.fromkeys(p for p in first.split(os.pathsep) + then.split(os.pathsep) if p))
+
+
 def environment() -> dict:
     """Set everything up (idempotent) and return the environment to run project code in."""
     system = _system_jazzy()
@@ -254,6 +264,7 @@ def environment() -> dict:
         ws_env = _ensure_build(venv, system)
     env = dict(os.environ)
     env.update(ws_env)
+    env["PYTHONPATH"] = prepend_paths(ws_env.get("PYTHONPATH", ""), os.environ.get("PYTHONPATH", ""))
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     env[READY_VAR] = str(_venv_python(venv))
     return env

@@ -99,3 +99,33 @@ def test_cmake_export_paths_of_the_build_machine_are_rewritten():
         pytest.skip("not running inside the wheel venv")
     text = "\n".join(p.read_text(errors="replace") for p in venv.glob("share/**/*.cmake"))
     assert "/opt/python/" not in text
+
+
+def test_the_workspace_paths_come_first_and_the_users_stay(boot):
+    assert boot.prepend_paths("/ws/a:/ws/b", "/mine:/ws/a") == "/ws/a:/ws/b:/mine"
+    assert boot.prepend_paths("/ws/a", "") == "/ws/a"
+
+
+MYLAWS = '''
+from hfv_control.laws import register_law
+from hfv_control.laws.tbc import TBCVelocity
+
+
+@register_law
+class MyPI(TBCVelocity):
+    name = "mypi"
+'''
+
+
+def test_a_users_pythonpath_survives_the_re_execution(tmp_path):
+    """The issue's report, as a user types it: the set-up re-executes the script and must keep PYTHONPATH."""
+    import os
+    import subprocess
+
+    (tmp_path / "mylaws.py").write_text(MYLAWS)
+    env = {k: v for k, v in os.environ.items() if k != "HFV_ENV_READY"}   # so ensure() re-executes
+    env.update(PYTHONPATH=str(tmp_path), HFV_LAW_MODULES="mylaws")
+    run = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"), "--velocity-law", "mypi",
+                          "--duration", "0.2", "--no-bag"], env=env, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert "velocity=mypi" in run.stdout
