@@ -23,6 +23,7 @@ setup(
             "altitude_controller = hfv_control.altitude_controller_node:main",
             "reference = hfv_control.reference_node:main",
             "plant = hfv_control.plant_node:main",
+            "laws = hfv_control.laws.catalog:main",
         ],
     },
 )

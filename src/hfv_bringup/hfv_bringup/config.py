@@ -128,9 +128,13 @@ class RunConfig:
     """Everything a run needs, resolved from the command line and the scenario."""
 
     def __init__(self, args: argparse.Namespace):
-        from hfv_control.laws import available_laws
+        from hfv_control.laws import LawPluginError, load_plugins
         from hfv_control.scenario import load_scenario
 
+        try:
+            load_plugins()
+        except LawPluginError as exc:
+            raise GraphError(str(exc)) from None
         try:
             self.scenario = load_scenario(args.scenario)
         except Exception as exc:
@@ -143,6 +147,8 @@ class RunConfig:
             raise GraphError(f"--rate must be a positive number of Hz, got {self.rate}")
         if not (self.duration > 0 and math.isfinite(self.duration)):
             raise GraphError(f"--duration must be a positive number of seconds, got {self.duration}")
+        from hfv_control.laws import available_laws
+
         self.laws = {}
         for ch in CHANNELS:
             law = getattr(args, f"{ch}_law") or args.law or sc.laws[ch]

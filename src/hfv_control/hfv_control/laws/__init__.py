@@ -1,23 +1,21 @@
 """Control laws: the shared interface and registry (base), HB (hb) and TBC (tbc).
 
-Further law modules named in the environment variable HFV_LAW_MODULES (comma-separated
-importable module names) are imported here too, so every process of a graph (and the
-simulator) knows the same laws: e.g. a test's law that emits NaN on purpose.
+At the first lookup of a law the plug-ins are loaded (``base.load_plugins``): the entry
+points of group ``hfv.laws`` of every installed distribution, then the modules named in the
+environment variable HFV_LAW_MODULES (comma-separated importable names: quick experiments,
+e.g. a test's law that emits NaN on purpose). So every process that looks a law up (the
+nodes of a graph, the simulator, the batch engine, Dask workers) knows the same laws. The
+tuned defaults are applied before: a plug-in subclassing a built-in law inherits its tuned
+gains.
 """
-import importlib
-import os
-
-from .base import (CHANNELS, DIAGNOSTICS, Command, ControlLaw, Gain, PlantState, ReferenceSample,
-                   available_laws, law_class, make_law, register_law)
+from .base import (CHANNELS, DIAGNOSTICS, ENTRY_POINT_GROUP, LAW_MODULES_VARIABLE, Command, ControlLaw, Gain,
+                   LawPluginError, PlantState, ReferenceSample, available_laws, law_class, law_origin, load_plugins,
+                   make_law, register_law)
 from . import hb, tbc  # noqa: F401  (registers the laws)
 from .tuned import apply_tuned
 
 apply_tuned()   # the tuning protocol's winners become the defaults (laws/tuned_gains.yaml)
 
-#: environment variable naming extra law modules to import (see the module docstring)
-LAW_MODULES_VARIABLE = "HFV_LAW_MODULES"
-for _name in filter(None, (n.strip() for n in os.environ.get(LAW_MODULES_VARIABLE, "").split(","))):
-    importlib.import_module(_name)
-
-__all__ = ["CHANNELS", "DIAGNOSTICS", "Command", "ControlLaw", "Gain", "PlantState", "ReferenceSample",
-           "available_laws", "law_class", "make_law", "register_law"]
+__all__ = ["CHANNELS", "DIAGNOSTICS", "ENTRY_POINT_GROUP", "LAW_MODULES_VARIABLE", "Command", "ControlLaw", "Gain",
+           "LawPluginError", "PlantState", "ReferenceSample", "available_laws", "law_class", "law_origin",
+           "load_plugins", "make_law", "register_law"]

@@ -7,8 +7,12 @@ then advance by dt. ``initialize`` prepares a bumpless switch: it sets the incom
 internal state so that its first command equals the last one applied.
 
 Adding a law: write one subclass with ``channel``, ``name``, ``GAINS`` and the three
-methods ``reset``, ``_match`` and ``_step``, decorate it with ``@register_law``, and import
-its module in ``hfv_control.laws`` (or anywhere before ``make_law`` is called).
+methods ``reset``, ``_match`` and ``_step``, decorate it with ``@register_law``, and make
+its module known: an entry point of the group ``hfv.laws`` in its distribution (installed:
+every process finds it), or the environment variable ``HFV_LAW_MODULES`` (a quick
+experiment). ``load_plugins`` imports both, once, at the first lookup (``available_laws``,
+``law_class``, ``make_law``), so every process that looks a law up (the nodes, the
+simulator, the batch engine, Dask workers) sees the same laws.
 
 One law, two backends: a law's ``_configure``/``reset``/``_step`` are written against the
 math namespace ``self.xp`` (hfv_plant.backend), so ``ControlLaw.batched`` steps B runs at
@@ -17,8 +21,11 @@ Checks between gains go in ``_validate`` (run on every run's scalar gains).
 """
 from __future__ import annotations
 
+import importlib
 import math
+import os
 from abc import ABC, abstractmethod
+from importlib import metadata
 from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
 
@@ -124,6 +131,11 @@ class Gain:
         """A choice of the law's structure (bool, integer, choice) or a ``per_batch`` number:
         one value per batched law."""
         return self.check in ("bool", "integer", "choice") or self.per_batch
+
+    def describe(self) -> str:
+        """The values ``validate`` allows, in words (python scripts/laws.py)."""
+        return {"bool": "true | false", "positive": "> 0", "nonnegative": ">= 0", "probability": "in (0, 1)",
+                "integer": f"integer >= {self.low}", "choice": " | ".join(self.choices)}[self.check]
 
     def validate(self, law: str, name: str, value):
         if self.check == "bool":
@@ -261,6 +273,19 @@ class ControlLaw(ABC):
 
 
 _REGISTRY: dict[str, dict[str, type]] = {c: {} for c in CHANNELS}
+#: channel -> law name -> where it came from (BUILT_IN, an entry point, HFV_LAW_MODULES)
+_ORIGIN: dict[str, dict[str, str]] = {c: {} for c in CHANNELS}
+BUILT_IN = "built-in"
+#: what a law registered now comes from (load_plugins sets it around each import)
+_origin = BUILT_IN
+#: the entry point group of law plug-ins, and the variable of quick experiments' modules
+ENTRY_POINT_GROUP = "hfv.laws"
+LAW_MODULES_VARIABLE = "HFV_LAW_MODULES"
+_plugins_loaded = False
+
+
+class LawPluginError(ValueError):
+    """A law plug-in that cannot be loaded, named with its entry point and distribution."""
 
 
 def register_law(cls: type) -> type:
@@ -277,12 +302,71 @@ def register_law(cls: type) -> type:
     if not isinstance(getattr(cls, "GAINS", None), dict):
         raise ValueError(f"{cls.__name__}: GAINS must be a dict of Gain")
     _REGISTRY[channel][name] = cls
+    _ORIGIN[channel].setdefault(name, _origin)
     return cls
 
 
+def _entry_points() -> list:
+    """The group's entry points, each once (a distribution found twice on sys.path, e.g.
+    installed and on PYTHONPATH, lists them twice)."""
+    seen = {}
+    for ep in metadata.entry_points(group=ENTRY_POINT_GROUP):
+        seen.setdefault((ep.name, ep.value), ep)
+    return sorted(seen.values(), key=lambda ep: ep.name)
+
+
+def _load_entry_point(ep) -> None:
+    dist = getattr(ep, "dist", None)
+    where = (f"law plug-in '{ep.name} = {ep.value}' (entry point group {ENTRY_POINT_GROUP}, distribution "
+             f"{dist.name + ' ' + dist.version if dist is not None else 'unknown'})")
+    try:
+        obj = ep.load()
+        if isinstance(obj, type):
+            if not issubclass(obj, ControlLaw):
+                raise TypeError(f"{obj.__name__} is not a subclass of hfv_control.laws.ControlLaw")
+            if _REGISTRY.get(getattr(obj, "channel", None), {}).get(getattr(obj, "name", None)) is not obj:
+                register_law(obj)
+    except Exception as exc:
+        raise LawPluginError(f"{where} failed to load: {type(exc).__name__}: {exc}. Fix it, or remove the "
+                             f"distribution (python scripts/pip.py uninstall "
+                             f"{dist.name if dist is not None else '<name>'})") from exc
+
+
+def load_plugins() -> None:
+    """Import every law plug-in once: the entry points of group ``hfv.laws`` (a module, whose
+    ``@register_law`` classes register on import, or one ``module:Class``), then the modules
+    named in ``HFV_LAW_MODULES`` (comma-separated). Each law keeps where it came from."""
+    global _plugins_loaded, _origin
+    if _plugins_loaded:
+        return
+    _plugins_loaded = True
+    try:
+        for ep in _entry_points():
+            _origin = f"entry point {ep.name} = {ep.value}" + (f" ({ep.dist.name} {ep.dist.version})"
+                                                                if getattr(ep, "dist", None) else "")
+            _load_entry_point(ep)
+        for module in filter(None, (n.strip() for n in os.environ.get(LAW_MODULES_VARIABLE, "").split(","))):
+            _origin = f"{LAW_MODULES_VARIABLE} module {module}"
+            try:
+                importlib.import_module(module)
+            except Exception as exc:
+                raise LawPluginError(f"{LAW_MODULES_VARIABLE}: module '{module}' failed to import: "
+                                     f"{type(exc).__name__}: {exc} (is its folder on PYTHONPATH?)") from exc
+    finally:
+        _origin = BUILT_IN
+
+
+def law_origin(channel: str, name: str) -> str:
+    """Where a registered law came from: 'built-in', 'entry point ...', 'HFV_LAW_MODULES module ...'."""
+    law_class(channel, name)
+    return _ORIGIN[channel][name]
+
+
 def available_laws(channel: str) -> tuple[str, ...]:
+    """The laws of ``channel`` (the plug-ins are loaded at the first lookup)."""
     if channel not in CHANNELS:
         raise ValueError(f"unknown channel '{channel}'; known: {', '.join(CHANNELS)}")
+    load_plugins()
     return tuple(sorted(_REGISTRY[channel]))
 
 
@@ -291,6 +375,16 @@ def law_class(channel: str, name: str) -> type:
     if name not in laws:
         raise ValueError(f"unknown {channel} law '{name}'; available: {', '.join(laws)}")
     return _REGISTRY[channel][name]
+
+
+def registered_class(channel: str, name: str) -> type:
+    """A law registered so far, without loading the plug-ins (the tuned defaults are applied
+    to the built-in laws before any plug-in, which may subclass them, is imported)."""
+    try:
+        return _REGISTRY[channel][name]
+    except KeyError:
+        raise ValueError(f"unknown {channel} law '{name}'; registered so far: "
+                         f"{', '.join(sorted(_REGISTRY.get(channel, {})))}") from None
 
 
 def make_law(channel: str, name: str, dt: float, **kwargs) -> ControlLaw:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import yaml
 
-from .base import law_class
+from .base import law_class, registered_class
 
 TUNED_FILE = Path(__file__).with_name("tuned_gains.yaml")
 UNTUNED = "untuned"
@@ -30,7 +30,7 @@ def read_tuned(path: Path = TUNED_FILE) -> dict:
 
 def apply_tuned(path: Path = TUNED_FILE) -> None:
     for (channel, law), gains in read_tuned(path).items():
-        cls = law_class(channel, law)
+        cls = registered_class(channel, law)
         unknown = sorted(set(gains) - set(cls.GAINS))
         if unknown:
             raise ValueError(f"{path}: {channel} law '{law}' has no gain '{unknown[0]}'")
