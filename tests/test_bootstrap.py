@@ -129,3 +129,16 @@ def test_a_users_pythonpath_survives_the_re_execution(tmp_path):
                           "--duration", "0.2", "--no-bag"], env=env, capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert "velocity=mypi" in run.stdout
+
+
+def test_a_user_installed_plugin_survives_the_set_ups_next_runs(boot):
+    """What python scripts/pip.py installs into the venv stays through later starts, rebuilds included."""
+    venv = boot._ensure_venv(system=False)
+    boot._ensure_build(venv, system=False)
+    plugin = venv / "lib" / "python3" / "site-packages" / "hfv_example_laws-0.1.0.dist-info" / "entry_points.txt"
+    plugin.parent.mkdir(parents=True)
+    plugin.write_text("[hfv.laws]\npid = hfv_example_laws.pid\n")
+    (boot.SRC / "hfv_control" / "edited.py").write_text("x = 1\n")
+    assert boot._ensure_venv(system=False) == venv
+    boot._ensure_build(venv, system=False)
+    assert plugin.is_file()

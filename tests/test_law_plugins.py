@@ -1,9 +1,9 @@
 """Law plug-ins: the entry points of group hfv.laws and HFV_LAW_MODULES reach every lookup,
 a plug-in that fails names its entry point and distribution, scripts/laws.py lists them all.
 
-A plug-in distribution is made the way an installer leaves one on sys.path (a module and its
-``.dist-info`` with METADATA and entry_points.txt), so the real importlib.metadata machinery
-finds it; each case runs in its own process (the registry loads plug-ins once per process)."""
+A plug-in distribution is made the way an installer leaves one on sys.path (tests/plugin_dist.py),
+so the real importlib.metadata machinery finds it; each case runs in its own process (the
+registry loads plug-ins once per process)."""
 import json
 import os
 import subprocess
@@ -12,6 +12,7 @@ from pathlib import Path
 
 from hfv_control.laws import Gain, available_laws, law_origin
 from hfv_control.laws.catalog import catalog, format_catalog
+from plugin_dist import make_distribution
 
 ROOT = Path(__file__).resolve().parents[1]
 PLUGIN = '''
@@ -24,17 +25,6 @@ class Demo(TBCVelocity):
     """A TBC velocity law under another name."""
     name = "demo"
 '''
-
-
-def make_distribution(folder: Path, module: str, source: str, value: str, dist: str = "demo-laws") -> Path:
-    """``module`` and the dist-info of ``dist`` with one hfv.laws entry point ``value``, in ``folder``."""
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / f"{module}.py").write_text(source)
-    info = folder / f"{dist.replace('-', '_')}-0.3.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {dist}\nVersion: 0.3\n")
-    (info / "entry_points.txt").write_text(f"[hfv.laws]\nentry = {value}\n")
-    return folder
 
 
 def run_py(code: str, pythonpath: Path, **env) -> subprocess.CompletedProcess:

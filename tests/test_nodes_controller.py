@@ -3,6 +3,7 @@ import os
 import subprocess
 import sys
 
+from hfv_control.laws import available_laws
 from ros.support import require_ros, ros_env
 
 
@@ -43,7 +44,7 @@ def test_unknown_law_is_rejected_with_the_reason_and_a_known_one_accepted():
 
         bad = set_law("nosuch")
         assert not bad.successful
-        assert bad.reason == "unknown velocity law 'nosuch'; available: hb, tbc"
+        assert bad.reason == f"unknown velocity law 'nosuch'; available: {', '.join(available_laws('velocity'))}"
         assert get_law() == "hb"
         good = set_law("tbc")
         assert good.successful

@@ -1,0 +1,81 @@
+"""The worked example under examples/hfv_example_laws, installed as its pyproject.toml says
+(tests/plugin_dist.py: its entry point, name and version, the sources in place): listed by
+scripts/laws.py, flying the paper scenario bounded offline (100 s, eq. 60 after 50 s), on the
+batched engine, and in the graph with --law and a --swap to it, bit for bit the simulator's."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from plugin_dist import example_pythonpath
+from ros.bag_compare import by_step, differences
+from ros.graph_support import start_script, wait_script
+from ros.support import require_ros
+
+ROOT = Path(__file__).resolve().parents[1]
+
+FLY = """
+import json
+from hfv_control.batch import RunSpec, run_batch
+from hfv_control.scenario import load_scenario
+from hfv_control.scoring import score_result
+from hfv_control.simulator import simulate
+sc = load_scenario()
+s = score_result(simulate(sc, "pid", "pid"))
+row, = run_batch([RunSpec(sc, "pid", "pid", duration=5.0)])
+short = score_result(simulate(sc, "pid", "pid", duration=5.0))
+print(json.dumps({"full": s, "batch": row, "short": short}, default=str))
+"""
+
+
+def _env(tmp_path) -> dict:
+    return dict(os.environ, PYTHONPATH=os.pathsep.join([example_pythonpath(tmp_path / "site"),
+                                                         os.environ.get("PYTHONPATH", "")]))
+
+
+def test_laws_py_lists_the_example_with_its_entry_point(tmp_path):
+    run = subprocess.run([sys.executable, str(ROOT / "scripts" / "laws.py")], env=_env(tmp_path),
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    for ch, cls in (("velocity", "PIDVelocity"), ("altitude", "PIDAltitude")):
+        assert (f"{ch} law 'pid'  [entry point pid = hfv_example_laws.pid (hfv-example-laws 0.1.0)]  "
+                f"hfv_example_laws.pid.{cls}") in run.stdout
+
+
+def test_the_example_flies_the_paper_scenario_bounded_offline_and_batched(tmp_path):
+    run = subprocess.run([sys.executable, "-c", FLY], env=_env(tmp_path), capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    out = json.loads(run.stdout)
+    s = out["full"]
+    assert s["bounded"]["ok"] and s["states"] == 10001
+    assert s["altitude"]["rms_error"]["nominal"] < 10.0 and s["altitude"]["rms_error"]["uncertain"] < 20.0
+    assert s["altitude"]["max_abs_error"]["whole"] < 40.0
+    assert s["velocity"]["rms_error"]["uncertain"] < 2.0 and s["velocity"]["max_abs_error"]["whole"] < 5.0
+    assert s["elevator"]["time_saturated"]["whole"] < 0.5 and s["throttle"]["time_saturated"]["whole"] == 0.0
+    # the batched engine runs the same law code on arrays: the same flight to rounding
+    b, short = out["batch"], out["short"]
+    for ch in ("velocity", "altitude"):
+        assert abs(b[ch]["rms_error"]["whole"] - short[ch]["rms_error"]["whole"]) <= 1e-9 * (1 + short[ch]["rms_error"]["whole"])
+
+
+def test_the_example_flies_in_the_graph_with_law_and_a_swap_to_it(tmp_path):
+    """--law tbc with a --swap to pid on both channels, then --law pid: each bag equals the simulator's."""
+    require_ros()
+    env = _env(tmp_path)
+    for name, args in (("swap", ["--law", "tbc", "--swap", "0.3:both=pid"]), ("law", ["--law", "pid"])):
+        common = ["--duration", "0.6", *args]
+        sim = wait_script(start_script("simulate.py", *common, "--bag", str(tmp_path / f"sim-{name}"), env=env), 120)
+        graph = wait_script(start_script("run_graph.py", *common, "--bag", str(tmp_path / f"graph-{name}"), "--quiet",
+                                         env=env), 180)
+        assert sim.returncode == 0, sim.stderr
+        assert graph.returncode == 0, graph.stderr
+        a, b = by_step(tmp_path / f"graph-{name}"), by_step(tmp_path / f"sim-{name}")
+        assert differences(a, b) == []
+        laws = {ch: {m["law"] for m in a[f"/hfv/{ch}/command"].values()} for ch in ("velocity", "altitude")}
+        if name == "swap":
+            assert laws == {"velocity": {"tbc", "pid"}, "altitude": {"tbc", "pid"}}
+            assert sorted((e["step"], e["channel"], e["to_law"]) for e in a["switch"]) == [
+                (30, "altitude", "pid"), (30, "velocity", "pid")]
+        else:
+            assert laws == {"velocity": {"pid"}, "altitude": {"pid"}}
