@@ -22,6 +22,10 @@ NODES = {  # name -> module run with python -m (process mode)
 }
 #: Publishers the recorder waits for before it reports ready (the events: plant and controllers).
 RECORDER_EXPECTS = {topic: 3 if topic == TOPIC_EVENTS else 1 for topic in TOPICS}
+#: --external: which channels a controller of the user's own flies (run_graph starts the rest)
+EXTERNAL = {"velocity": ("velocity",), "altitude": ("altitude",), "both": CHANNELS}
+#: Seconds run_graph waits for an external controller to match, unless --external-timeout says
+EXTERNAL_TIMEOUT = 120.0
 #: /clock rate unless --clock-rate says otherwise (measured: docs/graph.md): fewer wake-ups
 #: of the five /clock readers, a faster lockstep flight and a lower realtime latency.
 CLOCK_RATE = 20.0
@@ -105,6 +109,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="once every node is ready, start flying only when FILE exists: an observer of your own "
                         "(a fault injector, a recorder) joins the domain first, since a lockstep flight lasts "
                         "seconds of wall time")
+    p.add_argument("--external", choices=tuple(EXTERNAL), metavar="CHANNEL",
+                   help="start everything but this channel's controller (velocity, altitude or both): a node of "
+                        "your own flies it. run_graph prints what it must subscribe to and publish, the domain to "
+                        "join and the command that starts ours in its place, waits for it to match "
+                        "(--external-timeout), then flies and records as usual (docs/graph.md, 'Your own node')")
+    p.add_argument("--external-timeout", type=float, default=EXTERNAL_TIMEOUT, metavar="S",
+                   help=f"with --external: s of wall time to wait for the external node to match (default "
+                        f"{EXTERNAL_TIMEOUT:g})")
     p.add_argument("--quiet", action="store_true", help="no progress line")
     p.add_argument("--stats-json", metavar="FILE",
                    help="also write the run's figures (RTF, wall times, latency, late commands, CPU per node) "
@@ -185,6 +197,13 @@ class RunConfig:
             raise GraphError(f"--restart-delay must be a number of seconds >= 0, got {args.restart_delay}")
         if self.restart_delay and self.composed:
             raise GraphError("--restart-delay needs process mode (--composed has one process)")
+        #: channels flown by a controller of the user's own (--external): not started here
+        self.external = EXTERNAL[args.external] if args.external else ()
+        self.external_timeout = float(args.external_timeout)
+        if self.external and self.composed:
+            raise GraphError("--external needs process mode (--composed starts every node in one process)")
+        if not (self.external_timeout > 0 and math.isfinite(self.external_timeout)):
+            raise GraphError(f"--external-timeout must be a positive number of seconds, got {args.external_timeout}")
         self.rt_priority = not args.no_rt_priority
         #: lockstep only: in realtime the velocity controller then waits for the plant's
         #: bookkeeping after each publish (a higher p99 latency: docs/graph.md)
@@ -201,15 +220,22 @@ class RunConfig:
             except ValueError as exc:
                 raise GraphError(str(exc)) from None
         #: Every node started reports HFV_READY once its endpoints have matched their peers.
-        self.nodes = [name for name in NODES if self.record or name != "recorder"]
+        self.nodes = [name for name in NODES if (self.record or name != "recorder")
+                      and name not in (f"{ch}_controller" for ch in self.external)]
         stamp = time.strftime("%Y%m%d-%H%M%S")
         self.bag = None
         if args.bag and not self.record:
             raise GraphError("--bag and --no-record contradict each other")
         if self.record:
-            self.bag = Path(args.bag) if args.bag else Path.cwd() / "runs" / f"{stamp}-{self.laws['velocity']}-{self.laws['altitude']}"
+            names = ["external" if ch in self.external else self.laws[ch] for ch in CHANNELS]
+            self.bag = Path(args.bag) if args.bag else Path.cwd() / "runs" / f"{stamp}-{names[0]}-{names[1]}"
             if self.bag.exists():
                 raise GraphError(f"bag path {self.bag} exists already: choose another --bag")
+
+    @property
+    def steps(self) -> int:
+        """N: the run's last step (x_N gets no command), as the nodes compute it (run_parameters)."""
+        return round(self.duration * self.rate)
 
     @property
     def mode(self) -> str:
@@ -225,11 +251,18 @@ class RunConfig:
         return {
             "source": "graph", "mode": self.mode, "scenario": self.scenario_path or "paper",
             "scenario_name": getattr(sc, "name", ""), "rate": self.rate, "duration": self.duration,
-            "laws": dict(self.laws), "swaps": self.all_swaps(),
+            # an external controller's law is what its commands say: the score names the laws from them
+            "laws": {} if self.external else dict(self.laws), "external": list(self.external),
+            "swaps": self.all_swaps(),
             "uncertainty": self.uncertainty, "uncertainty_start": sc.uncertainty.start,
             "rate_factor": self.rate_factor if self.realtime else None, "composed": self.composed,
             "clock_rate": self.clock_rate,
         }
+
+    def recorder_expects(self) -> dict:
+        """Publishers per topic the recorder (and the Foxglove bridge) wait for: an external
+        controller need not publish events."""
+        return dict(RECORDER_EXPECTS, **{TOPIC_EVENTS: RECORDER_EXPECTS[TOPIC_EVENTS] - len(self.external)})
 
     def node_parameters(self) -> dict:
         """ROS parameters of each node (the params file's content)."""
@@ -244,7 +277,7 @@ class RunConfig:
                 **common_control, "mode": self.mode, "rate_factor": self.rate_factor,
                 "uncertainty": bool(self.uncertainty), "clock_rate": self.clock_rate,
                 "autostart": False, "exit_when_done": True, "on_fault": self.on_fault,
-                "command_deadline": watchdog["command_deadline"],
+                "command_deadline": watchdog["command_deadline"], "external_controllers": len(self.external),
                 # lockstep watchdog (plant_node): with --on-fault restart, long enough for a restart
                 "command_timeout": RESTART_COMMAND_TIMEOUT if self.on_fault == "restart" else COMMAND_TIMEOUT,
             },
@@ -253,13 +286,15 @@ class RunConfig:
         if self.record:
             params["recorder"] = {"bag_path": str(self.bag), "storage": "mcap",
                                   "metadata_json": json.dumps(self.metadata(), sort_keys=True),
-                                  "expect_publishers": [f"{topic}={n}" for topic, n in RECORDER_EXPECTS.items()]}
+                                  "expect_publishers": [f"{topic}={n}" for topic, n in self.recorder_expects().items()]}
         if self.foxglove is not None:
-            params[foxglove_live.NODE] = foxglove_live.parameters(self.foxglove, RECORDER_EXPECTS, self.foxglove_wait)
+            params[foxglove_live.NODE] = foxglove_live.parameters(self.foxglove, self.recorder_expects(), self.foxglove_wait)
         for ch in CHANNELS:
             p = dict(common_control, law=self.laws[ch], scenario_swaps=False, **watchdog)
             if self.swaps[ch]:
                 p["swaps"] = [f"{t!r}={law}" for t, law in self.swaps[ch]]
+            if ch in self.external:  # ours, started by hand in its place, leaves at the end by itself
+                p["exit_when_done"] = True
             params[f"{ch}_controller"] = p
         return params
 

@@ -38,7 +38,7 @@ from .config import NODES, RunConfig, build_parser, write_params_file
 from .domains import RunFile
 from .errors import GraphError
 from .processes import Child, child_env, describe_exit, remove_shm_of, stop_groups
-from .report import Progress, load_scorer, print_score
+from .report import Progress, external_instructions, load_scorer, print_score
 
 READY_TIMEOUT = 60.0
 CONTROLLERS = tuple(f"{ch}_controller" for ch in CHANNELS)
@@ -72,6 +72,7 @@ class Graph:
         self.ready_time = None
         self.scheduling = {}
         self.commands = {}
+        self.params_file = None
         self.env = None
         #: nodes that died while flying and were restarted: (child, how it ended, sim time)
         self.replaced = []
@@ -107,7 +108,7 @@ class Graph:
 
     def start(self):
         env = self.env = child_env(self.domain, self.workdir)
-        params = write_params_file(self.config.node_parameters(), self.workdir)
+        params = self.params_file = write_params_file(self.config.node_parameters(), self.workdir)
         ros_args = ["--ros-args", "--params-file", str(params), "--log-level", "warn"]
         if self.config.composed:
             cmd = [sys.executable, "-m", "hfv_bringup.composed"] + ([] if self.config.record else ["--no-recorder"])
@@ -174,6 +175,11 @@ class Graph:
                 and not c.teardown_timed_out() and c not in self.fallen and c not in self.dead_since]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT):
+        """Until every node has matched its peers (with --external, the external controllers
+        among them: --external-timeout)."""
+        external = self.config.external
+        if external:
+            timeout = self.config.external_timeout
         deadline = time.monotonic() + timeout
         while not self.ready.issuperset(self.config.nodes):
             if self.interrupted:
@@ -181,6 +187,12 @@ class Graph:
             self._raise_if_one_died()
             if time.monotonic() > deadline:
                 missing = sorted(set(self.config.nodes) - self.ready)
+                if external:
+                    raise GraphError(
+                        f"the external {' and '.join(external)} controller did not match within {timeout:g} s "
+                        f"(--external-timeout): {', '.join(missing)} still waiting for its endpoints. Start a node "
+                        f"named {' and '.join(f'{ch}_controller' for ch in external)} in ROS domain {self.domain} "
+                        "as printed above")
                 raise GraphError(f"peers not matched after {timeout:.0f} s: {', '.join(missing)} not ready")
             self.wake.wait(0.05)
             self.wake.clear()
@@ -285,7 +297,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"run_graph: ROS domain {run_file.domain} (attach with ROS_DOMAIN_ID={run_file.domain} "
           f"ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST); run file {run_file.path}", flush=True)
     say(f"run_graph: {config.mode}{' composed' if config.composed else ''}, {config.duration:g} s at "
-        f"{config.rate:g} Hz (/clock {config.clock_rate:g} Hz), laws velocity={config.laws['velocity']} altitude={config.laws['altitude']}"
+        f"{config.rate:g} Hz (/clock {config.clock_rate:g} Hz), laws " + " ".join(
+            f"{ch}={'external' if ch in config.external else config.laws[ch]}" for ch in CHANNELS)
         + (f", swaps {' '.join(config.all_swaps())}" if config.all_swaps() else ""))
     workdir = Path(tempfile.mkdtemp(prefix="hfv-graph-"))
     graph = Graph(config, run_file.domain, workdir, args.quiet)
@@ -296,6 +309,8 @@ def run(args: argparse.Namespace) -> int:
         if holder.get("signal"):
             graph.interrupted = holder["signal"]
         graph.start()
+        if config.external:
+            print(external_instructions(config, graph.env, graph.params_file), flush=True)
         t_launch = time.perf_counter()
         if graph.wait_ready():
             graph.ready_time = time.perf_counter() - t_launch
@@ -364,7 +379,7 @@ def run(args: argparse.Namespace) -> int:
             "clock_rate": config.clock_rate, "record": config.record,
             "bag": config.bag and str(config.bag), "bag_complete": bag_ok, "failed": [c.name for c in failed],
             "interrupted": graph.interrupted, "scheduling": graph.scheduling}, indent=1, sort_keys=True))
-    if bag_ok and (failed or watchdog or graph.interrupted):  # within the 5 s of a stop: no scoring
+    if bag_ok and (failed or failure or watchdog or graph.interrupted):  # within the 5 s of a stop: no scoring
         print(f"run_graph: bag {config.bag} (complete up to the stop; not scored: scripts/score_bag.py scores it)")
     elif bag_ok:
         print(f"run_graph: bag {config.bag}")

@@ -141,6 +141,9 @@ class ControllerNode(Node):
         #: restarted by run_graph after a crash: rejoin at the step the plant waits for
         self.rejoin = bool(self.declare_parameter("rejoin", False).value)
         self.rejoin_detail = str(self.declare_parameter("rejoin_detail", "").value)
+        #: leave once the run's last state is in (a controller started by hand beside run_graph
+        #: --external: nobody stops it; run_graph stops its own controllers with SIGINT)
+        self.exit_when_done = bool(self.declare_parameter("exit_when_done", False).value)
         #: realtime: the plant does not wait, so a rejoin answers the newest state at once
         self.realtime = self.declare_parameter("mode", "lockstep").value == "realtime"
         #: realtime: the command writer's deadline (the plant's watchdog, contract.command_deadline)
@@ -273,8 +276,10 @@ class ControllerNode(Node):
         t0 = time.perf_counter()
         out = self.runner.step(sample, ref)
         self.answered = m.step
-        if out is None:
-            return  # the run's last state: no command, as in the offline simulator
+        if out is None:  # the run's last state: no command, as in the offline simulator
+            if self.exit_when_done and hasattr(self, "run_stop"):
+                self.run_stop.set("done")
+            return
         cmd = out.command
         msg = self.command
         msg.header.stamp.sec, msg.header.stamp.nanosec = m.sec, m.nanosec

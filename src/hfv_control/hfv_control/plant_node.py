@@ -92,7 +92,7 @@ class PlantNode(Node):
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
-            ("command_timeout", 0.0), ("on_fault", "stop"), ("command_deadline", 0.0))}
+            ("command_timeout", 0.0), ("on_fault", "stop"), ("command_deadline", 0.0), ("external_controllers", 0))}
         #: 'stop' | 'fallback' | 'restart': what a silent or dead controller does (run_graph --on-fault)
         self.on_fault = p["on_fault"]
         #: realtime watchdog: s of wall time without a command on a channel (the DDS deadline
@@ -151,9 +151,11 @@ class PlantNode(Node):
                                               qos, event_callbacks=self._watchdog_callbacks(ch))
                      for ch, msg_type in (("velocity", VelocityCommand), ("altitude", AltitudeCommand))]
         rec = 1 if p["expect_recorder"] else 0
-        #: readers each publisher must have again before the run ends (a restarted recorder)
-        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec), (self.pub_events, rec),
-                               (self.pub_clock, rec)]
+        #: readers each publisher must have again before the run ends (a restarted recorder); not
+        #: the state readers of controllers started outside run_graph (``external_controllers``,
+        #: run_graph --external): they may leave once they have the last state
+        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec - int(p["external_controllers"])),
+                               (self.pub_events, rec), (self.pub_clock, rec)]
         self.readiness = rt.Readiness(self)
         self.readiness.expect(self.pub_state, int(p["state_subscribers"]) + rec)
         self.readiness.expect(self.subs[0], 1)

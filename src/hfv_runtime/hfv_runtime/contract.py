@@ -46,6 +46,10 @@ _DATA = {"history": "keep_last", "depth": DEPTH, "reliability": "reliable", "dur
 #: get live data only. /clock is offered RELIABLE so that a reliable recorder gets every tick
 #: (rclpy's TimeSource, BEST_EFFORT depth 1, is compatible with it).
 QOS = {topic: dict(_DATA) for topic in TOPICS}
+#: What the controllers read the state with (node_runtime.LIVE_QOS): live data only, so a late
+#: or restarted reader answers no old state; the reference is read as offered (its history,
+#: published ahead, is what a reader buffers by step).
+LIVE = dict(_DATA, durability="volatile")
 
 #: The realtime watchdog through DDS QoS (hfv_runtime.node_runtime.command_qos), on the
 #: command topics only: in realtime each controller's writer offers, and the plant's reader
@@ -81,3 +85,36 @@ EXIT_DEPARTED = 3
 #: Exit status of run_graph when the run completed, but a channel was flown by the plant's
 #: fallback (--on-fault fallback): the bag is complete, the run is no result of that law
 EXIT_FALLBACK = 4
+
+
+def _qos_text(q: dict) -> str:
+    return f"{q['reliability'].upper()}, {q['durability'].upper()}, {q['history'].upper()} {q['depth']}"
+
+
+def external_controller(channel: str, steps: int, rate: float, deadline: float) -> list:
+    """What a controller node of your own must do to fly ``channel`` in a run_graph graph
+    (run_graph --external prints it; docs/graph.md, "Your own node"): ``steps`` = N, the run's
+    last state; ``deadline`` > 0: realtime, the QoS deadline its command writer must offer."""
+    topic, field = TOPIC_COMMAND[channel], COMMAND_FIELD[channel]
+    offer = _qos_text(QOS[topic]) + (f", deadline <= {deadline:g} s, liveliness AUTOMATIC with a lease <= "
+                                     f"{LIVELINESS_LEASE:g} s" if deadline > 0 else "")
+    return [
+        f"node name: {channel}_controller (the plant keeps only commands whose publisher_gid is a writer that the "
+        f"ROS graph attributes to the node of that name)",
+        f"subscribe {TOPIC_STATE} [{TOPICS[TOPIC_STATE]}] with {_qos_text(LIVE)}: x_k, one per step k = 0..{steps}",
+        f"subscribe {TOPIC_REFERENCE} [{TOPICS[TOPIC_REFERENCE]}] with {_qos_text(QOS[TOPIC_REFERENCE])}: r_k, "
+        "published up to 1000 steps ahead of the states: buffer them by step",
+        f"publish {topic} [{TOPICS[topic]}] with {offer}",
+        f"for each state k < {steps}, once r_k is in: one command with step = k, header.stamp = the state's stamp, "
+        f"{field} = your value (the plant applies its limits), law = your law's name (it names your controller in "
+        "the bag and the score), publisher_gid = your command writer's GID as lowercase hex (16 bytes: "
+        "rmw_get_gid_for_publisher, or endpoint_gid of get_publishers_info_by_topic); the other fields are "
+        "diagnostics (0 if you have none)",
+        ("lockstep: the plant integrates step k only once your command for step k is in" if deadline <= 0 else
+         f"realtime: at {rate:g} Hz of sim time the plant holds your latest command; a missing one is a late_command"),
+        f"the last state (step {steps}, or one that departed the envelope) gets no command: then leave "
+        "(the recorder waits for your writer to go before it closes the bag)",
+        "x_0's throttle_applied and elevator_applied are the trim inputs the vehicle was flying with: start from them",
+        f"optional: publish {TOPIC_EVENTS} [{TOPICS[TOPIC_EVENTS]}] with {_qos_text(QOS[TOPIC_EVENTS])} "
+        "(kind 'switch', 'info', ...: recorded in the bag)",
+    ]

@@ -31,16 +31,19 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from .contract import (LIVELINESS_LEASE, DONE, FINISHED, FOXGLOVE_PORT, FOXGLOVE_URL, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
+from .contract import (LIVE, LIVELINESS_LEASE, DONE, FINISHED, FOXGLOVE_PORT, FOXGLOVE_URL, PROGRESS, QOS, READY, START_WORD, TOPIC_CLOCK, TOPIC_COMMAND, TOPIC_EVENTS,  # noqa: F401
                        TOPIC_REFERENCE, TOPIC_STATE)
 
 _POLICY = {"history": HistoryPolicy, "reliability": ReliabilityPolicy, "durability": DurabilityPolicy}
 
 
+def _profile(q: dict) -> QoSProfile:
+    return QoSProfile(depth=q["depth"], **{key: getattr(enum, q[key].upper()) for key, enum in _POLICY.items()})
+
+
 def qos_profile(topic: str) -> QoSProfile:
     """The rclpy QoSProfile of a topic of the contract (hfv_runtime.contract.QOS)."""
-    q = QOS[topic]
-    return QoSProfile(depth=q["depth"], **{key: getattr(enum, q[key].upper()) for key, enum in _POLICY.items()})
+    return _profile(QOS[topic])
 
 
 DATA_QOS = qos_profile(TOPIC_STATE)
@@ -49,8 +52,7 @@ CLOCK_QOS = qos_profile(TOPIC_CLOCK)
 #: Readers that want live data only (the controllers, the plant, tools): VOLATILE, compatible
 #: with the TRANSIENT_LOCAL the data topics are offered with, and a late joiner gets no
 #: history (a restarted controller must not answer old states; only a continuing recorder asks).
-LIVE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=DATA_QOS.depth, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.VOLATILE)
+LIVE_QOS = _profile(LIVE)
 
 
 def command_qos(deadline: float, reader: bool) -> QoSProfile:
