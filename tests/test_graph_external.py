@@ -94,11 +94,13 @@ def test_an_rclpy_only_controller_flies_to_the_end(tmp_path):
 
 def test_no_external_node_is_a_clear_timeout(tmp_path):
     require_ros()
-    run = wait_script(start_script("run_graph.py", "--external", "velocity", "--duration", "1", "--no-record",
+    run = wait_script(start_script("run_graph.py", "--external", "both", "--duration", "1", "--no-record",
                                    "--external-timeout", "2", "--quiet"), 120)
     assert run.returncode == 1
-    assert "run_graph: the external velocity controller did not match within 2 s (--external-timeout)" in run.stderr
-    assert "Start a node named velocity_controller in ROS domain" in run.stderr
+    assert ("run_graph: the external velocity and altitude controllers did not match within 2 s (--external-timeout)"
+            in run.stderr)
+    assert "Start a node named velocity_controller and altitude_controller in ROS domain" in run.stderr
+    assert run.stdout.count("must (hfv_runtime.contract.external_controller)") == 2
 
 
 def test_the_printed_contract_is_the_one_the_nodes_use():
@@ -115,3 +117,32 @@ def test_the_printed_contract_is_the_one_the_nodes_use():
     assert lock[3] == "publish /hfv/velocity/command [hfv_msgs/msg/VelocityCommand] with RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 10000"
     assert real[3].endswith(", deadline <= 0.5 s, liveliness AUTOMATIC with a lease <= 0.5 s")
     assert lock[5].startswith("lockstep:") and real[5].startswith("realtime: at 100 Hz")
+
+
+def test_the_plants_watchdog_and_fallback_take_an_external_node_that_dies(tmp_path):
+    """The example killed as soon as the graph flies: the plant's lockstep watchdog finds the channel
+    silent and, with --on-fault fallback, flies it to the end (exit 4), as for our own controller."""
+    require_ros()
+    graph = start_script("run_graph.py", "--external", "altitude", "--on-fault", "fallback", "--duration", "10",
+                         "--bag", str(tmp_path / "fallen"))
+    try:
+        printed = _printed(graph)
+        node = subprocess.Popen([sys.executable, str(EXAMPLE), "--ros-args", "-p", "rate:=100.0", "-p", "duration:=10.0"],
+                                env=dict(os.environ, **printed["env"]), stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            for line in graph.stderr:
+                if "matched their peers" in line:
+                    node.kill()
+                    break
+            done = wait_script(graph, 180)
+        finally:
+            kill_group(node)
+    finally:
+        kill_group(graph)
+    assert done.returncode == 4, done.stderr
+    a = by_step(tmp_path / "fallen")
+    laws = [a["/hfv/altitude/command"][k]["law"] for k in range(1000)]
+    first = laws.index("fallback")
+    assert set(laws[:first]) <= {"example_pid"} and set(laws[first:]) == {"fallback"}
+    assert max(a["/hfv/state"]) == 1000 and "bounded: yes" in done.stdout

@@ -189,7 +189,8 @@ class Graph:
                 missing = sorted(set(self.config.nodes) - self.ready)
                 if external:
                     raise GraphError(
-                        f"the external {' and '.join(external)} controller did not match within {timeout:g} s "
+                        f"the external {' and '.join(external)} controller{'s' if len(external) > 1 else ''} did not "
+                        f"match within {timeout:g} s "
                         f"(--external-timeout): {', '.join(missing)} still waiting for its endpoints. Start a node "
                         f"named {' and '.join(f'{ch}_controller' for ch in external)} in ROS domain {self.domain} "
                         "as printed above")
