@@ -12,7 +12,7 @@ from ros.graph_support import start_script, wait_script
 from ros.support import require_ros
 
 ROOT = Path(__file__).resolve().parents[1]
-PAPER = ROOT / "src" / "hfv_control" / "hfv_control" / "scenarios" / "paper.yaml"
+PAPER = ROOT / "src" / "hfv_plant" / "hfv_plant" / "scenarios" / "paper.yaml"
 EXIT_DEPARTED = 3  # hfv_runtime.contract.EXIT_DEPARTED, written out: the test checks the number
 
 

@@ -19,7 +19,7 @@ def test_nan_command_is_a_fault_event_and_is_not_integrated():
     env = ros_env()
     env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
     fake = start("fake_controllers.py", repr(tr.Phi), repr(tr.delta_e), "30", env=env)
-    plant = subprocess.Popen([sys.executable, "-m", "hfv_control.plant_node", "--ros-args", "-p", "duration:=1.0",
+    plant = subprocess.Popen([sys.executable, "-m", "hfv_plant.plant_node", "--ros-args", "-p", "duration:=1.0",
                               "-p", "expect_recorder:=false", "-p", "state_subscribers:=1"],
                              env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                              start_new_session=True)
@@ -40,7 +40,7 @@ def test_nan_command_is_a_fault_event_and_is_not_integrated():
 
 def test_clock_ticks_at_the_clock_rate():
     require_ros()
-    from hfv_control.plant_node import clock_due
+    from hfv_plant.plant_node import clock_due
 
     def due(per_step, n=100):
         return [k for k in range(n + 1) if clock_due(k, per_step)]
@@ -55,7 +55,7 @@ def test_clock_ticks_at_the_clock_rate():
 def _plant_node(*params: str, timeout: float = 60) -> subprocess.CompletedProcess:
     env = ros_env()
     env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
-    args = [sys.executable, "-m", "hfv_control.plant_node", "--ros-args"]
+    args = [sys.executable, "-m", "hfv_plant.plant_node", "--ros-args"]
     for p in params:
         args += ["-p", p]
     return subprocess.run(args, env=env, capture_output=True, text=True, timeout=timeout)

@@ -16,8 +16,10 @@ import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 ORDER = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign", "hfv_bringup")
-#: What the plant and controller nodes run from (hfv_control holds the nodes)
+#: What the plant and controller nodes run from (the plant node is hfv_plant's, the controller
+#: and reference nodes hfv_control's)
 NODE_SIDE = ("hfv_runtime", "hfv_plant", "hfv_control")
+
 #: Libraries of the bag/analysis side that the node side must not pull in
 ANALYSIS_ONLY = {"matplotlib", "rosbags", "mcap", "foxglove", "dask", "distributed", "pyarrow", "tqdm"}
 #: import name -> package.xml key (ROS packages are keyed by their own name)
@@ -25,17 +27,24 @@ ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-y
           "matplotlib": "python3-matplotlib"}
 ROS = {"rclpy", "rcl_interfaces", "rosgraph_msgs", "ament_index_python", "builtin_interfaces", "std_msgs"}
 PIP_ONLY = {"rosbags", "mcap", "dask", "distributed", "pyarrow", "tqdm", "foxglove"}
+#: ROS imports: only in a package's nodes (``*_node.py``)
+ROS_MODULES = ROS | {"hfv_msgs"}
+
+
+def imports_in(path: Path) -> set:
+    """Top-level names one module imports (also inside functions)."""
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            names.add(node.module.split(".")[0])
+    return names
 
 
 def imports_of(pkg: str) -> set:
     """Top-level names imported by the modules of src/<pkg>/<pkg>."""
-    names = set()
-    for path in (SRC / pkg / pkg).rglob("*.py"):
-        for node in ast.walk(ast.parse(path.read_text(), str(path))):
-            if isinstance(node, ast.Import):
-                names |= {a.name.split(".")[0] for a in node.names}
-            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
-                names.add(node.module.split(".")[0])
+    names = set().union(*(imports_in(path) for path in (SRC / pkg / pkg).rglob("*.py")))
     return names - set(sys.stdlib_module_names) - {"__future__"}
 
 
@@ -83,6 +92,15 @@ def test_the_node_side_pulls_in_no_bag_or_plotting_library(pkg):
         listed = exec_depends(p) & {ROSDEP.get(n, n) for n in ANALYSIS_ONLY}
         text = (SRC / p / "package.xml").read_text()
         assert not listed and not any(lib in text for lib in ANALYSIS_ONLY), f"{p}/package.xml names an analysis library"
+
+
+@pytest.mark.parametrize("pkg", ("hfv_plant", "hfv_control"))
+def test_the_pure_cores_import_no_ros(pkg):
+    """Packages by role: each holds its nodes, thin shells over cores that import no ROS."""
+    for path in (SRC / pkg / pkg).rglob("*.py"):
+        if not path.name.endswith("_node.py"):
+            ros = imports_in(path) & ROS_MODULES
+            assert not ros, f"{path.relative_to(SRC)} imports {sorted(ros)}"
 
 
 def test_every_package_is_built_by_the_bootstrap():

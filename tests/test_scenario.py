@@ -91,3 +91,25 @@ def test_uncertainty_keys_of_the_generalisation():
     with pytest.raises(ScenarioError, match="uncertainty: unknown key.s. wobble; known: enabled, start"):
         parse_scenario(data)
     assert parse_scenario(yaml.safe_load(DEFAULT_SCENARIO.read_text())).uncertainty.make() == Uncertainty()
+
+
+def test_the_plant_part_is_read_by_hfv_plant_and_is_the_scenarios():
+    """Packages by role: the plant node reads the plant's part alone (hfv_plant.scenario), the
+    laws' part is hfv_control's; the whole file joins them, field for field."""
+    from hfv_plant.scenario import PLANT_KEYS, load_plant_part, parse_plant_part
+
+    whole, plant = load_scenario(), load_plant_part()
+    for key in ("name", "description", "initial", "rate", "duration", "substeps", "uncertainty", "limits", "sensors",
+                "source"):
+        assert getattr(plant, key) == getattr(whole, key), key
+    data = base()
+    data["laws"] = {"velocity": "nosuch", "altitude": "hb"}       # the laws' part: not the plant's business
+    assert parse_plant_part(data, "x.yaml").initial == whole.initial
+    with pytest.raises(ScenarioError, match="x.yaml: laws.velocity: unknown velocity law 'nosuch'"):
+        parse_scenario(data, "x.yaml")
+    data = base()
+    data["limits"]["Phi_max"] = "lots"
+    with pytest.raises(ScenarioError, match="x.yaml: limits: 'Phi_max' must be a finite number"):
+        parse_plant_part(data, "x.yaml")
+    from hfv_control.scenario import CONTROL_KEYS
+    assert not set(PLANT_KEYS) & set(CONTROL_KEYS) and set(base()) <= set(PLANT_KEYS) | set(CONTROL_KEYS)

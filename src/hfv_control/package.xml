@@ -3,7 +3,7 @@
 <package format="3">
   <name>hfv_control</name>
   <version>0.1.0</version>
-  <description>FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, the channel side of the closed loop (hfv_control.channel), and the nodes of the graph (plant, reference, controllers).</description>
+  <description>FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, the channel side of the closed loop (hfv_control.channel), and the controller and reference nodes of the graph (the plant node is hfv_plant's).</description>
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -11,7 +11,6 @@
        (tests/test_packages.py); its bags are written by hfv_tools (sim_bag, recorder). -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>hfv_msgs</exec_depend>
   <exec_depend>hfv_runtime</exec_depend>
   <exec_depend>hfv_plant</exec_depend>

@@ -6,7 +6,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
-    package_data={package_name: ["scenarios/*.yaml", "laws/tuned_gains.yaml"]},
+    package_data={package_name: ["laws/tuned_gains.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -15,14 +15,13 @@ setup(
     zip_safe=False,
     maintainer="hfv-ros maintainers",
     maintainer_email="maintainers@hfv-ros.org",
-    description="FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, and their nodes.",
+    description="FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, the controller and reference nodes.",
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
             "velocity_controller = hfv_control.velocity_controller_node:main",
             "altitude_controller = hfv_control.altitude_controller_node:main",
             "reference = hfv_control.reference_node:main",
-            "plant = hfv_control.plant_node:main",
             "laws = hfv_control.laws.catalog:main",
         ],
     },

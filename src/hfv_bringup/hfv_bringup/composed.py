@@ -27,7 +27,7 @@ def main(args=None) -> int:
     from hfv_control.altitude_controller_node import AltitudeControllerNode
     from hfv_control.reference_node import ReferenceNode
     from hfv_control.velocity_controller_node import VelocityControllerNode
-    from hfv_control.plant_node import PlantNode
+    from hfv_plant.plant_node import PlantNode
     from hfv_tools.recorder_node import Recorder
 
     argv = list(sys.argv if args is None else args)

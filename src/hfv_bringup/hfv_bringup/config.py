@@ -18,7 +18,7 @@ NODES = {  # name -> module run with python -m (process mode)
     "reference": "hfv_control.reference_node",
     "velocity_controller": "hfv_control.velocity_controller_node",
     "altitude_controller": "hfv_control.altitude_controller_node",
-    "plant": "hfv_control.plant_node",
+    "plant": "hfv_plant.plant_node",
 }
 #: Publishers the recorder waits for before it reports ready (the events: plant and controllers).
 RECORDER_EXPECTS = {topic: 3 if topic == TOPIC_EVENTS else 1 for topic in TOPICS}
@@ -47,7 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Fly the flexible hypersonic vehicle as a ROS 2 graph (plant, reference, "
                     "velocity and altitude controllers, recorder), record the run as a bag and "
                     "print its score. See docs/graph.md.")
-    p.add_argument("--scenario", metavar="FILE", help="scenario YAML (default: the paper's, hfv_control/scenarios/paper.yaml)")
+    p.add_argument("--scenario", metavar="FILE", help="scenario YAML (default: the paper's, hfv_plant/scenarios/paper.yaml)")
     p.add_argument("--law", metavar="LAW", help="law of both channels (e.g. hb, tbc); default: the scenario's")
     p.add_argument("--velocity-law", metavar="LAW", help="law of the velocity channel (overrides --law)")
     p.add_argument("--altitude-law", metavar="LAW", help="law of the altitude channel (overrides --law)")

@@ -1,39 +1,14 @@
-"""The parameters every node of the graph takes to know its run: one scenario file.
-
-``scenario`` (a path; empty: the paper's) is loaded with the simulator's loader
-(hfv_control.scenario.load_scenario), so a node and the simulator read one file the same
-way; ``rate`` and ``duration`` default to the scenario's and may be overridden (run_graph
-passes --rate and --duration so).
-"""
+"""The run parameters of the controller and reference nodes: hfv_plant.run_parameters with the
+whole scenario file (hfv_control.scenario: the laws' part too)."""
 from __future__ import annotations
 
-from typing import NamedTuple
+from hfv_plant.run_parameters import RunParameters, declare_run as _declare_run
 
-from .scenario import Scenario, load_scenario
+from .scenario import load_scenario
 
-
-class RunParameters(NamedTuple):
-    scenario: Scenario
-    scenario_path: str
-    rate: float
-    duration: float
-
-    @property
-    def dt(self) -> float:
-        return 1.0 / self.rate
-
-    @property
-    def steps(self) -> int:
-        """N: the last step of the run (x_N gets no command)."""
-        return round(self.duration * self.rate)
+__all__ = ["RunParameters", "declare_run"]
 
 
 def declare_run(node) -> RunParameters:
-    """Declare ``scenario``, ``rate`` and ``duration`` on ``node``; the run they describe."""
-    path = node.declare_parameter("scenario", "").value
-    scenario = load_scenario(path or None)
-    rate = float(node.declare_parameter("rate", float(scenario.rate)).value)
-    duration = float(node.declare_parameter("duration", float(scenario.duration)).value)
-    if not (rate > 0.0 and duration > 0.0):
-        raise ValueError(f"{node.get_name()}: rate and duration must be positive, got {rate!r} Hz, {duration!r} s")
-    return RunParameters(scenario, path, rate, duration)
+    """Declare ``scenario``, ``rate`` and ``duration`` on ``node``; the run, its scenario whole."""
+    return _declare_run(node, load_scenario)

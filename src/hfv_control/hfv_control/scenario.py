@@ -1,101 +1,28 @@
-"""Scenarios: one YAML file fixes a run (initial trim, rate, duration, uncertainty, limits,
-reference profile, default laws and their gains, scheduled swaps).
+"""Scenarios: one YAML file fixes a run; this module reads it whole.
 
-``sensors`` (optional): the sensors' errors, ``{seed: N, typical: F, errors: {NAME: {noise:,
-bias:, bias_std:}}}`` (NAME one of hfv_plant.sensors.SENSORS, in the sensor's unit; ``typical``:
-hfv_plant.sensors.TYPICAL_ERRORS times F, which ``errors`` then override per sensor);
-noise-free by default.
+The file's parts each have one loader in the package they belong to: the plant's part
+(initial trim, rate, duration, sub-steps, uncertainty, limits, sensors) is hfv_plant.scenario's
+(``parse_plant_part``, which the plant node uses alone); the laws' part (reference profile,
+default laws and their gains, scheduled swaps) is read here, and ``parse_scenario`` joins
+the two into a ``Scenario`` (and refuses keys of neither part).
 
-``load_scenario(path=None)`` reads the file (default: the paper's, ``scenarios/paper.yaml``
-shipped as package data) and checks it; every problem is a ``ScenarioError`` (a
-ValueError) naming the file and the key.
+``load_scenario(path=None)`` reads the file (default: the paper's, hfv_plant's
+``scenarios/paper.yaml``) and checks it; every problem is a ``ScenarioError`` (a ValueError)
+naming the file and the key.
 """
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
-import yaml
-
-from hfv_plant.actuators import ActuatorLimits
-from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig, SensorError
-from hfv_plant.uncertainty import Uncertainty
+from hfv_plant.scenario import (DEFAULT_SCENARIO, PLANT_KEYS, UNCERTAINTY_KEYS, Initial, PlantPart,  # noqa: F401
+                                ScenarioError, UncertaintySettings, parse_plant_part, read_number, read_scenario_file,
+                                read_section)
 
 from .laws.base import CHANNELS, law_class
 
-DEFAULT_SCENARIO = Path(__file__).with_name("scenarios") / "paper.yaml"
-DEG = math.pi / 180.0
-
-
-class ScenarioError(ValueError):
-    """A scenario file that cannot be used, with the file and the offending key."""
-
-
-@dataclass(frozen=True)
-class Initial:
-    """Trimmed start: V (ft/s), h (ft), gamma (rad)."""
-
-    V: float
-    h: float
-    gamma: float = 0.0
-
-
-@dataclass(frozen=True)
-class UncertaintySettings:
-    """The plant's uncertainty (hfv_plant.uncertainty): eq. 60 by default, C = C0 (1 + amplitude
-    sin(frequency t + phase) s(t)) for t > start, s a smooth onset over ``ramp`` s (0: a step);
-    ``coefficients``: the perturbed names (empty: all); ``overrides``: (name, amplitude, frequency,
-    phase) of coefficients with a factor of their own."""
-
-    enabled: bool = True
-    start: float = Uncertainty.start          # eq. 60's defaults: hfv_plant.uncertainty
-    amplitude: float = Uncertainty.amplitude
-    frequency: float = Uncertainty.frequency
-    phase: float = Uncertainty.phase
-    ramp: float = Uncertainty.ramp
-    coefficients: tuple = ()
-    overrides: tuple = ()
-
-    def make(self, enabled: bool | None = None) -> Uncertainty:
-        on = self.enabled if enabled is None else bool(enabled)
-        extra = {"coefficients": frozenset(self.coefficients)} if self.coefficients else {}
-        return Uncertainty(start=self.start, amplitude=self.amplitude, frequency=self.frequency, enabled=on,
-                           phase=self.phase, ramp=self.ramp, overrides=self.overrides, **extra)
-
-
-#: keys of a scenario's ``uncertainty`` section
-UNCERTAINTY_KEYS = ("enabled", "start", "amplitude", "frequency", "phase", "ramp", "coefficients", "per_coefficient")
-
-
-def _uncertainty(u: dict, where: str) -> UncertaintySettings:
-    unknown = sorted(set(u) - set(UNCERTAINTY_KEYS))
-    if unknown:
-        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(UNCERTAINTY_KEYS)}")
-    enabled = u.get("enabled", True)
-    if not isinstance(enabled, bool):
-        raise ScenarioError(f"{where}.enabled must be true or false, got {enabled!r}")
-    names = u.get("coefficients", [])
-    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-        raise ScenarioError(f"{where}.coefficients must be a list of coefficient names")
-    common = {k: _num(u, k, where, default=d, nonneg=k != "phase")
-              for k, d in (("start", Uncertainty.start), ("amplitude", Uncertainty.amplitude),
-                           ("frequency", Uncertainty.frequency), ("phase", Uncertainty.phase),
-                           ("ramp", Uncertainty.ramp))}
-    per = _section(u, "per_coefficient", where, required=False)
-    overrides = []
-    for name, o in per.items():
-        w = f"{where}.per_coefficient.{name}"
-        if not isinstance(o, dict) or set(o) - {"amplitude", "frequency", "phase"}:
-            raise ScenarioError(f"{w}: must be a mapping of amplitude, frequency, phase")
-        overrides.append((name, *(_num(o, k, w, default=common[k]) for k in ("amplitude", "frequency", "phase"))))
-    unc = UncertaintySettings(enabled, common["start"], common["amplitude"], common["frequency"], common["phase"],
-                              common["ramp"], tuple(names), tuple(overrides))
-    try:
-        unc.make()
-    except ValueError as exc:
-        raise ScenarioError(f"{where}: {exc}") from None
-    return unc
+#: the keys of a scenario file that are the laws' part (read here)
+CONTROL_KEYS = ("reference", "laws", "gains", "swaps")
 
 
 @dataclass(frozen=True)
@@ -128,79 +55,15 @@ class Swap:
     law: str
 
 
-@dataclass(frozen=True)
-class Scenario:
-    name: str
-    description: str
-    initial: Initial
-    rate: float
-    duration: float
-    substeps: int
-    uncertainty: UncertaintySettings
-    limits: ActuatorLimits
+@dataclass(frozen=True, kw_only=True)
+class Scenario(PlantPart):
+    """A whole scenario: the plant's part (hfv_plant.scenario.PlantPart's fields) and the laws' part."""
+
     reference: ReferenceProfile
     laws: dict
     #: channel -> law name -> {gain: value} (overrides of the law's defaults)
     gains: dict = field(default_factory=dict)
     swaps: tuple = ()
-    source: str = ""
-    #: the sensors' errors (hfv_plant.sensors; default noise-free)
-    sensors: SensorConfig = field(default_factory=SensorConfig)
-
-
-def _num(d: dict, key: str, where: str, default=None, positive=False, nonneg=False) -> float:
-    if key not in d:
-        if default is None:
-            raise ScenarioError(f"{where}: missing '{key}'")
-        return default
-    v = d[key]
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise ScenarioError(f"{where}: '{key}' must be a finite number, got {v!r}")
-    if positive and v <= 0:
-        raise ScenarioError(f"{where}: '{key}' must be > 0, got {v}")
-    if nonneg and v < 0:
-        raise ScenarioError(f"{where}: '{key}' must be >= 0, got {v}")
-    return float(v)
-
-
-#: keys of a scenario's ``sensors`` section and of one sensor's errors
-SENSOR_KEYS = ("seed", "typical", "errors")
-SENSOR_ERROR_KEYS = ("noise", "bias", "bias_std")
-
-
-def _sensors(d: dict, where: str) -> SensorConfig:
-    unknown = sorted(set(d) - set(SENSOR_KEYS))
-    if unknown:
-        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)}; known: {', '.join(SENSOR_KEYS)}")
-    seed = d.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ScenarioError(f"{where}.seed must be an integer >= 0, got {seed!r}")
-    typical = _num(d, "typical", where, default=0.0, nonneg=True)
-    errors = {n: SensorError(e.noise * typical, e.bias * typical, e.bias_std * typical)
-              for n, e in TYPICAL_ERRORS.items()} if typical else {}
-    for name, e in _section(d, "errors", where, required=False).items():
-        w = f"{where}.errors.{name}"
-        if not isinstance(e, dict):
-            raise ScenarioError(f"{w} must be a mapping with {', '.join(SENSOR_ERROR_KEYS)}")
-        bad = sorted(set(e) - set(SENSOR_ERROR_KEYS))
-        if bad:
-            raise ScenarioError(f"{w}: unknown key(s) {', '.join(bad)}; known: {', '.join(SENSOR_ERROR_KEYS)}")
-        errors[name] = {k: _num(e, k, w, default=0.0, nonneg=k != "bias") for k in SENSOR_ERROR_KEYS}
-    try:
-        return SensorConfig(errors, seed)
-    except ValueError as exc:
-        raise ScenarioError(f"{where}: {exc}") from None
-
-
-def _section(d: dict, key: str, where: str, required=True) -> dict:
-    v = d.get(key)
-    if v is None:
-        if required:
-            raise ScenarioError(f"{where}: missing section '{key}'")
-        return {}
-    if not isinstance(v, dict):
-        raise ScenarioError(f"{where}: '{key}' must be a mapping, got {type(v).__name__}")
-    return v
 
 
 def _profile(d: dict, where: str, min_order: int) -> ChannelProfile:
@@ -218,8 +81,8 @@ def _profile(d: dict, where: str, min_order: int) -> ChannelProfile:
         unknown = set(s) - {"start", "change", "duration"}
         if unknown:
             raise ScenarioError(f"{w}: unknown key(s) {', '.join(sorted(unknown))}")
-        steps.append(Step(_num(s, "start", w, nonneg=True), _num(s, "change", w),
-                          _num(s, "duration", w, positive=True)))
+        steps.append(Step(read_number(s, "start", w, nonneg=True), read_number(s, "change", w),
+                          read_number(s, "duration", w, positive=True)))
     return ChannelProfile(order, tuple(steps))
 
 
@@ -227,37 +90,17 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
     """Scenario from the YAML's content (a dict)."""
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: the file must hold a mapping")
-    known = {"name", "description", "initial", "rate", "duration", "substeps", "uncertainty",
-             "limits", "reference", "laws", "gains", "swaps", "sensors"}
+    known = set(PLANT_KEYS) | set(CONTROL_KEYS)
     unknown = set(data) - known
     if unknown:
         raise ScenarioError(f"{source}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(known))}")
-    ini = _section(data, "initial", source)
-    initial = Initial(_num(ini, "velocity", f"{source}: initial", positive=True),
-                      _num(ini, "altitude", f"{source}: initial"),
-                      _num(ini, "flight_path_deg", f"{source}: initial", default=0.0) * DEG)
-    rate = _num(data, "rate", source, default=100.0, positive=True)
-    duration = _num(data, "duration", source, positive=True)
-    if round(duration * rate) < 1:
-        raise ScenarioError(f"{source}: 'duration' {duration:g} s is shorter than one period (1/rate = {1 / rate:g} s)")
-    substeps = data.get("substeps", 2)
-    if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
-        raise ScenarioError(f"{source}: 'substeps' must be an integer >= 1, got {substeps!r}")
-    unc = _uncertainty(_section(data, "uncertainty", source, required=False), f"{source}: uncertainty")
-    lim = _section(data, "limits", source, required=False)
-    w = f"{source}: limits"
-    try:
-        limits = ActuatorLimits(_num(lim, "Phi_min", w, default=0.05), _num(lim, "Phi_max", w, default=1.5),
-                                _num(lim, "delta_e_min_deg", w, default=-20.0) * DEG,
-                                _num(lim, "delta_e_max_deg", w, default=20.0) * DEG)
-    except ValueError as exc:
-        raise ScenarioError(f"{w}: {exc}") from None
-    ref = _section(data, "reference", source)
-    reference = ReferenceProfile(_profile(_section(ref, "velocity", f"{source}: reference"),
+    plant = parse_plant_part(data, source)
+    ref = read_section(data, "reference", source)
+    reference = ReferenceProfile(_profile(read_section(ref, "velocity", f"{source}: reference"),
                                           f"{source}: reference.velocity", 2),
-                                 _profile(_section(ref, "altitude", f"{source}: reference"),
+                                 _profile(read_section(ref, "altitude", f"{source}: reference"),
                                           f"{source}: reference.altitude", 4))
-    laws_raw = _section(data, "laws", source)
+    laws_raw = read_section(data, "laws", source)
     laws = {}
     for ch in CHANNELS:
         name = laws_raw.get(ch)
@@ -268,7 +111,7 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
         except ValueError as exc:
             raise ScenarioError(f"{source}: laws.{ch}: {exc}") from None
         laws[ch] = name
-    gains_raw = _section(data, "gains", source, required=False)
+    gains_raw = read_section(data, "gains", source, required=False)
     gains = {}
     for ch, per_law in gains_raw.items():
         if ch not in CHANNELS or not isinstance(per_law, dict):
@@ -311,22 +154,11 @@ def parse_scenario(data, source: str = "<scenario>") -> Scenario:
             law_class(s["channel"], s["law"])
         except ValueError as exc:
             raise ScenarioError(f"{w}: {exc}") from None
-        swaps.append(Swap(_num(s, "t", w, nonneg=True), s["channel"], s["law"]))
-    name = str(data.get("name", Path(source).stem))
-    sensors = _sensors(_section(data, "sensors", source, required=False), f"{source}: sensors")
-    return Scenario(name, str(data.get("description", "")), initial, rate, duration, substeps, unc, limits,
-                    reference, laws, gains, tuple(sorted(swaps, key=lambda s: s.t)), source, sensors)
+        swaps.append(Swap(read_number(s, "t", w, nonneg=True), s["channel"], s["law"]))
+    return Scenario(**{f.name: getattr(plant, f.name) for f in fields(plant)}, reference=reference, laws=laws,
+                    gains=gains, swaps=tuple(sorted(swaps, key=lambda s: s.t)))
 
 
 def load_scenario(path: str | Path | None = None) -> Scenario:
     """Read and check a scenario file (default: the paper's)."""
-    path = Path(path) if path else DEFAULT_SCENARIO
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ScenarioError(f"cannot read scenario file {path}: {exc.strerror or exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"scenario file {path} is not valid YAML: {exc}") from None
-    return parse_scenario(data, str(path))
+    return parse_scenario(*read_scenario_file(path))

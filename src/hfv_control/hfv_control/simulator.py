@@ -13,19 +13,16 @@ stops at the last finite state and says so.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import numpy as np
 
 from hfv_plant.loop import FALLBACK_LAW, PlantLoop
-from hfv_plant.params import load_params
-from hfv_plant.plant import Plant
+# the plant of a scenario and its trim are the plant part's (hfv_plant.scenario), used here as the plant node uses them
+from hfv_plant.scenario import default_params, initial_condition, initial_inputs, initial_state, make_plant  # noqa: F401
 from hfv_plant.sensors import SENSORS
-from hfv_plant.trim import trim
 
 from .channel import ChannelRunner, ChannelStep, Switch
 from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
@@ -33,56 +30,6 @@ from .laws.base import Command
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
 
-
-
-@lru_cache(maxsize=1)
-def default_params():
-    return load_params()
-
-
-@lru_cache(maxsize=16)
-def _trim_inputs(V: float, h: float, gamma: float, limits) -> tuple:
-    tr = trim(V, h, default_params(), gamma=gamma, limits=limits)
-    return tr.x, (tr.Phi, tr.delta_e)
-
-
-def _trim_of(scenario: Scenario) -> tuple:
-    """(x_0, inputs) of the trim at the scenario's (V, h, gamma), within the scenario's limits
-    (a trim outside them would start the run from a state the actuators cannot hold)."""
-    ini = scenario.initial
-    return _trim_inputs(ini.V, ini.h, ini.gamma, scenario.limits)
-
-
-def initial_state(scenario: Scenario) -> tuple:
-    """x_0: the trim state at the scenario's (V, h, gamma)."""
-    return _trim_of(scenario)[0]
-
-
-def initial_inputs(scenario: Scenario) -> tuple:
-    """(Phi, delta_e) of the trim: what the vehicle held before t = 0."""
-    return _trim_of(scenario)[1]
-
-
-def initial_condition(scenario: Scenario, plant_params=None) -> tuple:
-    """(x_0, inputs held before t = 0): the trim of ``plant_params`` (default: the shipped
-    model, cached) at the scenario's (V, h, gamma) within its limits."""
-    if plant_params is None:
-        return initial_state(scenario), initial_inputs(scenario)
-    ini = scenario.initial
-    tr = trim(ini.V, ini.h, plant_params, gamma=ini.gamma, limits=scenario.limits)
-    return tr.x, (tr.Phi, tr.delta_e)
-
-
-def make_plant(scenario: Scenario, uncertainty: bool | None = None, plant_params=None, rate: float | None = None,
-               coefficients=None) -> Plant:
-    """The scenario's plant: its eq. 60 (on/off: ``uncertainty``, default the scenario's;
-    ``coefficients``: the names it scales, default all), limits, rate, sub-steps and sensors."""
-    unc = scenario.uncertainty.make(uncertainty)
-    if coefficients:
-        unc = dataclasses.replace(unc, coefficients=frozenset(coefficients))
-    return Plant(plant_params or default_params(), uncertainty=unc, limits=scenario.limits,
-                 rate=scenario.rate if rate is None else rate, substeps=scenario.substeps,
-                 sensors=scenario.sensors)
 
 
 def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None):

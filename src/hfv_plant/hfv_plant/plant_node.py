@@ -1,7 +1,8 @@
 """The `plant` node: a thin ROS 2 shell over the plant's side of the loop (hfv_plant.loop).
 
-Takes its run from one scenario file (parameter ``scenario``, loaded as the simulator
-loads it; ``rate``, ``duration`` and ``uncertainty`` may override it; ``model_data`` and
+Takes its run from one scenario file (parameter ``scenario``: its plant's part, read by
+hfv_plant.scenario, the loader the simulator's plant part goes through; ``rate``, ``duration``
+and ``uncertainty`` may override it; ``model_data`` and
 ``uncertainty_coefficients`` change the truth model), starts from the scenario's trim and publishes /hfv/state (step k, stamp t_k = k/rate)
 each step, and /clock = t_k right after it on the steps where a tick of ``clock_rate`` (Hz
 of sim time; 0: every step) is due (state first: it is what the controllers wait for). Every
@@ -48,10 +49,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
-from hfv_control.run_parameters import declare_run
-from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import FALLBACK_LAW, CommandGate, PlantLoop
 from hfv_plant.params import load_params
+from hfv_plant.run_parameters import declare_run
+from hfv_plant.scenario import initial_condition, make_plant
 from hfv_runtime import node_runtime as rt
 from hfv_runtime.contract import SENSED_FIELDS, STATE_X_FIELDS
 
