@@ -79,3 +79,20 @@ def test_the_example_flies_in_the_graph_with_law_and_a_swap_to_it(tmp_path):
                 (30, "altitude", "pid"), (30, "velocity", "pid")]
         else:
             assert laws == {"velocity": {"pid"}, "altitude": {"pid"}}
+
+
+def test_a_campaign_on_dask_workers_flies_the_example(tmp_path):
+    """The campaign's Dask worker processes load the plug-in too (each at its first lookup of a law)."""
+    import pyarrow.parquet as pq
+    import yaml
+
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(yaml.safe_dump({"name": "pid_tiny", "scenario": "paper", "duration": 1.0, "seed": 3, "samples": 1,
+                                    "laws": [{"velocity": "pid", "altitude": "pid"}, {"velocity": "hb", "altitude": "hb"}],
+                                    "vary": {"uncertainty.amplitude": {"uniform": [0.0, 0.4]}}}))
+    run = subprocess.run([sys.executable, str(ROOT / "scripts" / "campaign.py"), str(spec), "--out", str(tmp_path / "out"),
+                          "--no-progress", "--workers", "1"], env=_env(tmp_path), capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 0, run.stderr
+    rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert sorted((r["velocity_law"], r["altitude_law"]) for r in rows) == [("hb", "hb"), ("pid", "pid")]
