@@ -3,7 +3,8 @@
 The reference pages are written from the code's single sources, so they cannot drift:
 topics and messages from src/hfv_msgs/msg/*.msg and hfv_runtime.contract; every script's
 command line from its parser (the module each shim under scripts/ runs, its
-``build_parser()``); scenario keys from hfv_control.scenario.KEYS and the shipped laws'
+``build_parser()``); scenario keys from the two parts' key tables
+(hfv_plant.scenario.PLANT_KEYS, hfv_control.scenario.CONTROL_KEYS) and the shipped laws'
 GAINS; campaign-spec keys from hfv_campaign.spec.SPEC_KEYS and VARY_PATHS; the Python API
 from the docstrings (mkdocstrings, one page per package). ``pages()`` returns them in
 memory (tests/test_docs.py compares them with the committed files); ``write()`` writes
@@ -160,6 +161,8 @@ def _option_rows(parser) -> list:
         helptext = formatter._expand_help(action) if action.help else ""
         default = action.default
         hidden = default is None or default is False or default == [] or default == argparse.SUPPRESS
+        if isinstance(default, (str, Path)) and Path(default).is_absolute() and Path(default).is_relative_to(ROOT):
+            default = Path(default).relative_to(ROOT)   # a file of the checkout: the page must not name where it is
         shown = "" if hidden or action.nargs == 0 else _code(default)
         if action.choices and action.metavar:
             helptext += f" (one of: {', '.join(map(str, action.choices))})"
@@ -182,6 +185,18 @@ def _parser_section(script: str, parser) -> list:
     return out
 
 
+def _doc_paragraphs(text: str) -> list:
+    """A docstring's paragraphs as Markdown: an indented one (commands) as a code block."""
+    out = []
+    for para in text.split("\n\n"):
+        lines = para.splitlines()
+        if lines and all(line.startswith("    ") for line in lines):
+            out += ["```", *(line[4:] for line in lines), "```", ""]
+        elif para.strip():
+            out += [_cell(para).replace("\\|", "|"), ""]
+    return out
+
+
 def cli_page() -> str:
     out = ["# Command lines", "", _note("every script's parser (the `build_parser()` of the module it runs)"), "",
            "Every script under `scripts/` first sets up the project's environment (the first run builds "
@@ -194,8 +209,8 @@ def cli_page() -> str:
         out += [f"## `{script.name}`", "", _cell(doc.split("\n\n")[0]).replace("\\|", "|"), ""]
         if target is None:
             module = _load_script(script)
-            if not hasattr(module, "build_parser"):   # run_tests.py: its arguments are pytest's
-                out += [_cell(doc.split("\n\n", 1)[-1]).replace("\\|", "|"), ""]
+            if not hasattr(module, "build_parser"):   # run_tests.py, pip.py: their arguments are pytest's, pip's
+                out += _doc_paragraphs(doc.split("\n\n", 1)[-1])
                 continue
         else:
             out += [f"Runs `{target}.main`.", ""]
@@ -222,18 +237,27 @@ def _default_cell(key) -> str:
 
 def scenario_page() -> str:
     from hfv_control.laws.base import CHANNELS, available_laws, law_class
-    from hfv_control.scenario import DEFAULT_SCENARIO, KEYS
-    out = ["# Scenario keys", "", _note("hfv_control.scenario.KEYS and the shipped laws' GAINS"), "",
+    from hfv_control.scenario import CONTROL_KEYS
+    from hfv_plant.scenario import DEFAULT_SCENARIO, PLANT_KEYS
+    package = DEFAULT_SCENARIO.parents[1]
+    out = ["# Scenario keys", "", _note("hfv_plant.scenario.PLANT_KEYS, hfv_control.scenario.CONTROL_KEYS and the "
+                                        "shipped laws' GAINS"), "",
            "A scenario file (YAML) fixes a run: the trim, rate, duration, uncertainty, limits, command "
-           "profile, laws and gains, scheduled swaps and sensor errors. Every node and the offline simulator "
-           "load it with one loader (`hfv_control.scenario.load_scenario`), which refuses any key not listed "
-           "here with one line naming the file and the key. The paper's scenario, the default, is "
-           f"`src/hfv_control/hfv_control/{DEFAULT_SCENARIO.relative_to(DEFAULT_SCENARIO.parents[1])}`; "
+           "profile, laws and gains, scheduled swaps and sensor errors. It is read in two parts, each by the "
+           "package it belongs to: the plant's part by `hfv_plant.scenario` (the plant node reads only that "
+           "part), the laws' part by `hfv_control.scenario`, whose `load_scenario` reads the whole file for "
+           "the controllers and the offline simulator. Each loader refuses any key not listed here with one "
+           "line naming the file and the key, and `load_scenario` refuses a top-level key of neither part. "
+           "The paper's scenario, the default, is "
+           f"`src/{package.name}/{package.name}/{DEFAULT_SCENARIO.relative_to(package)}`; "
            "`--scenario FILE` flies another.", ""]
-    for section, keys in KEYS.items():
-        out += [f"## `{section or 'top level'}`", "", "| key | meaning | default |", "|---|---|---|"]
-        out += [f"| `{k}` | {_cell(key.doc)} | {_default_cell(key)} |" for k, key in keys.items()]
-        out.append("")
+    for part, table in (("The plant's part (`hfv_plant.scenario.PLANT_KEYS`)", PLANT_KEYS),
+                        ("The laws' part (`hfv_control.scenario.CONTROL_KEYS`)", CONTROL_KEYS)):
+        out += [f"## {part}", ""]
+        for section, keys in table.items():
+            out += [f"### `{section or 'top level'}`", "", "| key | meaning | default |", "|---|---|---|"]
+            out += [f"| `{k}` | {_cell(key.doc)} | {_default_cell(key)} |" for k, key in keys.items()]
+            out.append("")
     out += ["## Gains of the shipped laws", "",
             "`gains.<channel>.<law>.<gain>` overrides one of these (checked by its rule); `gain_set` picks a "
             "named set. Defaults are the tuned ones (`laws/tuned_gains.yaml`); the hand-set defaults they "

@@ -30,12 +30,14 @@ def test_every_script_shows_its_options():
 def test_the_generated_pages_follow_the_code():
     """Each page says what its source says: a topic, a field, a key, an option."""
     from hfv_campaign.spec import SPEC_KEYS, VARY_PATHS
-    from hfv_control.scenario import KEYS
+    from hfv_control.scenario import CONTROL_KEYS
+    from hfv_plant.scenario import PLANT_KEYS
     from hfv_runtime.contract import TOPICS
     pages = _docsite.pages()
     assert all(f"`{topic}`" in pages["reference/topics.md"] for topic in TOPICS)
     assert "| `sensed_pitch_rate` | `float64` |" in pages["reference/topics.md"]
-    assert all(f"| `{k}` |" in pages["reference/scenario.md"] for section in KEYS.values() for k in section)
+    assert all(f"| `{k}` |" in pages["reference/scenario.md"]
+               for table in (PLANT_KEYS, CONTROL_KEYS) for section in table.values() for k in section)
     assert all(f"| `{k}` |" in pages["reference/campaign-spec.md"] for k in [*SPEC_KEYS, *VARY_PATHS])
     assert "`--restart-delay S`" in pages["reference/cli.md"] and "`--foxglove-wait`" in pages["reference/cli.md"]
 

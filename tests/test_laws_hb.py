@@ -163,7 +163,7 @@ def test_bad_altitude_gains_and_dt():
     with pytest.raises(ValueError, match="dt"):
         make_law("altitude", "hb", 0.0)
     with pytest.raises(ValueError, match="unknown altitude law"):
-        make_law("altitude", "pid", DT)
+        make_law("altitude", "nosuch", DT)
     with pytest.raises(ValueError, match="unknown channel"):
         available_laws("roll")
 

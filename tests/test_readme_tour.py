@@ -15,19 +15,28 @@ import re
 import shlex
 import subprocess
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
+from plugin_dist import example_pythonpath
 from ros.support import ros_env
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 RUN, SEE = "run", "see"
 _SWAP_TEST = "tests/test_graph_realtime_swap.py::test_realtime_run_switched_by_swap_controller"
-_PLUGIN_ENV = {"PYTHONPATH": str(ROOT / "examples" / "hfv_example_laws" / "src"),
-               "HFV_LAW_MODULES": "hfv_example_laws.pid"}
 
-#: README command -> (RUN, short form[, needs, extra env]) or (SEE, "file::function"[, needs])
+
+@lru_cache
+def _example_installed(folder: Path) -> dict:
+    """The environment in which examples/hfv_example_laws is installed as the README's pip line
+    installs it: its entry point (group hfv.laws), name and version, the sources in place
+    (tests/plugin_dist.py; the real pip install stays out of the suite: it needs the network)."""
+    return {"PYTHONPATH": example_pythonpath(folder / "site")}
+
+
+#: README command -> (RUN, short form[, needs, extra env of the tour's folder]) or (SEE, "file::function"[, needs])
 TOUR = {
     "python scripts/run_graph.py": (SEE, "tests/test_graph_run.py::test_lockstep_run_records_every_step_and_the_swap"),
     "python scripts/run_tests.py": (SEE, "tests/test_readme_tour.py::test_every_readme_command_is_in_the_tour"),
@@ -51,17 +60,18 @@ TOUR = {
                                                                       "--rerun altitude=hb"),
     "python scripts/campaign.py robustness --runs 20 --out runs/robustness":
         (RUN, "python scripts/campaign.py robustness --runs 1 --workers 1 --no-progress --out runs/robustness"),
-    # the scorecard and law plug-ins come with other branches: adjust these at merge
+    # the scorecard comes with another branch: adjust it at merge
     "python scripts/scorecard.py --law hb --suite quick --out runs/scorecard":
         (RUN, "python scripts/scorecard.py --law hb --suite quick --out runs/scorecard", "scripts/scorecard.py"),
-    "python scripts/laws.py": (RUN, "python scripts/laws.py", "scripts/laws.py"),
-    "python scripts/pip.py install -e examples/hfv_example_laws": (SEE, "tests/test_law_plugins.py", "scripts/pip.py"),
+    # your own law: the example plug-in installed as its pyproject says (_example_installed)
+    "python scripts/laws.py": (RUN, "python scripts/laws.py", None, _example_installed),
+    "python scripts/pip.py install -e examples/hfv_example_laws":
+        (SEE, "tests/test_example_laws.py::test_laws_py_lists_the_example_with_its_entry_point"),
     "python scripts/simulate.py --law pid --bag runs/pid":
-        (RUN, "python scripts/simulate.py --law pid --bag runs/pid --duration 2", "examples/hfv_example_laws",
-         _PLUGIN_ENV),
+        (RUN, "python scripts/simulate.py --law pid --bag runs/pid --duration 2", None, _example_installed),
     "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph":
-        (RUN, "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph --duration 2",
-         "examples/hfv_example_laws", _PLUGIN_ENV),
+        (RUN, "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph --duration 2", None,
+         _example_installed),
 }
 
 
@@ -107,7 +117,7 @@ def tour_dir(tmp_path_factory):
 
 
 def _skip_unless(needs):
-    if needs and not (ROOT / needs[0]).exists():
+    if needs and needs[0] and not (ROOT / needs[0]).exists():
         pytest.skip(f"{needs[0]} is not on this branch yet")
 
 
@@ -118,7 +128,7 @@ def test_a_tour_command_runs(command, tour_dir):
     words = shlex.split(short)
     assert words[:2] == ["python", words[1]] and words[1].startswith("scripts/"), short
     env = ros_env()   # replay publishes into a domain of its own, not the machine's default
-    for key, value in (rest[1] if len(rest) > 1 else {}).items():
+    for key, value in (rest[1](tour_dir) if len(rest) > 1 else {}).items():
         env[key] = os.pathsep.join(p for p in (value, env.get(key, "")) if p) if key == "PYTHONPATH" else value
     done = subprocess.run([sys.executable, str(ROOT / words[1]), *words[2:]], cwd=tour_dir, env=env,
                           capture_output=True, text=True, timeout=300)

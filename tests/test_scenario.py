@@ -29,7 +29,7 @@ def test_paper_scenario():
     (lambda d: d.update(duration="long"), "'duration' must be a finite number"),
     (lambda d: d.update(rate=-1), "'rate' must be > 0"),
     (lambda d: d.update(colour="red"), "unknown key"),
-    (lambda d: d["laws"].update(altitude="pid"), "unknown altitude law 'pid'"),
+    (lambda d: d["laws"].update(altitude="nosuch"), "unknown altitude law 'nosuch'"),
     (lambda d: d["reference"]["altitude"].update(order=2), "order.*>= 4"),
     (lambda d: d["reference"]["velocity"]["steps"].append({"start": 1.0, "change": 1.0}), "missing 'duration'"),
     (lambda d: d["uncertainty"].update(amplitude=1.5), "amplitude"),
@@ -48,6 +48,12 @@ def test_paper_scenario():
     (lambda d: d["reference"].update(pitch={}), r"reference: unknown key.s. pitch; known: velocity, altitude"),
     (lambda d: d["reference"]["velocity"].update(shape="ramp"), r"reference.velocity: unknown key.s. shape"),
     (lambda d: d["laws"].update(roll="hb"), r"laws: unknown key.s. roll"),
+    (lambda d: d["reference"]["altitude"]["steps"].append({"start": 1.0, "change": 1.0, "duration": 1.0, "ease": 1}),
+     r"reference.altitude.steps\[\d+\]: unknown key.s. ease; known: start, change, duration"),
+    (lambda d: d["uncertainty"].update(per_coefficient={"CD_0": {"amp": 0.1}}),
+     r"uncertainty.per_coefficient.CD_0: unknown key.s. amp; known: amplitude"),
+    (lambda d: d.update(sensors={"seeds": 1}), r"sensors: unknown key.s. seeds; known: seed, typical, errors"),
+    (lambda d: d.update(sensors={"errors": {"V": {"nois": 1.0}}}), r"sensors.errors.V: unknown key.s. nois"),
 ])
 def test_bad_scenarios(edit, match):
     d = base()
@@ -99,8 +105,10 @@ def test_uncertainty_keys_of_the_generalisation():
 
 
 def test_the_key_table_gives_the_loaders_defaults():
-    """KEYS (the generated reference's source) holds the defaults the loader applies."""
-    from hfv_control.scenario import KEYS
+    """Each part's key table (the generated reference's source) holds the defaults its loader
+    applies, the plant's part's alone too."""
+    from hfv_plant.scenario import PLANT_KEYS as KEYS
+    from hfv_plant.scenario import parse_plant_part
     d = base()
     for section in ("uncertainty", "limits", "sensors"):
         d.pop(section, None)
@@ -108,9 +116,39 @@ def test_the_key_table_gives_the_loaders_defaults():
     d.pop("substeps", None)
     d["initial"].pop("flight_path_deg", None)
     sc = parse_scenario(d, "defaults.yaml")
+    plant = parse_plant_part(d, "defaults.yaml")
+    assert all(getattr(plant, f) == getattr(sc, f) for f in ("rate", "substeps", "initial", "limits", "uncertainty",
+                                                              "sensors"))
     assert sc.rate == KEYS[""]["rate"].default and sc.substeps == KEYS[""]["substeps"].default
     assert sc.initial.gamma == KEYS["initial"]["flight_path_deg"].default
     assert sc.limits.Phi_min == KEYS["limits"]["Phi_min"].default
     assert sc.limits.delta_e_max == pytest.approx(math.radians(KEYS["limits"]["delta_e_max_deg"].default), rel=1e-15)
     assert sc.uncertainty.start == KEYS["uncertainty"]["start"].default
     assert sc.uncertainty.amplitude == KEYS["uncertainty"]["amplitude"].default
+
+
+def test_the_plant_part_is_read_by_hfv_plant_and_is_the_scenarios():
+    """Packages by role: the plant node reads the plant's part alone (hfv_plant.scenario), the
+    laws' part is hfv_control's; the whole file joins them, field for field."""
+    from hfv_plant.scenario import PLANT_KEYS, load_plant_part, parse_plant_part
+
+    whole, plant = load_scenario(), load_plant_part()
+    for key in ("name", "description", "initial", "rate", "duration", "substeps", "uncertainty", "limits", "sensors",
+                "source"):
+        assert getattr(plant, key) == getattr(whole, key), key
+    data = base()
+    data["laws"] = {"velocity": "nosuch", "altitude": "hb"}       # the laws' part: not the plant's business
+    assert parse_plant_part(data, "x.yaml").initial == whole.initial
+    with pytest.raises(ScenarioError, match="x.yaml: laws.velocity: unknown velocity law 'nosuch'"):
+        parse_scenario(data, "x.yaml")
+    data = base()
+    data["limits"]["Phi_max"] = "lots"
+    with pytest.raises(ScenarioError, match="x.yaml: limits: 'Phi_max' must be a finite number"):
+        parse_plant_part(data, "x.yaml")
+    with pytest.raises(ScenarioError, match=r"x.yaml: initial: unknown key.s. mach"):   # its own table, alone too
+        parse_plant_part({**base(), "initial": {"velocity": 7846.4, "altitude": 85000.0, "mach": 6}}, "x.yaml")
+    from hfv_control.scenario import CONTROL_KEYS
+    with pytest.raises(ScenarioError, match=r"x.yaml: unknown key.s. colour; known: name, .*sensors, reference, laws"):
+        parse_scenario({**base(), "colour": "red"}, "x.yaml")      # the joined loader: keys of neither part
+    top = PLANT_KEYS[""], CONTROL_KEYS[""]
+    assert not set(top[0]) & set(top[1]) and set(base()) <= set(top[0]) | set(top[1])

@@ -27,11 +27,10 @@ import numpy as np
 import yaml
 
 from hfv_control.laws.base import CHANNELS, Gain, available_laws, law_class
-from hfv_control.scenario import DEFAULT_SCENARIO
-from hfv_control.scenario import KEYS as SCENARIO_KEYS
-from hfv_control.scenario import UNCERTAINTY_KEYS, Key, parse_scenario
+from hfv_control.scenario import CONTROL_KEYS, DEFAULT_SCENARIO, parse_scenario
 from hfv_plant.params import (FLEXIBLE_SCALES, UNCERTAIN_COEFFICIENTS, ModelDataError, check_flexible_scale,
                               load_params)
+from hfv_plant.scenario import PLANT_KEYS, UNCERTAINTY_KEYS, Key
 
 STUDIES_DIR = Path(__file__).with_name("studies")
 PLANTS = ("flexible", "rigid")
@@ -64,7 +63,7 @@ SPEC_KEYS = {
                   ENGINES[0]),
 }
 KEYS = tuple(SPEC_KEYS)
-_STEP_KEYS = tuple(SCENARIO_KEYS["reference.<channel>.steps[i]"])
+_STEP_KEYS = tuple(CONTROL_KEYS["reference.<channel>.steps[i]"])
 
 
 class SpecError(ValueError):
@@ -128,7 +127,7 @@ VARY_PATHS = {
                                     "of every channel flying <law>",
     "gains.<channel>.<law>.gain_set": "one of the law's named gain sets (e.g. hb's paper)",
     **{path: rule.doc for path, rule in RULES.items()},
-    f"initial.<{'|'.join(SCENARIO_KEYS['initial'])}>": "the trim condition",
+    f"initial.<{'|'.join(PLANT_KEYS['initial'])}>": "the trim condition",
     f"reference.<channel>.steps.<i>.<{'|'.join(_STEP_KEYS)}>": "a command step of the scenario's profile",
     f"uncertainty.<{'|'.join(SCALAR_UNCERTAINTY)}>": "the uncertainty schedule's numbers",
 }
@@ -240,8 +239,8 @@ def _check_path(path: str, laws: dict, where: str):
                             f"{', '.join(sorted(k for k, g in cls.GAINS.items() if g.check != 'bool'))}")
         return cls.GAINS[gain]
     elif head == "initial" and len(parts) == 2:
-        if parts[1] not in SCENARIO_KEYS["initial"]:
-            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: {', '.join(SCENARIO_KEYS['initial'])}")
+        if parts[1] not in PLANT_KEYS["initial"]:
+            raise SpecError(f"{where}: unknown key '{parts[1]}'; allowed: {', '.join(PLANT_KEYS['initial'])}")
     elif head == "reference" and len(parts) == 5 and parts[2] == "steps":
         if parts[1] not in CHANNELS or not parts[3].isdigit() or parts[4] not in _STEP_KEYS:
             raise SpecError(f"{where}: allowed: reference.<{'|'.join(CHANNELS)}>.steps.<i>.<{'|'.join(_STEP_KEYS)}>")

@@ -1,7 +1,8 @@
 """The `plant` node: a thin ROS 2 shell over the plant's side of the loop (hfv_plant.loop).
 
-Takes its run from one scenario file (parameter ``scenario``, loaded as the simulator
-loads it; ``rate``, ``duration`` and ``uncertainty`` may override it; ``model_data`` and
+Takes its run from one scenario file (parameter ``scenario``: its plant's part, read by
+hfv_plant.scenario, the loader the simulator's plant part goes through; ``rate``, ``duration``
+and ``uncertainty`` may override it; ``model_data`` and
 ``uncertainty_coefficients`` change the truth model), starts from the scenario's trim and publishes /hfv/state (step k, stamp t_k = k/rate)
 each step, and /clock = t_k right after it on the steps where a tick of ``clock_rate`` (Hz
 of sim time; 0: every step) is due (state first: it is what the controllers wait for). Every
@@ -48,10 +49,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 
 from hfv_msgs.msg import AltitudeCommand, Event, State, VelocityCommand
-from hfv_control.run_parameters import declare_run
-from hfv_control.simulator import initial_condition, make_plant
 from hfv_plant.loop import FALLBACK_LAW, CommandGate, PlantLoop
 from hfv_plant.params import load_params
+from hfv_plant.run_parameters import declare_run
+from hfv_plant.scenario import initial_condition, make_plant
 from hfv_runtime import node_runtime as rt
 from hfv_runtime.contract import SENSED_FIELDS, STATE_X_FIELDS
 
@@ -92,7 +93,7 @@ class PlantNode(Node):
             ("mode", "lockstep"), ("rate_factor", 1.0), ("uncertainty", sc.uncertainty.enabled),
             ("clock_rate", 0.0), ("model_data", ""), ("uncertainty_coefficients", ""),
             ("autostart", True), ("expect_recorder", True), ("state_subscribers", 2), ("exit_when_done", True),
-            ("command_timeout", 0.0), ("on_fault", "stop"), ("command_deadline", 0.0))}
+            ("command_timeout", 0.0), ("on_fault", "stop"), ("command_deadline", 0.0), ("external_controllers", 0))}
         #: 'stop' | 'fallback' | 'restart': what a silent or dead controller does (run_graph --on-fault)
         self.on_fault = p["on_fault"]
         #: realtime watchdog: s of wall time without a command on a channel (the DDS deadline
@@ -151,9 +152,11 @@ class PlantNode(Node):
                                               qos, event_callbacks=self._watchdog_callbacks(ch))
                      for ch, msg_type in (("velocity", VelocityCommand), ("altitude", AltitudeCommand))]
         rec = 1 if p["expect_recorder"] else 0
-        #: readers each publisher must have again before the run ends (a restarted recorder)
-        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec), (self.pub_events, rec),
-                               (self.pub_clock, rec)]
+        #: readers each publisher must have again before the run ends (a restarted recorder); not
+        #: the state readers of controllers started outside run_graph (``external_controllers``,
+        #: run_graph --external): they may leave once they have the last state
+        self.readers_at_end = [(self.pub_state, int(p["state_subscribers"]) + rec - int(p["external_controllers"])),
+                               (self.pub_events, rec), (self.pub_clock, rec)]
         self.readiness = rt.Readiness(self)
         self.readiness.expect(self.pub_state, int(p["state_subscribers"]) + rec)
         self.readiness.expect(self.subs[0], 1)
