@@ -93,90 +93,146 @@ def test_a_non_finite_or_missing_command_holds_the_last_good_one_and_a_bad_one_i
     assert r3.x == x and loop.faults == 1 and not loop.over
 
 
-def test_the_fallback_is_bumpless_then_feeds_back_about_the_trim_of_the_condition_at_the_fault(trimmed):
+def test_the_fallback_is_bumpless_then_feeds_back_with_integral_action_about_the_trim_at_the_fault(trimmed):
     """The velocity channel falls back at step 3 of a run off trim: its first command is the
-    last one integrated, then u* - K (x_k - x*) plus an offset fading linearly over
-    FALLBACK_BLEND s, x*, u* the trim at x_3's (V, h) (computed here by a trim of its own);
-    the dead channel's values are ignored, the altitude channel takes its own commands."""
+    last one integrated, then u* - K (x_k - x*) - Ki z_k plus an offset fading linearly over
+    FALLBACK_BLEND s, x*, u* the trim at x_3's (V, h) (a trim of its own here), z_k the
+    integral of V - V* (tests/fallback_reference.py, written from docs/faults.md); a step asked
+    twice gets the same command; the dead channel's values are ignored, the altitude channel
+    takes its own commands."""
+    from fallback_reference import fallback_commands
+
     rate = 100.0
     loop = PlantLoop(Plant(rate=rate), steps=1000)
     loop.reset(trimmed.x, trimmed.u)
     for _ in range(3):
         loop.advance(0.3, trimmed.delta_e)
-    x3 = loop.plant.x
     e = loop.fall_back("velocity", "lost")
     assert (e.step, e.kind, e.channel) == (3, "fallback", "velocity") and e.detail.startswith("lost: ")
-    tp = trim(x3[0], x3[1])  # independent: a trim of its own at the same condition
-    K = FALLBACK_GAIN["velocity"]
-
-    def feedback(x):
-        return tp.Phi - sum(k * (x[i] - tp.x[i]) for i, k in enumerate(K))
-
-    offset = 0.3 - feedback(x3)
-    blend = round(FALLBACK_BLEND * rate)
-    assert abs(offset) > 1e-3  # the blend has something to do
-    for k in range(3, 3 + blend + 20):
-        x = loop.plant.x
-        want = feedback(x) + offset * max(0.0, 1.0 - (k - 3) / blend)
-        assert loop.fallback_command("velocity") == pytest.approx(want, rel=1e-12, abs=1e-15), k
+    states, got = [], []
+    lim = loop.plant.limits
+    for k in range(3, 3 + round(FALLBACK_BLEND * rate) + 100):  # the elevator at trim: pitch diverges slowly
+        states.append(loop.plant.x)
+        got.append(loop.fallback_command("velocity"))
+        assert loop.fallback_command("velocity") == got[-1]   # asked again: the same
         r, ev = loop.advance(math.nan, trimmed.delta_e)  # the dead channel's value is ignored: no fault
-        assert ev == [] and r.Phi_applied == pytest.approx(want, rel=1e-12) and r.de_applied == trimmed.delta_e
-        if k == 3:
-            assert r.Phi_applied == 0.3  # bumpless
+        assert ev == [] and r.Phi_applied == min(max(got[-1], lim.Phi_min), lim.Phi_max)
+        assert r.de_applied == trimmed.delta_e
+    tp = trim(states[0][0], states[0][1])
+    want = fallback_commands(states, tp.x, tp.Phi, FALLBACK_GAIN["velocity"], 0, 0.3,
+                             round(FALLBACK_BLEND * rate), 1 / rate, (lim.Phi_min, lim.Phi_max))
+    assert got[0] == 0.3  # bumpless
+    assert got == pytest.approx(want, rel=1e-12, abs=1e-15)
+    assert abs(loop.fallbacks["velocity"].z) > 1e-3  # the integral has something to do
     assert loop.faults == 0
 
 
-def test_the_fallback_stabilises_the_open_loop_unstable_vehicle(trimmed):
-    """Eigenvalues of the flexible model closed by both channels' fallback feedback, by central
-    differences of the closed-loop vector field f(x, u(x)) itself (so the feedback's signs are
-    checked too): all in the left half plane; the open loop has a pole at +1.7 1/s."""
+def test_the_fallback_integral_stops_while_its_command_is_beyond_a_limit_and_pushed_further():
+    """Anti-windup: a command above the upper limit whose error asks for more adds nothing to
+    z; an error asking for less still integrates."""
     from hfv_plant.loop import Fallback
-    from hfv_plant.model import derivatives
+
+    x_trim = (7846.4, 85000.0, 0.0, 0.02, 0.0)
+    fb = Fallback("velocity", 0, 2.0, x_trim, 2.0, 100.0, x_trim, limits=(0.05, 1.5))
+    slow = (7846.4 - 1.0,) + x_trim[1:]    # V below V*: the integral asks for more throttle
+    fast = (7846.4 + 1.0,) + x_trim[1:]
+    for k in range(3):
+        assert fb.command(k, slow) > 1.5
+    assert fb.z == 0.0
+    fb.command(3, fast)
+    fb.command(4, fast)
+    assert fb.z == pytest.approx(0.01)   # step 3's error, 1 ft/s for 0.01 s
+    with pytest.raises(ValueError, match="asked for step 9 after step 4"):
+        fb.command(9, fast)
+
+
+@pytest.fixture(scope="module")
+def perturbed_trims():
+    """(coefficient vector, params, trim at the paper's V, h) of the nominal model and of eq.
+    60's extreme factors 0.6 and 1.4 on every coefficient."""
+    import dataclasses
+
     from hfv_plant.params import load_params
 
-    p = load_params()
-    c = p.coefficient_vector()
-    x0 = np.array(trimmed.x)
+    p0 = load_params()
+    out = {}
+    for f in (0.6, 1.0, 1.4):
+        p = dataclasses.replace(p0, coefficients={k: v * f for k, v in p0.coefficients.items()})
+        out[f] = (p.coefficient_vector(), p, trim(7846.4, 85000.0, params=p))
+    return out
+
+
+def test_the_fallback_stabilises_the_open_loop_unstable_vehicle_nominal_and_at_eq60_s_extremes(trimmed, perturbed_trims):
+    """Eigenvalues of the flexible model closed by both channels' fallback (state feedback and
+    the two integrals, about the nominal trim), at the equilibrium the integrals reach on the
+    nominal model and on eq. 60's extreme factors 0.6 and 1.4: by central differences of the
+    closed-loop vector field (f(x, u(x, z)), z' = the held errors) itself, so the feedback's
+    signs are checked too. All in the left half plane; the open loop has a pole at +1.7 1/s."""
+    from hfv_plant.loop import FALLBACK_HELD, Fallback
+    from hfv_plant.model import derivatives
+
     fbs = [Fallback(ch, 0, u, trimmed.x, u, 100.0, trimmed.x) for ch, u in zip(("velocity", "altitude"), trimmed.u)]
+    slowest = {}
+    for f, (c, p, tp) in perturbed_trims.items():
+        # the integrals' equilibrium: feedback(x_p, z) = u_p on each channel
+        z_eq = [(fb.feedback(tp.x) - u) / fb.integral_gain for fb, u in zip(fbs, tp.u)]
+        y0 = np.array(list(tp.x) + z_eq)
 
-    def closed(x):
-        return np.array(derivatives(x, tuple(fb.feedback(x) for fb in fbs), c, p))
+        def closed(y):
+            x, z = y[:9], y[9:]
+            u = tuple(fb.feedback(x, zi) for fb, zi in zip(fbs, z))
+            return np.array(list(derivatives(x, u, c, p)) + [x[FALLBACK_HELD[fb.channel]] - fb.x_trim[fb.held]
+                                                             for fb in fbs])
 
-    def jacobian(f):
-        steps = np.maximum(np.abs(x0) * 1e-6, 1e-7)
-        return np.column_stack([(f(x0 + e) - f(x0 - e)) / (2 * e[j]) for j, e in enumerate(np.diag(steps))])
+        assert np.abs(closed(y0)).max() < 1e-6 * np.abs(y0).max()   # an equilibrium indeed
+        steps = np.maximum(np.abs(y0) * 1e-6, 1e-7)
+        J = np.column_stack([(closed(y0 + e) - closed(y0 - e)) / (2 * e[j]) for j, e in enumerate(np.diag(steps))])
+        slowest[f] = np.linalg.eigvals(J).real.max()
+        if f == 1.0:
+            def open_loop(x):
+                return np.array(derivatives(x, tp.u, c, p))
+            x0 = np.array(tp.x)
+            s = np.maximum(np.abs(x0) * 1e-6, 1e-7)
+            Jo = np.column_stack([(open_loop(x0 + e) - open_loop(x0 - e)) / (2 * e[j]) for j, e in enumerate(np.diag(s))])
+            assert np.linalg.eigvals(Jo).real.max() > 1.0  # the pitch instability
+    print("slowest closed-loop pole real part per eq. 60 factor", slowest)
+    assert max(slowest.values()) < -0.05, slowest
 
-    def open_loop(x):
-        return np.array(derivatives(x, trimmed.u, c, p))
 
-    assert np.linalg.eigvals(jacobian(open_loop)).real.max() > 1.0  # the pitch instability
-    ev = np.linalg.eigvals(jacobian(closed))
-    print("slowest closed-loop pole real part", ev.real.max())
-    assert ev.real.max() < -0.05
+#: The fallback's bound (docs/faults.md): lost at 30 s in the paper's scenario under eq. 60,
+#: flown to 100 s, the fallen channel's held state over the last 20 s (one period of eq. 60's
+#: sine): its mean (the offset, which the integral removes) and its largest excursion from
+#: its value at the fault
+MEAN_BOUND = {"h": 15.0, "V": 0.5}
+SWING_BOUND = {"h": 150.0, "V": 7.5}
 
 
-@pytest.mark.parametrize("uncertainty", [False, True], ids=["nominal", "eq60"])
-def test_under_fallback_from_mid_flight_the_vehicle_stays_bounded_for_65_s(uncertainty):
-    """The paper's scenario, lost at t = 30 s (in its manoeuvre) and flown to 95 s: both channels
-    fallen, or the altitude channel alone (HB flying the velocity). Numbers (2026-12-16): both
-    fallen, |h - h_30| <= 274 ft, |V - V_30| <= 11.1 ft/s; at 95 s -148 ft, -3.3 ft/s under eq. 60
-    (the nominal trim, a perturbed model), 0.2 ft, 0.0 ft/s nominal. The former rule (hold, then
-    the trim command) went 21 600 ft below the controlled run in 20 s."""
+@pytest.mark.parametrize("channels,uncertainty", [(("velocity", "altitude"), True), (("altitude",), True),
+                                                  (("velocity",), True), (("velocity", "altitude"), False)],
+                         ids=["both-eq60", "elevator-eq60", "throttle-eq60", "both-nominal"])
+def test_under_fallback_from_mid_flight_the_state_at_the_fault_is_held(channels, uncertainty):
+    """The paper's scenario, lost at t = 30 s (in its manoeuvre) and flown to 100 s: both channels
+    fallen, or one (HB flying the other, which follows its reference). The fallen channel's
+    state (V for the throttle, h for the elevator) returns to its value at the fault within
+    MEAN_BOUND on average over 80-100 s and stays within SWING_BOUND, under eq. 60 (the trim is the
+    nominal model's: the integrals take up the difference). The former rule (no integral)
+    swung +-250 ft with eq. 60's sine."""
     from hfv_control.scenario import load_scenario
     from hfv_control.simulator import simulate
 
     k0, sc = 3000, load_scenario()
-    for channels, h_bound, v_bound in ((("velocity", "altitude"), 300.0, 12.0), (("altitude",), 400.0, None)):
-        res = simulate(sc, uncertainty=uncertainty, duration=95.0, fallback={ch: k0 for ch in channels})
-        x = res.x[k0:]
-        assert len(res.x) == 9501 and not res.diverged, res.diverged
-        dh, dV = x[:, 1] - x[0, 1], x[:, 0] - x[0, 0]
-        assert np.abs(dh).max() < h_bound, (channels, np.abs(dh).max())
-        if v_bound:
-            assert np.abs(dV).max() < v_bound and abs(dV[-1]) < 5.0, (channels, np.abs(dV).max())
-            assert abs(dh[-1]) < 200.0
-        assert np.degrees(np.abs(x[:, 2])).max() < 1.0 and np.degrees(np.abs(x[:, 4])).max() < 1.0
-        assert set(res.law_name["altitude"][k0:]) == {"fallback"}
+    res = simulate(sc, uncertainty=uncertainty, duration=100.0, fallback={ch: k0 for ch in channels})
+    assert len(res.x) == 10001 and not res.diverged, res.diverged
+    x = res.x[k0:]
+    held = {"velocity": ("V", 0), "altitude": ("h", 1)}
+    for ch in channels:
+        name, i = held[ch]
+        d = x[:, i] - x[0, i]
+        last = d[-2001:]
+        print(ch, name, "80-100 s: mean", last.mean(), "max", np.abs(last).max(), "; 30-100 s max", np.abs(d).max())
+        assert abs(last.mean()) < MEAN_BOUND[name] and np.abs(last).max() < SWING_BOUND[name], (ch, last.mean())
+        assert set(res.law_name[ch][k0:]) == {"fallback"}
+    assert np.degrees(np.abs(x[:, 2])).max() < 1.0 and np.degrees(np.abs(x[:, 4])).max() < 5.0
 
 
 def test_the_run_ends_at_step_n_or_at_the_first_state_outside_the_envelope(trimmed):

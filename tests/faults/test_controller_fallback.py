@@ -1,7 +1,7 @@
 """SIGKILL of the altitude controller in the middle of a 40 s lockstep run with
 --on-fault fallback: the plant's watchdog finds the channel silent, the plant flies it by
-the loop's Fallback rule (hfv_plant.loop: feedback about the trim of the condition at the
-fault) to the end, and the run completes with every
+the loop's Fallback rule (hfv_plant.loop: feedback with integral action about the trim of
+the condition at the fault) to the end, and the run completes with every
 state recorded once, every step's altitude command once (the fallback's marked with law
 'fallback'), the fault and the fallback as events, exit status EXIT_FALLBACK (4)."""
 import pytest
@@ -31,7 +31,9 @@ def test_the_run_completes_with_the_fallback_status_and_says_so(fallen):
 
 
 def test_every_step_recorded_and_the_fallback_steps_marked(fallen):
-    from hfv_plant.loop import FALLBACK_BLEND, FALLBACK_GAIN, FALLBACK_LAW
+    from fallback_reference import fallback_commands
+    from hfv_plant.actuators import ActuatorLimits
+    from hfv_plant.loop import FALLBACK_BLEND, FALLBACK_GAIN, FALLBACK_HELD, FALLBACK_LAW
     from hfv_plant.trim import trim
     from hfv_runtime.contract import STATE_X_FIELDS
 
@@ -49,19 +51,15 @@ def test_every_step_recorded_and_the_fallback_steps_marked(fallen):
     elevator = msgs["/hfv/altitude/command"]
     assert {m.law for m in elevator[:k]} == {"hb"} and {m.law for m in elevator[k:]} == {FALLBACK_LAW}
     assert {m.law for m in msgs["/hfv/velocity/command"]} != {FALLBACK_LAW}  # the live channel flies on
-    # the rule, computed independently from the bag: feedback about the trim at x_k's V, h,
-    # bumpless from the last applied command, the offset fading over FALLBACK_BLEND s
+    # the rule, computed independently from the bag (tests/fallback_reference.py): feedback with
+    # integral action about the trim at x_k's V, h, bumpless from the last applied command
     tp = trim(states[k].velocity, states[k].altitude)
-    x = [[getattr(m, f) for f in STATE_X_FIELDS] for m in states]
-
-    def feedback(j):
-        return tp.delta_e - sum(g * (x[j][i] - tp.x[i]) for i, g in enumerate(FALLBACK_GAIN["altitude"]))
-
-    offset = elevator[k - 1].elevator - feedback(k)
-    blend = round(FALLBACK_BLEND * 100)
-    for j in range(k, STEPS):
-        want = feedback(j) + offset * max(0.0, 1.0 - (j - k) / blend)
-        assert elevator[j].elevator == pytest.approx(want, rel=1e-9, abs=1e-12), j
+    x = [[getattr(m, f) for f in STATE_X_FIELDS] for m in states[k:STEPS]]
+    lim = ActuatorLimits()
+    want = fallback_commands(x, tp.x, tp.delta_e, FALLBACK_GAIN["altitude"], FALLBACK_HELD["altitude"],
+                             elevator[k - 1].elevator, round(FALLBACK_BLEND * 100), 0.01,
+                             (lim.delta_e_min, lim.delta_e_max))
+    assert [m.elevator for m in elevator[k:]] == pytest.approx(want, rel=1e-9, abs=1e-12)
     for j in range(k + 1, STEPS + 1):  # what the plant integrated: the fallback's command (in the limits)
         assert states[j].elevator_applied == pytest.approx(elevator[j - 1].elevator, rel=1e-12)
     h = [m.altitude for m in states[k:]]

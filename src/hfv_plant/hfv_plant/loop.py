@@ -20,6 +20,7 @@ events, last step and verdict are the same by construction. No ROS here.
 """
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 from .plant import DivergenceError, Plant, StepResult
@@ -133,7 +134,10 @@ class PlantLoop:
         except TrimError as exc:  # no trim within the limits there: feed back about the state now
             x_trim, u = tuple(x[:2]) + (0.0, float(x[3]), 0.0), self.last_good[channel]
             note = f" (no trim at the fault: {exc}; about the state and the last command instead)"
-        fb = self.fallbacks[channel] = Fallback(channel, k, self.last_good[channel], x_trim, u, self.plant.rate, x)
+        lim = self.plant.limits
+        limits = (lim.Phi_min, lim.Phi_max) if channel == "velocity" else (lim.delta_e_min, lim.delta_e_max)
+        fb = self.fallbacks[channel] = Fallback(channel, k, self.last_good[channel], x_trim, u, self.plant.rate, x,
+                                                limits)
         return LoopEvent(k, "fallback", channel, f"{cause}: {fb.describe()}{note}")
 
     def _check_end(self, r: StepResult, events: list | None = None) -> None:
@@ -195,56 +199,97 @@ FALLBACK_LAW = "fallback"
 #: s of sim time over which the fallback's bumpless offset (its first command equals the last
 #: one the plant integrated) decays linearly to zero (Fallback)
 FALLBACK_BLEND = 2.0
-#: The fallback's feedback gains, u = u* - K (x - x*) over (V, h, gamma, theta, Q) per channel
-#: (units ft, rad, s): LQR on the rigid linearisation at the paper's trim (V 7846.4 ft/s,
-#: h 85 000 ft; state weights 1/(10 ft/s, 100 ft, 0.5 deg, 1 deg, 2 deg/s)^2, input weights
-#: 1/(0.1, 2 deg)^2), split so that each channel feeds back what it owns (throttle: V;
-#: elevator: h, gamma, theta, Q) and rounded. Closed-loop poles of the flexible linearisation
-#: with both channels fallen: slowest real part -0.11 1/s (tests/test_loop_rules.py).
-FALLBACK_GAIN = {"velocity": (8.6e-3, 0.0, 0.0, 0.0, 0.0),
-                 "altitude": (0.0, -2.9e-4, -6.7, -7.4, -3.7)}
+#: The fallback's gains per channel (units ft, rad, s): ``state`` K on (V, h, gamma, theta, Q)
+#: and ``integral`` Ki on the integral z of its held error (throttle: V - V*, elevator: h - h*),
+#: u = u* - K (x - x*) - Ki z. LQI: LQR of the rigid linearisation at the paper's trim (V 7846.4
+#: ft/s, h 85 000 ft) augmented with the two integrals, state weights 1/(3 ft/s, 50 ft, 0.5 deg,
+#: 1 deg, 2 deg/s)^2, integral weights 1/(30 ft, 400 ft s)^2, input weights 1/(0.1, 2 deg)^2;
+#: the gain matrix split so that each channel feeds back what it owns (throttle: V and its
+#: integral; elevator: h, gamma, theta, Q and its integral) and rounded. The closed-loop poles
+#: (flexible model, both channels fallen, nominal and eq. 60's extreme factors 0.6 and 1.4)
+#: and the flight they give: tests/test_loop_rules.py, docs/faults.md.
+FALLBACK_GAIN = {"velocity": {"state": (3.4e-2, 0.0, 0.0, 0.0, 0.0), "integral": 3.0e-3},
+                 "altitude": {"state": (0.0, -9.6e-4, -20.0, -6.8, -3.4), "integral": -7.9e-5}}
+#: the state (index in (V, h, ...)) whose error each channel's integral holds at zero
+FALLBACK_HELD = {"velocity": 0, "altitude": 1}
 
 
 class Fallback:
     """The safe command the plant applies on a channel whose controller died or went silent.
 
-    The rule: a stabilising state feedback about the trim of the condition at the fault,
-    u_k = u* - K (x_k - x*) + b_k, where x*, u* are the level-flight trim at the V, h of the
-    state then (hfv_plant.trim, computed once, by the caller: the condition the vehicle is in),
-    K = FALLBACK_GAIN[channel] (throttle: a velocity hold; elevator: an altitude hold through a
-    flight-path, pitch-attitude and pitch-rate damper), and b_k a bumpless offset, the last
-    command the plant integrated minus the feedback's first command, decaying linearly to zero
-    over FALLBACK_BLEND s. Why: the open-loop vehicle is unstable in pitch (a real pole at
-    +1.7 1/s at the paper's trim), so no fixed command (neither the last one nor the trim
-    one) keeps it flying; the trim input alone drifted 21 600 ft below the controlled run in
-    20 s. With the feedback the vehicle returns to level flight at the fault's V, h (a
-    small offset remains under eq. 60: the trim is the nominal model's). The other channel's
-    controller, alive, keeps closing its loop (the elevator's feedback alone leaves the
-    velocity free, the throttle's alone the pitch unstable: a channel falls back with its
-    partner alive, or both fall back). A pure function of the step and the state x_k, so
-    every caller (simulator, plant node, twice per step or once) gets the same command.
+    The rule: a stabilising state feedback with integral action about the trim of the condition
+    at the fault,
+
+        u_k = u* - K (x_k - x*) - Ki z_k + b_k,   z_k = dt * sum_{j=step0}^{k-1} (x_j - x*)[held],
+
+    where x*, u* are the level-flight trim at the V, h of the state then (hfv_plant.trim,
+    computed once, by the caller: the condition the vehicle is in, on the nominal model),
+    K, Ki = FALLBACK_GAIN[channel] (throttle: a velocity hold; elevator: an altitude hold
+    through a flight-path, pitch-attitude and pitch-rate damper), z the integral of the
+    held state's error (V for the throttle, h for the elevator) and b_k a bumpless offset, the
+    last command the plant integrated minus the first feedback command, decaying linearly to
+    zero over FALLBACK_BLEND s.
+
+    Why: the open-loop vehicle is unstable in pitch (a real pole at +1.7 1/s at the paper's
+    trim), so no fixed command keeps it flying; and the trim is the nominal model's, so without
+    the integral a perturbed plant (eq. 60) flies off the condition at the fault (on average
+    76 ft over eq. 60's last period with the elevator alone fallen). Anti-windup (conditional integration): a step whose command is beyond the
+    actuator limit ``limits`` adds nothing to z if its error would push it further out.
+
+    The command of step k is a function of the states x_step0..x_k alone, so every caller
+    (simulator, plant node; once or twice per step: a step asked again gets the same value)
+    gives the same command, and a test recomputes it from a bag. The other channel's
+    controller, alive, keeps closing its loop (the elevator's feedback alone leaves the velocity
+    free, the throttle's alone the pitch unstable: a channel falls back with its partner alive,
+    or both fall back).
     """
 
     def __init__(self, channel: str, step: int, last: float, trim_x, trim_command: float, rate: float,
-                 x, blend_s: float = FALLBACK_BLEND):
+                 x, limits: tuple = (-math.inf, math.inf), blend_s: float = FALLBACK_BLEND):
         self.channel, self.step0, self.last, self.trim = channel, step, float(last), float(trim_command)
         self.x_trim = tuple(float(v) for v in trim_x[:5])
-        self.gain = FALLBACK_GAIN[channel]
+        self.gain = FALLBACK_GAIN[channel]["state"]
+        self.integral_gain = FALLBACK_GAIN[channel]["integral"]
+        self.held = FALLBACK_HELD[channel]
+        self.limits = (float(limits[0]), float(limits[1]))
+        self.dt = 1.0 / rate
         self.blend_steps = max(1, int(round(blend_s * rate)))
+        #: z_k, and the step k, error and command it was last asked for (a step asked again)
+        self.z, self._at, self._error, self._u = 0.0, step - 1, 0.0, math.nan
         self.offset = self.last - self.feedback(x)
 
-    def feedback(self, x) -> float:
-        """u* - K (x - x*): the stabilising part of the command at state x."""
-        return self.trim - sum(k * (float(xi) - xt) for k, xi, xt in zip(self.gain, x, self.x_trim))
+    def feedback(self, x, z: float = 0.0) -> float:
+        """u* - K (x - x*) - Ki z: the stabilising part of the command at state x, integral z."""
+        return (self.trim - sum(k * (float(xi) - xt) for k, xi, xt in zip(self.gain, x, self.x_trim))
+                - self.integral_gain * z)
+
+    def _integrate(self) -> None:
+        """z_{k+1} from z_k, the error and the command of step k: skipped when that command
+        is beyond a limit and the error would drive it further out (anti-windup)."""
+        push = -self.integral_gain * self._error      # the sign of the change the error asks of u
+        lo, hi = self.limits
+        if not ((self._u > hi and push > 0) or (self._u < lo and push < 0)):
+            self.z += self._error * self.dt
 
     def command(self, step: int, x) -> float:
-        """The fallback command of ``step`` (>= the step the fallback began at) at state x_step."""
+        """The fallback command of ``step`` (the step after the last one asked, or the same) at x_step."""
+        if step == self._at:
+            return self._u
+        if step != self._at + 1:
+            raise ValueError(f"{self.channel} fallback: asked for step {step} after step {self._at} "
+                             "(its integral needs every step in order)")
+        if step > self.step0:
+            self._integrate()
         n = step - self.step0
         fade = 1.0 - n / self.blend_steps if n < self.blend_steps else 0.0
-        return self.feedback(x) + self.offset * fade
+        self._at, self._error = step, float(x[self.held]) - self.x_trim[self.held]
+        self._u = self.feedback(x, self.z) + self.offset * fade
+        return self._u
 
     def describe(self) -> str:
         V, h = self.x_trim[:2]
         return (f"{self.channel} fallback from step {self.step0}: state feedback K = {self.gain} on "
-                f"(V, h, gamma, theta, Q) about the trim at V = {V:.6g} ft/s, h = {h:.6g} ft (command "
-                f"{self.trim!r}), from the last command {self.last!r} bumplessly over {self.blend_steps} steps")
+                f"(V, h, gamma, theta, Q) and Ki = {self.integral_gain} on the integral of "
+                f"{('V', 'h')[self.held]} - {('V', 'h')[self.held]}* about the trim at V = {V:.6g} ft/s, "
+                f"h = {h:.6g} ft (command {self.trim!r}), from the last command {self.last!r} bumplessly "
+                f"over {self.blend_steps} steps")
