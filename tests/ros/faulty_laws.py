@@ -2,11 +2,14 @@
 
 ``nan_tbc`` (velocity) is the TBC law except that at step ``nan_step`` its command is NaN;
 ``kick_tbc`` the same with -kick at ``kick_step`` (under unlimited limits the plant diverges);
-written against ``self.xp`` like every law, so the batched engine flies it too.
+written against ``self.xp`` like every law, so the batched engine flies it too. ``raise_hb``
+(altitude) is HB whose step ``raise_step`` raises (once per process: scalar engines only).
 """
 import math
+import os
 
 from hfv_control.laws import Gain, register_law
+from hfv_control.laws.hb import HBAltitude
 from hfv_control.laws.tbc import TBCVelocity
 
 
@@ -29,3 +32,23 @@ class KickAtStepVelocity(TBCVelocity):
     def _step(self, s, r):
         value, diagnostics = super()._step(s, r)
         return self.xp.where(s.step == self.gains["kick_step"], -self.gains["kick"], value), diagnostics
+
+
+#: processes in which raise_hb has raised already (a controller re-created in the same process,
+#: --composed --on-fault restart, flies on: a crash that does not come back)
+_RAISED = set()
+
+
+@register_law
+class RaiseAtStepAltitude(HBAltitude):
+    """HB, except that its step ``raise_step`` raises, once per process: a controller whose law
+    crashes (a process of its own dies of it; in --composed mode the node is the one lost)."""
+
+    name = "raise_hb"
+    GAINS = dict(HBAltitude.GAINS, raise_step=Gain(30.0, "nonnegative", "step whose command raises"))
+
+    def _step(self, s, r):
+        if s.step == self.gains["raise_step"] and os.getpid() not in _RAISED:
+            _RAISED.add(os.getpid())
+            raise RuntimeError(f"raise_hb: the law crashed at step {s.step} (on purpose)")
+        return super()._step(s, r)

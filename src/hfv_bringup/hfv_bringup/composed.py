@@ -9,16 +9,63 @@ plant is done (or a signal), the other nodes finish (their data acknowledged) an
 destroyed, so their publishers are gone; the recorder then drains as in its own process
 (until no publisher is left and its queue is empty) and closes the bag. ``--no-recorder``
 (before --ros-args; run_graph --no-record) leaves the recorder out.
+
+A controller whose callback raises is what a dead controller process is in process mode
+(docs/faults.md). With the plant's ``on_fault`` 'stop' the exception ends the process (exit
+1, the traceback on stderr). With 'fallback' or 'restart' the controller node alone is lost:
+it is removed from the executor (it answers nothing more, so the plant's watchdog finds the
+channel silent as it would a dead process; destroyed at the end: lose_controller says why); 'fallback': the plant flies
+the channel by its fallback to the end; 'restart': a new controller node is created in its
+place with ``rejoin`` (controller_node), as run_graph restarts a process.
 """
 from __future__ import annotations
 
 import sys
 import traceback
 
+from rclpy.parameter import Parameter
+
 import rclpy
 from rclpy.signals import SignalHandlerOptions
 
 from hfv_runtime import node_runtime as rt
+from hfv_runtime.contract import LOST
+
+
+def raising_node(exc: BaseException, nodes: list):
+    """The node of ``nodes`` whose callback raised ``exc`` (the innermost of its methods on the
+    traceback), or None."""
+    found, tb = None, exc.__traceback__
+    while tb is not None:
+        owner = tb.tb_frame.f_locals.get("self")
+        if any(owner is n for n in nodes):
+            found = owner
+        tb = tb.tb_next
+    return found
+
+
+def lose_controller(executor, node, exc: BaseException, on_fault: str):
+    """A controller whose callback raised ``exc`` is lost: removed from the executor (the
+    caller destroys it at the end of the run); with 'restart', the controller created in its
+    place (rejoin), else None.
+
+    Not destroyed at once: rclpy finalises a node removed from the EventsExecutor later, and
+    the ROS graph then drops every endpoint of the node *name*, so the new controller's
+    command writer was named '_NODE_NAME_UNKNOWN_' and the plant's identity check rejected
+    its commands as foreign (seen, rclpy 7.1.6). Kept, the lost node answers nothing: its
+    writers are silent, which is what the plant's watchdog detects."""
+    name, cls = node.get_name(), type(node)
+    how = f"its callback raised {type(exc).__name__}: {exc}"
+    traceback.print_exception(exc)
+    print(f"{LOST} {name} {how}", flush=True)
+    executor.remove_node(node)
+    if on_fault != "restart":
+        return None
+    new = cls(parameter_overrides=[Parameter("rejoin", value=True),
+                                   Parameter("rejoin_detail", value=f"{name} {how}, restarted in the composed process")])
+    new.run_stop = node.run_stop
+    executor.add_node(new)
+    return new
 
 
 def main(args=None) -> int:
@@ -35,7 +82,7 @@ def main(args=None) -> int:
     rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
     stop = rt.Stop()
     rt.install_signal_handlers(stop)
-    recorder, others, code = None, [], 0
+    recorder, others, lost, code = None, [], [], 0
     try:
         executor = EventsExecutor()
         try:
@@ -49,8 +96,19 @@ def main(args=None) -> int:
             node.run_stop = stop
             executor.add_node(node)
         rt.freeze_startup_objects()
+        plant = others[-1]
         while not stop.requested:
-            executor.spin_once(timeout_sec=0.1)
+            try:
+                executor.spin_once(timeout_sec=0.1)
+            except Exception as exc:
+                node = raising_node(exc, others[1:3])
+                if node is None or plant.on_fault == "stop":
+                    raise
+                others.remove(node)
+                lost.append(node)
+                new = lose_controller(executor, node, exc, plant.on_fault)
+                if new is not None:
+                    others.insert(1, new)
         for node in others:
             node.finish()
         while others:
@@ -66,7 +124,7 @@ def main(args=None) -> int:
         traceback.print_exc()
         code = 1
     finally:
-        for node in others:
+        for node in others + lost:
             node.destroy_node()
         if recorder is not None:
             print(recorder.close(), flush=True)

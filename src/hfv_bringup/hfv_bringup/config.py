@@ -96,7 +96,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "safe command to the end (exit 4); 'restart' it: it rejoins bumplessly from the current state "
                         "and the last applied command (in lockstep at the step the plant waits for; in realtime the "
                         "plant bridges with the fallback meanwhile), and the run flies on. A dead recorder is always "
-                        "restarted into a continuation of the bag. Not with --composed (one process). Default: stop")
+                        "restarted into a continuation of the bag (process mode). With --composed (one process) a "
+                        "controller whose callback raises is the node lost: 'fallback' and 'restart' (the node "
+                        "re-created in the process) as above. Default: stop")
     p.add_argument("--restart-delay", type=float, default=0.0, metavar="S",
                    help="wait S s of wall time after a node's death before restarting it (a restarted recorder, "
                         "a controller with --on-fault restart; as ros2 launch's respawn_delay): a node that dies "
@@ -172,8 +174,6 @@ class RunConfig:
                              f"got {self.clock_rate:g}")
         self.composed = bool(args.composed)
         self.on_fault = args.on_fault
-        if self.on_fault != "stop" and self.composed:
-            raise GraphError(f"--on-fault {self.on_fault} needs process mode (--composed has one process)")
         self.restart_delay = float(args.restart_delay)
         if not (self.restart_delay >= 0 and math.isfinite(self.restart_delay)):
             raise GraphError(f"--restart-delay must be a number of seconds >= 0, got {args.restart_delay}")

@@ -31,7 +31,8 @@ import threading
 import time
 from pathlib import Path
 
-from hfv_runtime.contract import CHANNELS, DONE, EXIT_DEPARTED, EXIT_FALLBACK, FINISHED, FOXGLOVE_URL, PROGRESS, READY, START_WORD
+from hfv_runtime.contract import (CHANNELS, DONE, EXIT_DEPARTED, EXIT_FALLBACK, FINISHED, FOXGLOVE_URL, LOST, PROGRESS,
+                                  READY, START_WORD)
 
 from . import foxglove_live, scheduling
 from .config import NODES, RunConfig, build_parser, write_params_file
@@ -81,6 +82,8 @@ class Graph:
         self.fallen = []
         #: dead children to restart -> CLOCK_MONOTONIC time their death was seen (--restart-delay)
         self.dead_since = {}
+        #: --composed: controllers the composed process lost (HFV_LOST): (name, how, sim time)
+        self.lost = []
 
     def _on_line(self, child: Child, line: str):
         kind, _, rest = line.partition(" ")
@@ -101,6 +104,13 @@ class Graph:
             self.progress = json.loads(payload)
         elif kind == FOXGLOVE_URL:
             foxglove_live.announce(payload, "run_graph")
+        elif kind == LOST:
+            t = (self.progress or {}).get("sim_time", 0.0)
+            self.lost.append((name, payload, t))
+            print(f"run_graph: fault: node {name} died ({payload}) at t = {t:.2f} s in the composed process; "
+                  + ("it is re-created there" if self.config.on_fault == "restart" else
+                     "the plant flies its channel by its fallback once its watchdog finds it silent"),
+                  file=sys.stderr, flush=True)
         else:
             return
         self.wake.set()
@@ -335,6 +345,10 @@ def run(args: argparse.Namespace) -> int:
     for c, how, t in graph.replaced:
         print(f"run_graph: recovered: node {c.name} {how} at t = {t:.2f} s was restarted"
               + ("; the bag was continued" if c.name == "recorder" else " and rejoined"), file=sys.stderr)
+    if config.on_fault == "restart":
+        for name, how, t in graph.lost:
+            print(f"run_graph: recovered: node {name} ({how}) at t = {t:.2f} s was re-created in the composed "
+                  "process and rejoined", file=sys.stderr)
     for b in stats.get("bridged", []):
         print(f"run_graph: the plant's fallback bridged the {b['channel']} channel over steps {b['first']}..{b['last']} "
               "until its controller was heard again", file=sys.stderr)
@@ -380,7 +394,8 @@ def run(args: argparse.Namespace) -> int:
               + f" (t = {(graph.progress or {}).get('sim_time', 0.0):.2f} s)", file=sys.stderr)
     fellback = stats.get("fallback") or {}
     if fellback:
-        dead = "; ".join(f"node {c.name} {describe_exit(c)}" for c in graph.fallen) or "a silent controller"
+        dead = "; ".join([f"node {c.name} {describe_exit(c)}" for c in graph.fallen]
+                         + [f"node {name} ({how})" for name, how, _ in graph.lost]) or "a silent controller"
         print("run_graph: completed under fallback (exit 4): " + ", ".join(
             f"{ch} flown by the plant's fallback from step {fb['step']} for {fb['steps']} steps"
             for ch, fb in fellback.items()) + f", after {dead}", file=sys.stderr)

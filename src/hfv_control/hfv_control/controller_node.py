@@ -163,6 +163,9 @@ class ControllerNode(Node):
 
         #: this node's command writer's GID (hex), stamped in each command: the plant's identity check
         self.identity = ""
+        #: writers the graph attributes to this node's name before this node has one: a lost
+        #: predecessor's (a dead process's, or one --composed keeps), never this node's identity
+        self.not_mine = rt.publisher_gids(self, rt.TOPIC_COMMAND[ch], self.get_name())
         self.pub_command = self.create_publisher(COMMAND_TYPE[ch], rt.TOPIC_COMMAND[ch], rt.command_qos(deadline, reader=False))
         self.pub_events = self.create_publisher(Event, rt.TOPIC_EVENTS, rt.DATA_QOS)
         self.sub_state = self.create_subscription(State, rt.TOPIC_STATE, self._on_state, rt.LIVE_QOS, raw=True)
@@ -286,7 +289,8 @@ class ControllerNode(Node):
             setattr(msg, name, cmd.diagnostics[name])
         msg.compute_time = time.perf_counter() - t0
         if not self.identity:  # our own endpoint is in our graph view as soon as it exists
-            self.identity = min(rt.publisher_gids(self, rt.TOPIC_COMMAND[self.channel], self.get_name()), default="")
+            self.identity = min(rt.publisher_gids(self, rt.TOPIC_COMMAND[self.channel], self.get_name()) - self.not_mine,
+                                default="")
         msg.publisher_gid = self.identity
         self.pub_command.publish(msg)
         if out.switch is not None:

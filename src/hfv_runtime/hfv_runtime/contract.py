@@ -70,6 +70,9 @@ def command_deadline(rate: float, rate_factor: float) -> float:
 
 #: Lines a node prints on stdout for a supervisor (hfv_runtime.node_runtime.report)
 READY, DONE, FINISHED, PROGRESS = "HFV_READY", "HFV_DONE", "HFV_FINISHED", "HFV_PROGRESS"
+#: The composed process's line for a node it lost (``HFV_LOST <node> <how>``): what a dead
+#: child is to run_graph in process mode (hfv_bringup.composed)
+LOST = "HFV_LOST"
 #: The Foxglove bridge's line with the address it serves, and its default port
 FOXGLOVE_URL, FOXGLOVE_PORT = "HFV_FOXGLOVE", 8765
 #: What the plant waits for on stdin before its first step when autostart is off
