@@ -104,6 +104,44 @@ def test_stable_region_and_step_cost_claims():
     assert c2["ratios"] == {"velocity": 3.0, "altitude": 0.5} and c2["verdict"] == "holds only for velocity"
 
 
+def test_any_pair_of_laws_gives_the_same_statistics_under_its_own_names():
+    """The claims of a law renamed 'mine' against TBC are HB's, under the names of the pair."""
+    from hfv_campaign.claims import compare, table
+
+    rows = synthetic()
+    renamed = [dict(r, velocity_law="mine", altitude_law="mine") if r["velocity_law"] == "hb" else r for r in rows]
+    ours, theirs = claims(rows), claims(renamed, laws=("mine", "tbc"))
+    v, w = ours[0]["measures"]["RMS V error 50-100 s, ft/s"], theirs[0]["measures"]["RMS V error 50-100 s, ft/s"]
+    assert w["mine"] == v["hb"] and w["diff"]["mine_smaller"] == v["diff"]["hb_smaller"] == 1.0
+    assert w["p_wilcoxon"] == v["p_wilcoxon"] and theirs[0]["bounded"]["only_mine_bounded"] == 1
+    assert [c["verdict"] for c in theirs] == [c["verdict"] for c in ours]
+    text = table(theirs, "X", ("mine", "tbc"))
+    assert "| claim | measurement (MINE vs TBC) |" in text and "paired MINE−TBC median -0.5" in text
+    c = compare(renamed, "mine", "tbc", ["velocity_rms_uncertain"])
+    assert list(c) == ["all"] and c["all"]["measures"]["velocity_rms_uncertain"] == w
+
+
+def test_every_statistic_split_by_a_boolean_or_a_categorical_row_column():
+    """groups: all draws, the draws where a boolean column holds, one group per value of a
+    categorical one; compare() pairs within each group."""
+    from hfv_campaign.claims import compare, groups
+
+    rows = synthetic()
+    for r in rows:
+        r["flyable"] = r["sample"] < 6
+        r["family"] = "steps" if r["sample"] % 2 else "ramps"
+    assert list(groups(rows, "flyable")) == ["all", "flyable"]
+    assert list(groups(rows, "family")) == ["all", "ramps", "steps"]
+    assert list(groups(synthetic(), "flyable")) == ["all"]       # no such column: all draws only
+    c = compare(rows, "hb", "tbc", ["velocity_rms_uncertain"], split="flyable")
+    assert c["all"]["bounded"]["samples"] == 10 and c["flyable"]["bounded"]["samples"] == 6
+    flyable = c["flyable"]["measures"]["velocity_rms_uncertain"]
+    assert flyable["pairs"] == 6 and flyable["tbc"]["median"] == 3.5            # 1..6
+    assert flyable["p_wilcoxon"] == pytest.approx(2.0 / 2 ** 6)
+    f = compare(rows, "hb", "tbc", ["velocity_rms_uncertain"], split="family")
+    assert f["steps"]["bounded"]["samples"] == 5 and f["steps"]["measures"]["velocity_rms_uncertain"]["pairs"] == 4
+
+
 def test_two_rows_of_one_law_per_sample_are_refused():
     rows = synthetic() + [_row(0, "hb", velocity_rms_uncertain=1.0)]
     with pytest.raises(ValueError, match="one pair of laws per sample"):
@@ -122,6 +160,14 @@ def test_cli_bad_input_exit_2_and_a_table(tmp_path, capsys):
     assert "| C1 smaller tracking errors" in out and (tmp_path / "fig" / "claims_paired.png").stat().st_size > 0
     import json
     assert [c["claim"] for c in json.loads((tmp_path / "c.json").read_text())] == ["C1", "C4", "C5"]
+    rows = synthetic()
+    for r in rows:
+        r["flyable"] = r["sample"] < 6
+    (tmp_path / "split").mkdir()
+    assert main([str(written(tmp_path / "split", rows)), "--split", "flyable"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("| C1 smaller tracking errors") == 2 and "flyable: flyable draws only" in out
+    assert "of 6 (only HB" in out.split("flyable draws only")[1]
 
 
 def test_heldout_draws_are_disjoint_from_the_training_set():

@@ -1,9 +1,16 @@
-"""The paper's claims C1-C5 measured from campaign results (issue 13's claims table).
+"""Paired comparisons of two laws from campaign results, and the paper's claims C1-C5 as one
+use of them (issue 13's claims table).
+
+``compare(rows, law, baseline)``: any law against any other on the same draws (paired by
+``sample``; a law's rows are those that fly it on both channels), on one plant: per measure
+the medians, IQRs, paired differences and Wilcoxon test below, and the bounded fractions with
+the sign test; ``split`` by a row column when the rows have it (``groups``: all draws, and
+for a boolean column such as ``flyable`` the draws where it holds, for a categorical one such
+as ``family`` one group per value). The scorecard (hfv_campaign.scorecard) reports these.
 
 ``claims(heldout_rows, stability_rows, claim2)`` -> one dict per claim: its measurements,
-the verdict (holds / holds only when ... / does not hold) and why. HB and TBC are compared
-on the same draws (paired by ``sample``; a law's rows are those that fly it on both
-channels), on one plant:
+the verdict (holds / holds only when ... / does not hold) and why, for the pair ``LAWS``
+(HB, the paper's law, against TBC):
 
 * C1 smaller tracking errors under uncertainty: uncertain-phase RMS errors of V and h;
 * C4 smooth inputs: uncertain-phase total variation of Phi and delta_e;
@@ -17,8 +24,8 @@ channels), on one plant:
 * C2 one learned scalar is cheaper: the control-step cost ratio, conventional FWNN
   (W, c, b adapted) over HB, per channel (benchmarks/control_step.py).
 
-A comparison "HB smaller" is decided at ``ALPHA``: smaller (median difference < 0 and
-p < ALPHA), larger (> 0 and p < ALPHA), or not distinguishable.
+A comparison "HB smaller" (the first law's) is decided at ``ALPHA``: smaller (median
+difference < 0 and p < ALPHA), larger (> 0 and p < ALPHA), or not distinguishable.
 """
 from __future__ import annotations
 
@@ -29,6 +36,7 @@ import numpy as np
 from scipy import stats
 
 ALPHA = 0.01
+#: the claims table's pair: the paper's law, then the baseline it is claimed to beat
 LAWS = ("hb", "tbc")
 METRICS = {
     "C1": (("velocity_rms_uncertain", "RMS V error 50-100 s, ft/s"),
@@ -64,14 +72,30 @@ def law_rows(rows: list, law: str, plant: str = "flexible") -> dict:
     return out
 
 
+def groups(rows: list, by: str | None = None) -> dict:
+    """label -> the rows of a group: 'all' draws, and if the rows have a column ``by``: for a
+    boolean column the rows where it is true (label ``by``), for any other one group per value
+    (label the value). Without ``by``, or if no row has it: all draws only."""
+    out = {"all": rows}
+    if not by or not any(by in r for r in rows):
+        return out
+    values = [r.get(by) for r in rows]
+    if all(isinstance(v, bool) or v is None for v in values):
+        out[by] = [r for r in rows if r.get(by) is True]
+    else:
+        for v in sorted({v for v in values if v is not None}, key=str):
+            out[str(v)] = [r for r in rows if r.get(by) == v]
+    return out
+
+
 def _quartiles(x) -> dict:
     q1, med, q3 = np.percentile(x, [25, 50, 75]) if len(x) else (math.nan,) * 3
     return {"median": float(med), "iqr": [float(q1), float(q3)]}
 
 
-def bounded_comparison(a: dict, b: dict) -> dict:
-    """Fraction bounded of each law over the shared samples, the discordant samples and the
-    exact two-sided sign test on them (binomial, p = 1/2)."""
+def bounded_comparison(a: dict, b: dict, laws: tuple = LAWS) -> dict:
+    """Fraction bounded of each law (``a`` flies laws[0], ``b`` laws[1]) over the shared
+    samples, the discordant samples and the exact two-sided sign test on them (binomial, p = 1/2)."""
     shared = sorted(set(a) & set(b))
     fa = [bool(a[s]["bounded"]) for s in shared]
     fb = [bool(b[s]["bounded"]) for s in shared]
@@ -79,13 +103,14 @@ def bounded_comparison(a: dict, b: dict) -> dict:
     only_b = sum(y and not x for x, y in zip(fa, fb))
     n = only_a + only_b
     p = float(stats.binomtest(only_a, n, 0.5).pvalue) if n else 1.0
-    return {"samples": len(shared), "bounded": {LAWS[0]: float(np.mean(fa)) if fa else math.nan,
-                                                LAWS[1]: float(np.mean(fb)) if fb else math.nan},
-            "only_hb_bounded": only_a, "only_tbc_bounded": only_b, "p_sign": p}
+    return {"samples": len(shared), "bounded": {laws[0]: float(np.mean(fa)) if fa else math.nan,
+                                                laws[1]: float(np.mean(fb)) if fb else math.nan},
+            f"only_{laws[0]}_bounded": only_a, f"only_{laws[1]}_bounded": only_b, "p_sign": p}
 
 
-def paired(a: dict, b: dict, metric: str) -> dict:
-    """HB vs TBC on one metric over the samples both flew bounded (finite values)."""
+def paired(a: dict, b: dict, metric: str, laws: tuple = LAWS) -> dict:
+    """laws[0] (rows ``a``) vs laws[1] (``b``) on one metric over the samples both flew
+    bounded (finite values)."""
     shared = [s for s in sorted(set(a) & set(b)) if a[s]["bounded"] and b[s]["bounded"]
               and math.isfinite(a[s][metric]) and math.isfinite(b[s][metric])]
     x = np.array([a[s][metric] for s in shared], dtype=float)
@@ -99,53 +124,72 @@ def paired(a: dict, b: dict, metric: str) -> dict:
         outcome = "larger"
     else:
         outcome = "not distinguishable"
-    return {"metric": metric, "pairs": len(d), LAWS[0]: _quartiles(x), LAWS[1]: _quartiles(y),
-            "diff": {**_quartiles(d), "hb_smaller": float(np.mean(d < 0)) if len(d) else math.nan},
+    return {"metric": metric, "pairs": len(d), laws[0]: _quartiles(x), laws[1]: _quartiles(y),
+            "diff": {**_quartiles(d), f"{laws[0]}_smaller": float(np.mean(d < 0)) if len(d) else math.nan},
             "p_wilcoxon": p, "outcome": outcome}
 
 
-def _verdict(parts: list, labels: list) -> tuple:
+def compare(rows: list, law: str, baseline: str, metrics, plant: str = "flexible", split: str | None = None) -> dict:
+    """``law`` against ``baseline`` on the same draws, per group of ``groups(rows, split)``:
+    {group: {"bounded": bounded_comparison, "measures": {column: paired}}}; ``metrics`` the
+    row columns compared."""
+    laws = (law, baseline)
+    out = {}
+    for label, grp in groups(rows, split).items():
+        a, b = law_rows(grp, law, plant), law_rows(grp, baseline, plant)
+        out[label] = {"bounded": bounded_comparison(a, b, laws),
+                      "measures": {m: paired(a, b, m, laws) for m in metrics}}
+    return out
+
+
+def _name(law: str) -> str:
+    return law.upper()
+
+
+def _verdict(parts: list, labels: list, law: str = LAWS[0]) -> tuple:
     """(verdict, why) from the outcomes of a claim's metrics ('smaller' supports it)."""
     good = [lab for p, lab in zip(parts, labels) if p["outcome"] == "smaller"]
     if len(good) == len(parts):
-        return "holds", "HB smaller on every measure"
+        return "holds", f"{_name(law)} smaller on every measure"
     if not good:
         worse = [lab for p, lab in zip(parts, labels) if p["outcome"] == "larger"]
-        return "does not hold", ("HB larger: " + "; ".join(worse)) if worse else "no measure distinguishes the laws"
+        return "does not hold", (f"{_name(law)} larger: " + "; ".join(worse)) if worse else \
+            "no measure distinguishes the laws"
     return f"holds only for {', '.join(good)}", "the other measures: " + "; ".join(
         f"{lab} {p['outcome']}" for p, lab in zip(parts, labels) if p["outcome"] != "smaller")
 
 
-def paired_claim(rows: list, claim: str, plant: str = "flexible") -> dict:
-    a, b = law_rows(rows, LAWS[0], plant), law_rows(rows, LAWS[1], plant)
-    parts = [paired(a, b, m) for m, _ in METRICS[claim]]
+def paired_claim(rows: list, claim: str, plant: str = "flexible", laws: tuple = LAWS) -> dict:
+    a, b = law_rows(rows, laws[0], plant), law_rows(rows, laws[1], plant)
+    parts = [paired(a, b, m, laws) for m, _ in METRICS[claim]]
     labels = [lab for _, lab in METRICS[claim]]
-    verdict, why = _verdict(parts, labels)
+    verdict, why = _verdict(parts, labels, laws[0])
     out = {"claim": claim, "title": TITLES[claim], "measures": dict(zip(labels, parts)),
            "verdict": verdict, "why": why}
     if claim == "C1":
-        bc = bounded_comparison(a, b)
+        bc = bounded_comparison(a, b, laws)
+        only_a, only_b = bc[f"only_{laws[0]}_bounded"], bc[f"only_{laws[1]}_bounded"]
         out["bounded"] = bc
-        if bc["p_sign"] < ALPHA and bc["only_tbc_bounded"] > bc["only_hb_bounded"]:
+        if bc["p_sign"] < ALPHA and only_b > only_a:
             out["verdict"] = "does not hold"
-            out["why"] = f"HB departs more often; among the runs both keep bounded: {verdict} ({why})"
-        elif bc["p_sign"] < ALPHA and bc["only_hb_bounded"] > bc["only_tbc_bounded"]:
-            out["why"] += "; HB departs less often"
+            out["why"] = f"{_name(laws[0])} departs more often; among the runs both keep bounded: {verdict} ({why})"
+        elif bc["p_sign"] < ALPHA and only_a > only_b:
+            out["why"] += f"; {_name(laws[0])} departs less often"
     return out
 
 
-def stable_region(studies: dict) -> dict:
+def stable_region(studies: dict, laws: tuple = LAWS) -> dict:
     """C3 from stability-grid studies ({name: rows}): per study and plant, the fraction of each
     law's grid points that stay bounded."""
     cells = {}
     for name, rows in studies.items():
         for r in rows:
             law = r["velocity_law"] if r["velocity_law"] == r["altitude_law"] else None
-            if law in LAWS:
+            if law in laws:
                 cells.setdefault(f"{name}, {r['plant']}", {}).setdefault(law, []).append(bool(r["bounded"]))
     where = {k: {law: {"bounded": float(np.mean(v)), "points": len(v)} for law, v in d.items()}
-             for k, d in cells.items() if all(law in d for law in LAWS)}
-    larger = [k for k, d in where.items() if d[LAWS[0]]["bounded"] > d[LAWS[1]]["bounded"]]
+             for k, d in cells.items() if all(law in d for law in laws)}
+    larger = [k for k, d in where.items() if d[laws[0]]["bounded"] > d[laws[1]]["bounded"]]
     if where and len(larger) == len(where):
         verdict = "holds"
     elif larger:
@@ -153,7 +197,7 @@ def stable_region(studies: dict) -> dict:
     else:
         verdict = "does not hold"
     return {"claim": "C3", "title": TITLES["C3"], "grids": where, "verdict": verdict,
-            "why": "HB's bounded fraction of its gain grid against TBC's, per study and plant"}
+            "why": f"{_name(laws[0])}'s bounded fraction of its gain grid against {_name(laws[1])}'s, per study and plant"}
 
 
 def cheaper(claim2: dict) -> dict:
@@ -169,14 +213,14 @@ def cheaper(claim2: dict) -> dict:
 
 
 def claims(heldout: list, stability: dict | None = None, claim2: dict | None = None,
-           plant: str = "flexible") -> list:
-    """Every claim that the given results measure, in order C1-C5."""
-    out = [paired_claim(heldout, "C1", plant)]
+           plant: str = "flexible", laws: tuple = LAWS) -> list:
+    """Every claim that the given results measure, in order C1-C5 (C2 is HB's own)."""
+    out = [paired_claim(heldout, "C1", plant, laws)]
     if claim2:
         out.append(cheaper(claim2))
     if stability:
-        out.append(stable_region(stability))
-    out += [paired_claim(heldout, c, plant) for c in ("C4", "C5")]
+        out.append(stable_region(stability, laws))
+    out += [paired_claim(heldout, c, plant, laws) for c in ("C4", "C5")]
     return out
 
 
@@ -184,31 +228,39 @@ def _fmt(v: float) -> str:
     return f"{v:.3g}"
 
 
-def table(results: list, command: str) -> str:
+def measure_text(m: dict, laws: tuple = LAWS) -> str:
+    """One paired measure (``paired``) in words."""
+    (x, y), (A, B) = laws, map(_name, laws)
+    return (f"median {_fmt(m[x]['median'])} vs {_fmt(m[y]['median'])} (IQR {_fmt(m[x]['iqr'][0])}-"
+            f"{_fmt(m[x]['iqr'][1])} vs {_fmt(m[y]['iqr'][0])}-{_fmt(m[y]['iqr'][1])}), paired {A}−{B} median "
+            f"{_fmt(m['diff']['median'])}, {A} smaller in {m['diff'][f'{x}_smaller']:.0%} of {m['pairs']}, "
+            f"Wilcoxon p = {m['p_wilcoxon']:.2g}")
+
+
+def bounded_text(b: dict, laws: tuple = LAWS) -> str:
+    """One bounded comparison (``bounded_comparison``) in words."""
+    (x, y), (A, B) = laws, map(_name, laws)
+    return (f"bounded: {A} {b['bounded'][x]:.0%}, {B} {b['bounded'][y]:.0%} of {b['samples']} (only {A} "
+            f"{b[f'only_{x}_bounded']}, only {B} {b[f'only_{y}_bounded']}, sign test p = {b['p_sign']:.2g})")
+
+
+def table(results: list, command: str, laws: tuple = LAWS) -> str:
     """The claims table (Markdown): claim, measurement, verdict."""
-    lines = ["| claim | measurement (HB vs TBC) | verdict |", "|---|---|---|"]
+    (x, y), (A, B) = laws, map(_name, laws)
+    lines = [f"| claim | measurement ({A} vs {B}) | verdict |", "|---|---|---|"]
     for c in results:
         if "measures" in c:
-            cells = []
-            for label, m in c["measures"].items():
-                cells.append(f"{label}: median {_fmt(m['hb']['median'])} vs {_fmt(m['tbc']['median'])} "
-                             f"(IQR {_fmt(m['hb']['iqr'][0])}-{_fmt(m['hb']['iqr'][1])} vs "
-                             f"{_fmt(m['tbc']['iqr'][0])}-{_fmt(m['tbc']['iqr'][1])}), paired HB−TBC median "
-                             f"{_fmt(m['diff']['median'])}, HB smaller in {m['diff']['hb_smaller']:.0%} of "
-                             f"{m['pairs']}, Wilcoxon p = {m['p_wilcoxon']:.2g}")
+            cells = [f"{label}: {measure_text(m, laws)}" for label, m in c["measures"].items()]
             if "bounded" in c:
-                b = c["bounded"]
-                cells.append(f"bounded: HB {b['bounded']['hb']:.0%}, TBC {b['bounded']['tbc']:.0%} of "
-                             f"{b['samples']} (only HB {b['only_hb_bounded']}, only TBC {b['only_tbc_bounded']}, "
-                             f"sign test p = {b['p_sign']:.2g})")
+                cells.append(bounded_text(c["bounded"], laws))
             text = "; ".join(cells)
         elif c["claim"] == "C2":
             text = "; ".join(f"{ch}: HB {c['step_us'][ch]['hb']:.1f} µs, conventional "
                              f"{c['step_us'][ch]['conventional']:.1f} µs, ratio {r:.2f}"
                              for ch, r in c["ratios"].items())
         else:
-            text = "; ".join(f"{k}: bounded HB {d['hb']['bounded']:.0%} of {d['hb']['points']}, TBC "
-                             f"{d['tbc']['bounded']:.0%} of {d['tbc']['points']}" for k, d in c["grids"].items())
+            text = "; ".join(f"{k}: bounded {A} {d[x]['bounded']:.0%} of {d[x]['points']}, {B} "
+                             f"{d[y]['bounded']:.0%} of {d[y]['points']}" for k, d in c["grids"].items())
         lines.append(f"| {c['claim']} {c['title']} | {text} | **{c['verdict']}**: {c['why']} |")
     lines.append(f"\n`{command}`")
     return "\n".join(lines)

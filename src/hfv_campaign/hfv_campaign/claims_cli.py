@@ -1,5 +1,6 @@
-"""`python scripts/claims.py RESULTS_DIR [--stability DIR ...] [--claim2] [--json FILE] [--figures DIR]`:
-the claims table C1-C5 from a held-out campaign (hfv_campaign.claims)."""
+"""`python scripts/claims.py RESULTS_DIR [--stability DIR ...] [--claim2] [--json FILE] [--figures DIR]
+[--split COLUMN]`: the claims table C1-C5 from a held-out campaign (hfv_campaign.claims);
+``--split``: one table per group of draws (all, and per a boolean or categorical column)."""
 from __future__ import annotations
 
 import argparse
@@ -7,7 +8,7 @@ import json
 import sys
 from pathlib import Path
 
-from .claims import claims, read_rows, table
+from .claims import claims, groups, read_rows, table
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -18,6 +19,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--claim2", action="store_true", help="time the control steps (benchmarks/control_step.py, C2)")
     p.add_argument("--json", type=Path, metavar="FILE", help="also write every measurement as JSON")
     p.add_argument("--figures", type=Path, metavar="DIR", help="draw the paired differences (claims_paired.png)")
+    p.add_argument("--split", metavar="COLUMN",
+                   help="also a table per group of draws by this row column, if the rows have it: a boolean one "
+                        "(e.g. flyable) gives the draws where it holds, a categorical one (e.g. family) one per value")
     return p
 
 
@@ -36,6 +40,9 @@ def main(argv=None, claim2=None) -> int:
         return 2
     command = "python scripts/claims.py " + " ".join(argv if argv is not None else sys.argv[1:])
     print(table(results, command))
+    for label, grp in list(groups(rows, args.split).items())[1:]:
+        print(f"\n{args.split}: {label} draws only\n")
+        print(table(claims(grp, stab or None, None), command))
     if args.json:
         args.json.write_text(json.dumps(results, indent=1))
     if args.figures:
