@@ -31,15 +31,17 @@ def _scenario(tmp_path) -> Path:
     return path
 
 
-def _fly(tmp_path, on_fault: str, composed: bool):
+def _fly(tmp_path, on_fault: str, composed: bool, *extra: str):
     require_ros()
     env = dict(os.environ, HFV_LAW_MODULES="ros.faulty_laws",
                PYTHONPATH=os.pathsep.join([str(ROOT / "tests"), os.environ.get("PYTHONPATH", "")]))
     scenario = _scenario(tmp_path)
     proc = start_script("run_graph.py", "--scenario", str(scenario), "--duration", str(STEPS / 100),
                         "--bag", str(tmp_path / "bag"), "--on-fault", on_fault,
-                        *(["--composed"] if composed else []), env=env)
-    return scenario, wait_script(proc, 180), bag_messages(tmp_path / "bag")
+                        *(["--composed"] if composed else []), *extra, env=env)
+    run = wait_script(proc, 180)
+    assert (tmp_path / "bag" / "metadata.yaml").exists(), run.stderr
+    return scenario, run, bag_messages(tmp_path / "bag")
 
 
 @pytest.mark.parametrize("composed", [False, True], ids=["process", "composed"])
@@ -82,3 +84,4 @@ def test_a_crashed_controller_is_re_created_in_the_composed_process_and_rejoins(
     assert {m.law for m in elevator} == {"raise_hb"}
     # the new node stamps its own writer's GID, not the lost node's (which the graph still lists)
     assert elevator[CRASH].publisher_gid != elevator[CRASH - 1].publisher_gid
+

@@ -113,9 +113,12 @@ def law_summary(rows: list, law: str) -> dict:
         out["runs"][label] = len(mine)
         out["bounded"][label] = float(np.mean([r["bounded"] for r in mine])) if mine else math.nan
     ok = [r for r in law_rows(rows, law).values() if r["bounded"]]
-    out["median"] = {m: float(np.median([r[m] for r in ok if math.isfinite(r[m])])) if ok else math.nan
-                     for m in MEASURES}
+    out["median"] = {m: _median([r[m] for r in ok if math.isfinite(r[m])]) for m in MEASURES}
     return out
+
+
+def _median(values: list) -> float:
+    return float(np.median(values)) if values else math.nan
 
 
 def figure(rows: list, laws: list, path: Path, title: str) -> Path:
@@ -153,13 +156,14 @@ def score_suite(suite: str, laws: list, against: list, out: Path, report_dir: Pa
     every = list(dict.fromkeys(laws + against))
     spec = suite_spec(suite, every)
     where = out / suite
+    timing = SUITES[suite].timing_s
+    steps = {law: step_times(law, timing) for law in every}   # before the workers start: less load
     t0 = time.perf_counter()
     rows = run_campaign(spec, where, workers=workers, progress=progress).to_pylist()
     flown = time.perf_counter() - t0
-    timing = SUITES[suite].timing_s
     return {"study": SUITES[suite].study, "description": spec.description, "runs": len(rows),
             "samples": spec.samples, "campaign_s": flown, "timing_s": timing, "dir": str(where),
-            "laws": {law: {**law_summary(rows, law), "step": step_times(law, timing)} for law in every},
+            "laws": {law: {**law_summary(rows, law), "step": steps[law]} for law in every},
             "paired": {law: {base: compare(rows, law, base, list(MEASURES), split=SPLIT) for base in against
                              if base != law} for law in laws},
             "figure": figure(rows, every, report_dir / f"scorecard_{suite}.png", f"scorecard, suite {suite}").name}
