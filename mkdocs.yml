@@ -95,6 +95,7 @@ nav:
   - Results:
       - The verdict: verdict.md
       - The claims table: claims_table.md
+      - "Scorecard: the example law pid": scorecard/scorecard.md
       - The reproduction, one scenario: results/reproduction.md
       - Earlier campaign readings: results/campaign-readings.md
       - Open questions: questions.md

@@ -60,9 +60,6 @@ TOUR = {
                                                                       "--rerun altitude=hb"),
     "python scripts/campaign.py robustness --runs 20 --out runs/robustness":
         (RUN, "python scripts/campaign.py robustness --runs 1 --workers 1 --no-progress --out runs/robustness"),
-    # the scorecard comes with another branch: adjust it at merge
-    "python scripts/scorecard.py --law hb --suite quick --out runs/scorecard":
-        (RUN, "python scripts/scorecard.py --law hb --suite quick --out runs/scorecard", "scripts/scorecard.py"),
     # your own law: the example plug-in installed as its pyproject says (_example_installed)
     "python scripts/laws.py": (RUN, "python scripts/laws.py", None, _example_installed),
     "python scripts/pip.py install -e examples/hfv_example_laws":
@@ -72,6 +69,9 @@ TOUR = {
     "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph":
         (RUN, "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph --duration 2", None,
          _example_installed),
+    "python scripts/scorecard.py --law pid --suite quick --out runs/scorecard":
+        (RUN, "python scripts/scorecard.py --law pid --suite quick --out runs/scorecard --workers 1 --no-progress",
+         None, _example_installed),
 }
 
 

@@ -219,7 +219,7 @@ def _bounded(b: dict, law: str, base: str) -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="scorecard.py", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="scorecard.py", description=" ".join(__doc__.split("\n\n")[0].split()))
     p.add_argument("--law", required=True, help="the law(s) to score, comma-separated (each flies both channels)")
     p.add_argument("--against", default=",".join(DEFAULT_AGAINST),
                    help=f"the baselines, comma-separated (default {','.join(DEFAULT_AGAINST)})")
