@@ -15,15 +15,16 @@ from faults.harness import bag_messages
 from ros.graph_support import start_script, wait_script
 from ros.support import require_ros
 
-ROOT = Path(__file__).resolve().parents[2]
-PAPER = ROOT / "src" / "hfv_control" / "hfv_control" / "scenarios" / "paper.yaml"
+TESTS = Path(__file__).resolve().parents[1]
 CRASH = 300
 STEPS = 600
 BUMP_BOUND = 1e-12  # tests/test_switch.py: |u_first - u_last| <= 1e-12 max(1, |u_last|)
 
 
 def _scenario(tmp_path) -> Path:
-    data = yaml.safe_load(PAPER.read_text())
+    from hfv_plant.scenario import DEFAULT_SCENARIO   # the paper's scenario file
+
+    data = yaml.safe_load(DEFAULT_SCENARIO.read_text())
     data.update(laws={"velocity": "hb", "altitude": "raise_hb"},
                 gains={"altitude": {"raise_hb": {"raise_step": CRASH}}})
     path = tmp_path / "crash.yaml"
@@ -34,7 +35,7 @@ def _scenario(tmp_path) -> Path:
 def _fly(tmp_path, on_fault: str, composed: bool, *extra: str):
     require_ros()
     env = dict(os.environ, HFV_LAW_MODULES="ros.faulty_laws",
-               PYTHONPATH=os.pathsep.join([str(ROOT / "tests"), os.environ.get("PYTHONPATH", "")]))
+               PYTHONPATH=os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")]))
     scenario = _scenario(tmp_path)
     proc = start_script("run_graph.py", "--scenario", str(scenario), "--duration", str(STEPS / 100),
                         "--bag", str(tmp_path / "bag"), "--on-fault", on_fault,
