@@ -44,7 +44,12 @@ def test_unknown_law_is_rejected_with_the_reason_and_a_known_one_accepted():
 
         bad = set_law("nosuch")
         assert not bad.successful
-        assert bad.reason == f"unknown velocity law 'nosuch'; available: {', '.join(available_laws('velocity'))}"
+        # the node's own registry: the built-in laws and installed plug-ins, not the laws this
+        # test process may have registered for other tests
+        head = "unknown velocity law 'nosuch'; available: "
+        assert bad.reason.startswith(head), bad.reason
+        listed = bad.reason[len(head):].split(", ")
+        assert {"hb", "tbc"} <= set(listed) <= set(available_laws("velocity")), listed
         assert get_law() == "hb"
         good = set_law("tbc")
         assert good.successful
