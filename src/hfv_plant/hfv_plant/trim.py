@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -217,3 +218,78 @@ def trim(V: float, h: float, params: ModelParams | None = None, gamma: float = 0
     return TrimResult(V=float(V), h=float(h), gamma=float(gamma), alpha=a, delta_e=de, Phi=Phi,
                       eta1=e1, eta2=e2, residuals=tuple(float(r) for r in rel),
                       rigid=rigid, params=p)
+
+
+class ArrayTrim(NamedTuple):
+    """``trim_arrays``'s result, one entry per column: unknowns z = (alpha, delta_e, Phi, eta1,
+    eta2) as (5, B), the largest scaled residual (B,), whether it is below TOLERANCE (and
+    |alpha| <= 30 deg), and the last Jacobian d residual / dz (B, 5, 5)."""
+
+    z: np.ndarray
+    residual: np.ndarray
+    converged: np.ndarray
+    jacobian: np.ndarray
+
+
+def array_trim_state(z, V, h, gamma, Q=0.0) -> tuple:
+    """(x, u) of the trim unknowns z (5, B) at (V, h, gamma) with pitch rate Q."""
+    a, de, Phi, e1, e2 = z
+    zero = np.zeros_like(a)
+    return (V + zero, h + zero, gamma + zero, a + gamma, Q + zero, e1, zero, e2, zero), (Phi, de)
+
+
+def trim_residual(z, V, h, gamma, c, p: ModelParams, V_dot=0.0, gamma_dot=0.0) -> np.ndarray:
+    """The scaled residual (5, B) of ``trim_arrays``'s equations at the unknowns z (5, B)."""
+    from .model import ARRAY
+
+    x, u = array_trim_state(z, V, h, gamma, gamma_dot)
+    d = ARRAY.derivatives(x, u, c, p)
+    qS = ARRAY.dynamic_pressure(x[0], x[1], p) * p.S
+    one = np.ones_like(x[0])
+    scale = (p.g * one, p.g / x[0], qS * p.cbar / p.Iyy, max(p.omega1 ** 2, 1.0) * one,
+             max(p.omega2 ** 2, 1.0) * one)
+    target = (V_dot, gamma_dot, 0.0, 0.0, 0.0)
+    return np.stack([(d[i] - tg) / sc for i, tg, sc in zip(_EQS, target, scale)])
+
+
+#: forward-difference steps of trim_arrays' Jacobian, per unknown (rad, rad, 1, 1, 1)
+_TRIM_FD_STEPS = (1e-7, 1e-7, 1e-6, 1e-6, 1e-6)
+
+
+def trim_arrays(V, h, gamma, c, p: ModelParams, z0, V_dot=0.0, gamma_dot=0.0, iterations: int = 20) -> ArrayTrim:
+    """Trims of eqs. 1-7 for B conditions at once, each with its own coefficients ``c`` (27
+    rows of (B,) arrays or floats): Newton from ``z0`` (5, B) with a forward-difference
+    Jacobian on the array equations (model.ARRAY), no limits checked (the caller judges them).
+
+    Why beside ``trim``: the authority screen and the oracle bound trim hundreds of
+    conditions along a reference, each near a known solution (the nominal trim, the last
+    instant's), where a few vectorised Newton steps cost what one scipy ``root`` does.
+    ``V_dot``, ``gamma_dot``: the trim of an accelerating flight (V_dot, gamma_dot as given,
+    Q = gamma_dot so that alpha holds, Q_dot and the modal accelerations zero): the oracle's
+    feed-forward along a reference; 0 (the default) is the steady trim of ``trim``.
+    """
+    V = np.asarray(V, float)
+    z = np.array(z0, float) * np.ones_like(V)
+
+    def F(z):
+        return trim_residual(z, V, h, gamma, c, p, V_dot, gamma_dot)
+
+    J = np.tile(np.eye(5), (V.size, 1, 1))
+    with np.errstate(all="ignore"):
+        r = F(z)
+        for it in range(iterations + 1):
+            J = np.empty((V.size, 5, 5))
+            for j, step in enumerate(_TRIM_FD_STEPS):
+                dz = np.zeros_like(z)
+                dz[j] = step
+                J[:, :, j] = ((F(z + dz) - r) / step).T
+            if it == iterations or np.max(np.abs(r), initial=0.0) < 1e-13:
+                break
+            bad = ~(np.isfinite(J).all(axis=(1, 2)) & np.isfinite(r).all(axis=0))
+            J[bad] = np.eye(5)
+            step = np.linalg.solve(J, np.where(bad, 0.0, -r).T[..., None])[..., 0].T
+            z = np.where(bad, np.nan, z + step)
+            r = F(z)
+        res = np.max(np.abs(r), axis=0)
+    ok = np.isfinite(res) & (res < TOLERANCE) & (np.abs(z[0]) <= math.radians(30.0))
+    return ArrayTrim(z, res, ok, J)
