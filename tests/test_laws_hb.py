@@ -11,11 +11,13 @@ from scipy.integrate import solve_ivp
 from hfv_control.fwnn import FWNN
 from hfv_control.laws import (DIAGNOSTICS, ControlLaw, Gain, PlantState, ReferenceSample, available_laws,
                               make_law, register_law)
+from hfv_control.laws.base import Truth, law_class
 from hfv_control.laws.hb import H_RANGE, V_RANGE, HBAltitude
 from hfv_plant.model import derivatives
 from hfv_plant.params import load_params
 from hfv_plant.sensors import exact_measurement
 from hfv_plant.trim import trim
+from hfv_plant.uncertainty import Uncertainty
 
 P = load_params()
 DT = 0.01
@@ -44,7 +46,8 @@ def test_diagnostics_are_the_command_message_fields():
         fields = set(msg_fields(msg))
         assert set(DIAGNOSTICS[ch]) <= fields
         for name in available_laws(ch):
-            cmd = make_law(ch, name, DT).step(state(), ref())
+            oracle = {"truth": Truth(P, Uncertainty.off())} if law_class(ch, name).TRUTH else {}
+            cmd = make_law(ch, name, DT, **oracle).step(state(), ref())
             assert set(cmd.diagnostics) == set(DIAGNOSTICS[ch])
 
 

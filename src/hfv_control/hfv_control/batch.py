@@ -70,6 +70,7 @@ from hfv_plant.sensors import SENSORS, Measurement, Sensors, measurement, true_r
 from hfv_plant.uncertainty import GridFactors, Uncertainty
 
 from .laws import CHANNELS, PlantState, ReferenceSample, law_class
+from .laws.base import Truth
 from .reference import ReferenceGenerator
 from .scenario import Scenario
 from .scoring import new_signals, run_label, stamp_time, summarize
@@ -146,7 +147,9 @@ def _structure(channel: str, name: str, rate: float, limits, key: str, gains: di
     the run's gains, which validates them too (cached per distinct gain set)."""
     k = (channel, name, rate, limits, key)
     if k not in _STRUCTURES:
-        law = law_class(channel, name)(1.0 / rate, params=default_params(), limits=limits, **gains)
+        cls = law_class(channel, name)
+        truth = Truth(default_params(), Uncertainty.off()) if cls.needs_truth(gains) else None   # checks only
+        law = cls(1.0 / rate, params=default_params(), limits=limits, truth=truth, **gains)
         _STRUCTURES[k] = (tuple(sorted((g, v) for g, v in law.gains.items() if law.GAINS[g].structural)),
                           getattr(law, "_cross_held", None))
     return _STRUCTURES[k]
@@ -346,6 +349,7 @@ class _LawGroup:
     law: object
     sel: object
     gains: list
+    truths: list | None = None    # the plant's Truth per run, for an oracle law (laws.base.Truth)
 
     @property
     def key(self):
@@ -361,8 +365,10 @@ def _law_groups(runs: list, channel: str, dt: float, limits) -> list:
     out = []
     for (name, _), idx in groups.items():
         gains = [runs[j].gains[channel] for j in idx]
-        law = law_class(channel, name).batched(dt, gains, params=default_params(), limits=limits)
-        out.append(_LawGroup(law, _selection(np.array(idx), len(runs)), gains))
+        cls = law_class(channel, name)
+        truths = [Truth(runs[j].params, runs[j].uncertainty) for j in idx] if cls.needs_truth(gains[0]) else None
+        law = cls.batched(dt, gains, params=default_params(), limits=limits, truths=truths)
+        out.append(_LawGroup(law, _selection(np.array(idx), len(runs)), gains, truths))
     return out
 
 
@@ -378,7 +384,8 @@ def _take_law(group: _LawGroup, keep: np.ndarray, dt: float, limits) -> object:
     A per-run array attribute that is neither (a state not listed in STATE) would be lost: refused."""
     old = group.law
     gains = [g for g, k in zip(group.gains, keep) if k]
-    new = type(old).batched(dt, gains, params=default_params(), limits=limits)
+    truths = [t for t, k in zip(group.truths, keep) if k] if group.truths else None
+    new = type(old).batched(dt, gains, params=default_params(), limits=limits, truths=truths)
     for name in old.STATE:
         v = getattr(old, name)
         setattr(new, name, v[keep] if np.ndim(v) else v)   # a state still at its common initial value stays
@@ -388,7 +395,7 @@ def _take_law(group: _LawGroup, keep: np.ndarray, dt: float, limits) -> object:
             if not np.array_equal(v[..., keep], getattr(new, name, None), equal_nan=True):
                 raise RuntimeError(f"{old.channel} law '{old.name}': per-run array '{name}' is not in STATE; "
                                    "the batch cannot carry it over")
-    group.gains = gains
+    group.gains, group.truths = gains, truths
     return new
 
 

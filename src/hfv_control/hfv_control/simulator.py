@@ -28,8 +28,8 @@ from hfv_plant.sensors import SENSORS
 from hfv_plant.trim import trim
 
 from .channel import ChannelRunner, ChannelStep, Switch
-from .laws import CHANNELS, DIAGNOSTICS, PlantState, make_law
-from .laws.base import Command
+from .laws import CHANNELS, DIAGNOSTICS, PlantState, law_class, make_law
+from .laws.base import Command, Truth
 from .reference import ReferenceGenerator
 from .scenario import Scenario, Swap
 
@@ -85,11 +85,14 @@ def make_plant(scenario: Scenario, uncertainty: bool | None = None, plant_params
                  sensors=scenario.sensors)
 
 
-def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None):
-    """name -> a fresh law of ``channel`` with the scenario's gains (overridden by ``gains``)."""
+def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None, truth: Truth | None = None):
+    """name -> a fresh law of ``channel`` with the scenario's gains (overridden by ``gains``);
+    ``truth``: the plant's (laws.base.Truth), handed to the oracle laws only."""
     def make(name: str):
         g = dict(scenario.gains.get(channel, {}).get(name, {}))
         g.update((gains or {}).get(name, {}))
+        if law_class(channel, name).needs_truth(g):
+            g["truth"] = truth
         return make_law(channel, name, dt, params=default_params(), limits=scenario.limits, **g)
     return make
 
@@ -198,7 +201,8 @@ def simulate(scenario: Scenario, velocity_law: str | None = None, altitude_law: 
 
     plant = make_plant(scenario, unc_on, plant_params)
     x0, inputs_before = initial_condition(scenario, plant_params)
-    runners = {ch: ChannelRunner(ch, law_factory(scenario, ch, dt, (gains or {}).get(ch)), names[ch], n,
+    truth = Truth(plant.params, plant.uncertainty)
+    runners = {ch: ChannelRunner(ch, law_factory(scenario, ch, dt, (gains or {}).get(ch), truth), names[ch], n,
                                  [(s.t, s.law) for s in swaps if s.channel == ch], lambda: inputs_before)
                for ch in CHANNELS}
     refgen = ReferenceGenerator(scenario)

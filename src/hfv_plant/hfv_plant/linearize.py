@@ -56,6 +56,26 @@ def jacobians_fd(x: Sequence[float], u: Sequence[float], p: ModelParams, c=None)
     return A, B
 
 
+def jacobians_fd_arrays(x, u, c, p: ModelParams) -> tuple[np.ndarray, np.ndarray]:
+    """``jacobians_fd`` for B points at once (x: 9 rows of (B,) arrays, u: 2, c: 27 rows of
+    (B,) arrays or floats), on the array equations: A (B, 9, 9), B (B, 9, 2)."""
+    from .model import ARRAY
+
+    x = [np.asarray(v, float) for v in x]
+    u = [np.asarray(v, float) for v in u]
+    n = np.broadcast(*x, *u).shape[0] if np.ndim(x[0]) else 1
+    A = np.empty((n, N_STATES, N_STATES))
+    B = np.empty((n, N_STATES, 2))
+    for M, vec, steps, other, first in ((A, x, _FD_STEP_X, u, True), (B, u, _FD_STEP_U, x, False)):
+        for j, e in enumerate(steps):
+            hi = [v + e if i == j else v for i, v in enumerate(vec)]
+            lo = [v - e if i == j else v for i, v in enumerate(vec)]
+            fp = ARRAY.derivatives(hi, other, c, p) if first else ARRAY.derivatives(other, hi, c, p)
+            fm = ARRAY.derivatives(lo, other, c, p) if first else ARRAY.derivatives(other, lo, c, p)
+            M[:, :, j] = (np.stack(np.broadcast_arrays(*fp)) - np.stack(np.broadcast_arrays(*fm))).T / (2 * e)
+    return A, B
+
+
 def jacobians_analytic(x: Sequence[float], u: Sequence[float], p: ModelParams, c=None) -> tuple[np.ndarray, np.ndarray]:
     """A, B from hand-derived partials of T, D, L, M, N1, N2 (no differencing)."""
     c = p.coefficient_vector() if c is None else c

@@ -236,3 +236,25 @@ class Uncertainty:
     def coefficients_at(self, p: ModelParams, t: float) -> tuple:
         """Coefficient vector (UNCERTAIN_COEFFICIENTS order) in force at time ``t``."""
         return tuple(p.coefficients[n] * f for n, f in zip(UNCERTAIN_COEFFICIENTS, self.factors(t)))
+
+
+def coefficient_table(params: ModelParams, uncertainties: list):
+    """t -> the coefficient vectors in force for B schedules at once (27 rows of (B,) arrays,
+    UNCERTAIN_COEFFICIENTS order), ``sine_factor`` on a (27, B) table of each schedule's sines
+    (amplitude 0 where a schedule leaves a coefficient alone or is inactive): what an oracle
+    law (hfv_control.laws.base.Truth) evaluates; column j equals
+    ``uncertainties[j].coefficients_at(params, t)`` to rounding."""
+    n, B = len(UNCERTAIN_COEFFICIENTS), len(uncertainties)
+    a, w, ph = np.zeros((n, B)), np.zeros((n, B)), np.zeros((n, B))
+    for j, u in enumerate(uncertainties):
+        if u.active:
+            for name, aj, wj, pj in u.sines():
+                i = _INDEX[name]
+                a[i, j], w[i, j], ph[i, j] = aj, wj, pj
+    start = np.array([u.start for u in uncertainties])
+    ramp = np.array([u.ramp for u in uncertainties])
+    nominal = np.array(params.coefficient_vector())[:, None]
+
+    def at(t: float) -> tuple:
+        return tuple(nominal * sine_factor(t, start, a, w, ph, ramp))
+    return at

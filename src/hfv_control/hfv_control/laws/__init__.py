@@ -1,4 +1,4 @@
-"""Control laws: the shared interface and registry (base), HB (hb) and TBC (tbc).
+"""Control laws: the shared interface and registry (base), HB (hb), TBC (tbc) and the oracle bound (bound).
 
 Further law modules named in the environment variable HFV_LAW_MODULES (comma-separated
 importable module names) are imported here too, so every process of a graph (and the
@@ -9,7 +9,7 @@ import os
 
 from .base import (CHANNELS, DIAGNOSTICS, Command, ControlLaw, Gain, PlantState, ReferenceSample,
                    available_laws, law_class, make_law, register_law)
-from . import hb, tbc  # noqa: F401  (registers the laws)
+from . import bound, hb, tbc  # noqa: F401  (registers the laws)
 from .tuned import apply_tuned
 
 apply_tuned()   # the tuning protocol's winners become the defaults (laws/tuned_gains.yaml)

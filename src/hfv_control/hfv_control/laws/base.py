@@ -14,6 +14,12 @@ One law, two backends: a law's ``_configure``/``reset``/``_step`` are written ag
 math namespace ``self.xp`` (hfv_plant.backend), so ``ControlLaw.batched`` steps B runs at
 once with the very same code, its gains and states then (B,) arrays (hfv_control.batch).
 Checks between gains go in ``_validate`` (run on every run's scalar gains).
+
+The one door to the plant's truth: a law with ``TRUTH = True`` (an oracle: ``laws.bound``,
+``hb``/``tbc`` with ``model: true``) is built with ``truth=Truth(params, uncertainty)``, the
+plant's own model data and schedule (``batched``: one Truth per run), and evaluates the
+coefficients in force at t with ``Truth.coefficients`` (hfv_plant.uncertainty's one formula).
+``simulate`` and ``run_batch`` hand it over; every other law never sees it.
 """
 from __future__ import annotations
 
@@ -28,6 +34,7 @@ from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import ModelParams, load_params
 from hfv_plant.sensors import Measurement
+from hfv_plant.uncertainty import Uncertainty, coefficient_table
 
 CHANNELS = ("velocity", "altitude")
 
@@ -96,6 +103,26 @@ class ReferenceSample(NamedTuple):
     h_ddot: float
     h_dddot: float
     h_ddddot: float
+
+
+class Truth(NamedTuple):
+    """What an oracle law knows of the plant: its model data and its uncertainty schedule."""
+
+    params: ModelParams
+    uncertainty: Uncertainty
+
+
+class TruthTable:
+    """The coefficients in force at t for a list of Truths sharing one ModelParams (a batch's
+    runs; one Truth for a scalar law): 27 rows of (B,) arrays (``coefficient_table``)."""
+
+    def __init__(self, truths: list):
+        self.params = truths[0].params
+        self.truths = list(truths)
+        self._at = coefficient_table(self.params, [t.uncertainty for t in truths])
+
+    def coefficients(self, t: float) -> tuple:
+        return self._at(t)
 
 
 class Command(NamedTuple):
@@ -167,10 +194,14 @@ class ControlLaw(ABC):
     STATE: ClassVar[tuple] = ()
     #: the math namespace of the law's equations (``batched`` laws: hfv_plant.backend.NUMPY)
     xp = SCALAR
+    #: an oracle: built with the plant's Truth (module docstring)
+    TRUTH: ClassVar[bool] = False
 
     def __init__(self, dt: float, params: ModelParams | None = None,
-                 limits: ActuatorLimits | None = None, gain_set: str | None = None, **gains):
+                 limits: ActuatorLimits | None = None, gain_set: str | None = None, truth: Truth | None = None,
+                 **gains):
         label = f"{self.channel} law '{self.name}'"
+        self.truth = self._truth_table(label, [truth] if truth is not None else None, gains)
         if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (math.isfinite(dt) and dt > 0):
             raise ValueError(f"{label}: dt must be a positive number of seconds, got {dt!r}")
         self.dt = float(dt)
@@ -193,9 +224,23 @@ class ControlLaw(ABC):
         self._configure()
         self.reset()
 
+    def _truth_table(self, label: str, truths: list | None, gains: dict):
+        """The Truth of an oracle law as a TruthTable (None for the others); refused when missing."""
+        if not self.needs_truth(gains):
+            return None
+        if not truths or any(t is None for t in truths):
+            raise ValueError(f"{label} knows the plant's true model: build it with truth=Truth(params, "
+                             "uncertainty) (simulate and run_batch do)")
+        return TruthTable(truths)
+
+    @classmethod
+    def needs_truth(cls, gains: dict) -> bool:
+        """Whether a law with these gains is an oracle (``TRUTH``; a law may decide by a gain)."""
+        return cls.TRUTH
+
     @classmethod
     def batched(cls, dt: float, gains_per_run: list, params: ModelParams | None = None,
-                limits: ActuatorLimits | None = None) -> "ControlLaw":
+                limits: ActuatorLimits | None = None, truths: list | None = None) -> "ControlLaw":
         """One law stepping len(gains_per_run) runs at once: each run's gains (a dict, may hold
         ``gain_set``) are validated as a scalar law's would be (same errors), then its numeric
         gains become (B,) arrays; structural gains (bool, integer, choice) must be the same
@@ -204,14 +249,15 @@ class ControlLaw(ABC):
             raise ValueError(f"{cls.channel} law '{cls.name}': a batch needs at least one run")
         built = {}
         scalars = []
-        for g in gains_per_run:
+        for i, g in enumerate(gains_per_run):
             key = repr(sorted(g.items()))
             if key not in built:
-                built[key] = cls(dt, params=params, limits=limits, **g)
+                built[key] = cls(dt, params=params, limits=limits, truth=truths[i] if truths else None, **g)
             scalars.append(built[key])
         law = cls.__new__(cls)
         first = scalars[0]
         law.dt, law.params, law.limits, law.gain_set, law.xp = first.dt, first.params, first.limits, None, NUMPY
+        law.truth = first._truth_table(f"{cls.channel} law '{cls.name}'", truths, gains_per_run[0])
         law.gains = {}
         for name, gain in cls.GAINS.items():
             values = [s.gains[name] for s in scalars]
