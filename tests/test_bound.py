@@ -97,3 +97,15 @@ def test_simulate_and_run_batch_give_the_same_rows():
         scale = np.maximum(np.abs(res.x).max(axis=0), 1e-3)
         assert np.all(np.abs(np.array(row["final_state"]) - res.x[-1]) <= 1e-9 * scale)
         assert row["departure"] is None and not res.diverged
+
+
+def test_a_runs_row_does_not_depend_on_its_batch_companions():
+    """Bit for bit: a campaign's chunking decides which draws share a batch."""
+    def draw(seed):
+        rng = np.random.default_rng(seed)
+        over = tuple((n, float(rng.uniform(0, 0.4)), float(rng.uniform(0.1, 1.0)), float(rng.uniform(0, 6.28)))
+                     for n in UNCERTAIN_COEFFICIENTS)
+        return dataclasses.replace(SC, uncertainty=UncertaintySettings(True, 1.0, 0.4, 0.3, 0.0, 0.5, (), over))
+    alone = run_batch([RunSpec(draw(1), "bound", "bound", duration=3.0)])[0]
+    shared = run_batch([RunSpec(draw(s), "bound", "bound", duration=3.0) for s in (1, 2, 3)])[0]
+    assert alone["final_state"] == shared["final_state"] and alone["altitude"] == shared["altitude"]

@@ -58,7 +58,7 @@ def _rows(path) -> list:
     ({"vary": {"uncertainty.amplitude": {"uniform": [0.3, 0.1]}}}, "uniform: min 0.3 > max 0.1"),
     ({"vary": {"initial.mach": 6.0}}, "unknown key 'mach'; allowed: velocity, altitude, flight_path_deg"),
     ({"plants": ["wooden"]}, "plants must be a non-empty list of flexible, rigid"),
-    ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: hb, tbc"),
+    ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: bound, hb, tbc"),
     ({"vary": {"gains.*.hb.N": {"grid": [2, 1]}}}, "gains.*.hb.N: law 'hb': gain 'N' must be an integer >= 2, got 1"),
     ({"vary": {"gains.velocity.hb.N": 2.5}}, "velocity law 'hb': gain 'N' must be an integer >= 2, got 2.5"),
     ({"vary": {"gains.*.hb.centres": {"grid": ["lattice", "hex"]}}},
@@ -324,3 +324,27 @@ def test_local_workers_keep_the_adaptive_allocator_one_thread_and_the_engine_imp
         client.close()
         cluster.close()
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ      # not left in this process's environment either
+
+
+def test_every_row_says_what_its_draw_allows():
+    """The bound and the screen of each draw on every row (REFERENCE_COLUMNS), the same for the
+    law pairs that fly one draw; every coefficient x 0.4 from 1 s needs delta_e beyond +20 deg:
+    beyond authority from the first instant after the onset."""
+    from hfv_campaign.engine import REFERENCE_COLUMNS
+
+    spec = parse_spec({**TINY, "duration": 2.0, "samples": 2}, "t")
+    runs = list(expand(spec))
+    rows = run_rows(spec, runs)
+    for row in rows:
+        assert set(REFERENCE_COLUMNS) <= set(row)
+        assert row["flyable"] is True and row["bound_reason"] == "" and math.isnan(row["bound_departure_time"])
+        assert row["bound_altitude_rms_nominal"] < 1.0 and row["screen_elevator_high_margin_deg"] > 0
+    by_sample = {}
+    for row in rows:
+        by_sample.setdefault(row["sample"], []).append({c: row[c] for c in REFERENCE_COLUMNS})
+    assert all(a == b for a, b in by_sample.values())
+    weak = {"uncertainty.start": 1.0, "uncertainty.ramp": 0.0, "uncertainty.amplitude": 0.6,
+            "uncertainty.frequency": 0.0, "uncertainty.phase": -1.5707963267948966}
+    beyond = parse_spec({**TINY, "duration": 2.0, "samples": 1, "uncertainty_mode": "common", "vary": weak}, "t")
+    row = run_rows(beyond, list(expand(beyond))[:1])[0]
+    assert row["screen_beyond_t"] == 1.5 and row["screen_elevator_high_margin_deg"] < 0

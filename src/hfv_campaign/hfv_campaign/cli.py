@@ -51,7 +51,8 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
 
     from hfv_tools.score import score_bag
 
-    from .engine import TIMING_COLUMNS, TRACE_COLUMNS, row_from_score, step_cost_us, trace_chattering
+    from .engine import (TIMING_COLUMNS, TRACE_COLUMNS, reference_columns, row_from_score, step_cost_us,
+                         trace_chattering)
     from .runner import RESULTS, load_manifest
 
     spec, _ = load_manifest(out)
@@ -69,6 +70,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     res = fly(spec, run, bag)
     row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
                          trace_chattering(res))
+    row.update(reference_columns(spec, [run])[0])
     # a batched row has no trace columns (NaN): the rerun's own are printed, not compared
     diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))
             and not (k in TRACE_COLUMNS and math.isnan(stored[k]))]
@@ -111,6 +113,8 @@ def main(argv=None) -> int:
         spec = load_spec(args.spec)
         if args.runs:
             spec = rescaled(spec, args.runs)
+        from .families import resolve
+        spec = resolve(spec, Path(args.out))   # keep: flyable: the kept draws, chosen once
         from .runner import Interrupted, planned_workers, prepare, run_campaign
         engine = args.engine or spec.engine
         prepare(spec, Path(args.out), args.chunk or default_chunk(

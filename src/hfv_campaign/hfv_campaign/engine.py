@@ -11,6 +11,13 @@ differently from libm's in the last bit; tests/test_campaign.py), wall time asid
 row's wall time is its batch's divided by its runs. The score is hfv_control.scoring's, the
 numbers score_bag gives on the run's bag, so ``--rerun`` with ``--bag`` checks the row against
 the bag it writes. A run that raises is a row with its reason, never an exception out of here.
+
+Every row also says what its draw allows (``reference_columns``, docs/campaigns.md): the
+oracle bound (hfv_control.laws.bound) flown on the run's draw (its plant, uncertainty,
+initial condition and reference: the law pair and gains aside), batched, once per distinct
+draw of the chunk, gives ``flyable`` and the bound's own scores; the authority screen
+(hfv_control.authority) gives the smallest margins to the actuator limits and the first
+instant beyond authority.
 """
 from __future__ import annotations
 
@@ -23,8 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
+from hfv_control import authority
 from hfv_control.batch import RunSpec, run_batch
-from hfv_control.simulator import simulate
+from hfv_control.simulator import default_params, simulate
 from hfv_control.scoring import chattering, score_result, stamp_time
 from hfv_tools.sim_bag import write_bag
 
@@ -43,6 +51,13 @@ SCORE_COLUMNS = (
 TRACE_COLUMNS = ("elevator_hf_rms_nominal", "elevator_hf_rms_uncertain")
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time
 TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
+#: the oracle bound's law (both channels) and its columns on every row: whether it keeps the
+#: draw bounded to the end, when and why it departs, its RMS errors per phase
+BOUND_LAW = "bound"
+BOUND_COLUMNS = ("flyable", "bound_departure_time", "bound_reason", "bound_velocity_rms_nominal",
+                 "bound_velocity_rms_uncertain", "bound_altitude_rms_nominal", "bound_altitude_rms_uncertain")
+#: every column ``reference_columns`` adds (the bound's, then the screen's)
+REFERENCE_COLUMNS = BOUND_COLUMNS + authority.COLUMNS
 #: engines of run_rows, the default first, and the largest default chunk (runs per task) of
 #: each: a batch pays numpy's per-call overhead once per step for all its runs, so it wants
 #: thousands (the robustness study's runs per CPU second at 500 / 1000 / 2000 runs per chunk:
@@ -136,6 +151,7 @@ def score_chattering(score: dict, dt: float) -> dict:
 def base_row(run: dict) -> dict:
     return {"run_id": run["run_id"], "sample": run["sample"], "seed": run["seed"],
             "velocity_law": run["velocity_law"], "altitude_law": run["altitude_law"], "plant": run["plant"],
+            "family": run["family"],
             **run["params"]}
 
 
@@ -200,9 +216,69 @@ def _batch_rows(spec: Spec, runs: list) -> list:
     return rows
 
 
-def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0]) -> list:
-    """The engine interface: a chunk of runs -> their rows, in order (see the module docstring)."""
+def draw_key(run: dict) -> str:
+    """What the bound and the screen see of a run: its plant and every parameter but the gains."""
+    return repr((run["plant"], sorted((k, v) for k, v in run["params"].items() if not k.startswith("gains."))))
+
+
+def _bound_columns(res: dict | None, reason: str = "") -> dict:
+    if res is None:
+        return {"flyable": False, "bound_departure_time": math.nan, "bound_reason": reason,
+                **{c: math.nan for c in BOUND_COLUMNS[3:]}}
+    dep = res["departure"]
+    ok = res["bounded"]["ok"] and dep is None
+    why = dep["reason"] if dep else ("" if ok else res["bounded"]["reason"])
+    m = _AT.search(why) if not ok else None
+    out = {"flyable": bool(ok), "bound_reason": why,
+           "bound_departure_time": dep["t"] if dep else float(m.group(1)) if m else math.nan}
+    for ch in ("velocity", "altitude"):
+        for phase in ("nominal", "uncertain"):
+            out[f"bound_{ch}_rms_{phase}"] = _num(res[ch]["rms_error"][phase])
+    return out
+
+
+def reference_columns(spec: Spec, runs: list) -> list:
+    """REFERENCE_COLUMNS of each run (dicts, in order): the bound and the screen of its draw,
+    each draw computed once (the bound's runs in one batch; a draw whose bound cannot start
+    is not flyable, with the reason)."""
+    keys = [draw_key(r) for r in runs]
+    first = {}
+    for k, run in zip(keys, runs):
+        first.setdefault(k, run)
+    scen = {k: scenario_of(spec, run) for k, run in first.items()}
+    specs = [RunSpec(scen[k], BOUND_LAW, BOUND_LAW, plant_params=plant_of(first[k])) for k in first]
+    # a lone draw flies beside a twin: in a batch of one the score's sums over time run on a
+    # contiguous column (numpy's pairwise order), in any wider batch row by row, and the last bit
+    # of a draw's columns would depend on how a campaign was cut into chunks
+    twin = specs[:1] if len(specs) == 1 else []
+    try:
+        flown = dict(zip(first, (_bound_columns(res) for res in run_batch(specs + twin))))
+    except Exception:   # one by one: the draw that cannot start says why
+        flown = {}
+        for k, rs in zip(first, specs):
+            try:
+                flown[k] = _bound_columns(run_batch([rs])[0])
+            except Exception as exc:
+                flown[k] = _bound_columns(None, f"error: {type(exc).__name__}: {exc}")
+    cols = {}
+    for k, run in first.items():
+        sc = scen[k]
+        try:
+            screened = authority.screen(sc, sc.uncertainty.make(), plant_of(run) or default_params()).columns()
+        except Exception:
+            screened = {c: math.nan for c in authority.COLUMNS}
+        cols[k] = {**flown[k], **screened}
+    return [dict(cols[k]) for k in keys]
+
+
+def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0], references: bool = True) -> list:
+    """The engine interface: a chunk of runs -> their rows, in order (see the module docstring);
+    ``references``: with the bound's and the screen's columns (REFERENCE_COLUMNS)."""
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     rows = _batch_rows(spec, runs) if engine == "batch" else [None] * len(runs)
-    return [row if row is not None else run_row(spec, run) for row, run in zip(rows, runs)]
+    rows = [row if row is not None else run_row(spec, run) for row, run in zip(rows, runs)]
+    if references:
+        for row, extra in zip(rows, reference_columns(spec, runs)):
+            row.update(extra)
+    return rows

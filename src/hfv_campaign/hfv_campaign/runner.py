@@ -25,7 +25,7 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .engine import ENGINES, SCORE_COLUMNS, default_chunk, failed_row, run_rows
+from .engine import BOUND_COLUMNS, ENGINES, REFERENCE_COLUMNS, SCORE_COLUMNS, default_chunk, failed_row, run_rows
 from .spec import Spec, SpecError, expand, parse_spec
 
 MANIFEST = "campaign.json"
@@ -41,11 +41,14 @@ def schema(spec: Spec, runs: list | None = None) -> pa.Schema:
         for path, value in run["params"].items():
             paths.setdefault(path, value)
     fields = [("run_id", pa.int64()), ("sample", pa.int64()), ("seed", pa.int64()),
-              ("velocity_law", pa.string()), ("altitude_law", pa.string()), ("plant", pa.string())]
+              ("velocity_law", pa.string()), ("altitude_law", pa.string()), ("plant", pa.string()),
+              ("family", pa.string())]
     fields += [(p, pa.list_(pa.float64()) if isinstance(v, list) else pa.string() if isinstance(v, str) else pa.float64())
                for p, v in paths.items()]
     fields += [("bounded", pa.bool_()), ("departure_time", pa.float64()), ("reason", pa.string())]
     fields += [(c, pa.float64()) for c in SCORE_COLUMNS]
+    fields += [(c, pa.bool_() if c == BOUND_COLUMNS[0] else pa.string() if c == "bound_reason" else pa.float64())
+               for c in REFERENCE_COLUMNS]
     return pa.schema(fields)
 
 

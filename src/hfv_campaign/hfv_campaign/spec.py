@@ -48,7 +48,8 @@ from hfv_plant.params import (FLEXIBLE_SCALES, UNCERTAIN_COEFFICIENTS, ModelData
 STUDIES_DIR = Path(__file__).with_name("studies")
 PLANTS = ("flexible", "rigid")
 MODES = ("common", "independent")
-KEYS = ("name", "description", "scenario", "duration", "seed", "samples", "laws", "plants", "vary",
+KEYS = ("name", "description", "family", "keep", "sample_ids", "scenario", "duration", "seed", "samples", "laws",
+        "plants", "vary",
         "uncertainty_mode", "figures", "engine")
 FORMS = ("uniform", "grid", "linspace", "logspace")
 SCALAR_UNCERTAINTY = tuple(k for k in UNCERTAINTY_KEYS if k not in ("enabled", "coefficients", "per_coefficient"))
@@ -57,6 +58,10 @@ FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "no
 #: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
 #: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
 ENGINES = ("batch", "scalar")
+#: which sampled draws a spec keeps (``keep``): every one, or only those the oracle bound
+#: flies (rejection sampling, hfv_campaign.families.resolve: the kept sample indices are
+#: written into the spec as ``sample_ids``)
+KEEPS = ("all", "flyable")
 
 
 class SpecError(ValueError):
@@ -270,6 +275,11 @@ class Spec:
     figures: str
     raw: dict
     engine: str = ENGINES[0]
+    #: the distribution of draws this spec's runs belong to (the rows' ``family``; default its name)
+    family: str = ""
+    keep: str = KEEPS[0]
+    #: the sample indices flown (None: 0 .. samples - 1), each drawing from sample_seed(seed, index)
+    sample_ids: tuple | None = None
 
     def axes(self, pair: Pair) -> tuple:
         """The grid axes (Params) of a pair's runs."""
@@ -329,8 +339,19 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
                 getattr(pair, ch) == p.path.split(".")[2] for pair in pairs
                 for ch in (CHANNELS if p.path.split(".")[1] == "*" else (p.path.split(".")[1],))):
             raise SpecError(f"{source}: vary.{p.path}: no law pair flies {p.path.split('.')[2]}")
-    spec = Spec(str(data.get("name", Path(source).stem)), str(data.get("description", "")), str(scen_path),
-                duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data), engine)
+    keep = data.get("keep", KEEPS[0])
+    if keep not in KEEPS:
+        raise SpecError(f"{source}: keep '{keep}' unknown; allowed: {', '.join(KEEPS)}")
+    ids = data.get("sample_ids")
+    if ids is not None:
+        if (not isinstance(ids, list) or len(ids) != samples or len(set(ids)) != len(ids)
+                or any(isinstance(i, bool) or not isinstance(i, int) or i < 0 for i in ids)):
+            raise SpecError(f"{source}: sample_ids must be a list of {samples} distinct integers >= 0 (samples)")
+        ids = tuple(ids)
+    name = str(data.get("name", Path(source).stem))
+    spec = Spec(name, str(data.get("description", "")), str(scen_path),
+                duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data), engine,
+                str(data.get("family", name)), keep, ids)
     first = next(expand(spec), None)   # the scenario with the first run's values must parse
     if first is not None:
         try:
@@ -359,7 +380,7 @@ def load_spec(name_or_path: str) -> Spec:
 def rescaled(spec: Spec, runs: int) -> Spec:
     """``--runs N``: N samples of a sampled study, N points per axis of a grid study."""
     if not any(spec.axes(p) for p in spec.pairs):
-        return parse_spec({**spec.raw, "samples": runs}, spec.name)
+        return parse_spec({**{k: v for k, v in spec.raw.items() if k != "sample_ids"}, "samples": runs}, spec.name)
 
     def scale(vary):
         out = {}
@@ -400,7 +421,7 @@ def _draws(spec: Spec, params: tuple, seed: int) -> dict:
 def expand(spec: Spec):
     """Every run of the spec, in run_id order: sample, then pair, plant, grid point."""
     run_id = 0
-    for sample in range(spec.samples):
+    for sample in (spec.sample_ids if spec.sample_ids is not None else range(spec.samples)):
         seed = sample_seed(spec.seed, sample)
         for pair in spec.pairs:
             params = (*spec.vary, *pair.vary)
@@ -410,7 +431,7 @@ def expand(spec: Spec):
             for plant in spec.plants:
                 for point in itertools.product(*(a.values for a in axes)):
                     yield {"run_id": run_id, "sample": sample, "seed": seed, "velocity_law": pair.velocity,
-                           "altitude_law": pair.altitude, "plant": plant,
+                           "altitude_law": pair.altitude, "plant": plant, "family": spec.family,
                            "params": {**fixed, **drawn, **{a.path: v for a, v in zip(axes, point)}}}
                     run_id += 1
 

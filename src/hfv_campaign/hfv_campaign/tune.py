@@ -51,19 +51,28 @@ DEPARTURE = 1e6
 OTHER = {"velocity": "altitude", "altitude": "velocity"}
 
 
-def training_spec(n: int, seed: int = TRAINING_SEED, duration: float | None = None) -> dict:
-    """The raw spec of the training realisations (laws to be filled in by the objective)."""
-    raw = copy.deepcopy(load_spec(DISTRIBUTION).raw)
+def training_spec(n: int, seed: int = TRAINING_SEED, duration: float | None = None, family: str = DISTRIBUTION,
+                  flyable: bool = False) -> dict:
+    """The raw spec of the training realisations (laws to be filled in by the objective):
+    ``family``, the study whose distribution they are drawn from (its vary, mode, scenario:
+    the robustness study's by default, or a family's held-out study such as heldout_20), with
+    the training ``seed``; ``flyable``: only draws that the oracle bound flies (rejection
+    sampling, families.resolve: the kept sample indices in ``sample_ids``)."""
+    raw = copy.deepcopy(load_spec(family).raw)
     raw.update(name="tune", description="training realisations of the tuning protocol", seed=seed,
-               samples=n, figures="none")
+               samples=n, figures="none", keep="flyable" if flyable else "all")
+    raw.pop("sample_ids", None)
     if duration is not None:
         raw["duration"] = duration
+    if flyable:
+        from .families import resolve
+        raw = resolve(parse_spec(raw, "tune")).raw
     return raw
 
 
-def training_seeds(n: int, seed: int = TRAINING_SEED) -> list:
+def training_seeds(n: int, seed: int = TRAINING_SEED, sample_ids=None) -> list:
     """The sample seeds of the training set (the held-out study's must be disjoint)."""
-    return [sample_seed(seed, i) for i in range(n)]
+    return [sample_seed(seed, i) for i in (range(n) if sample_ids is None else sample_ids)]
 
 
 def tuned_names(channel: str, law: str) -> list:
@@ -84,7 +93,7 @@ def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[
             pairs.append({"velocity": law, "altitude": law, "vary": vary})
         spec = parse_spec(dict(base, laws=pairs), "tune")
         runs = list(expand(spec))
-        rows = run_rows(spec, runs, engine)
+        rows = run_rows(spec, runs, engine, references=False)   # the draws are the same every step
         per_set = [[] for _ in pairs]
         for run, row in zip(runs, rows):
             # runs are ordered sample, pair: a pair's index is its position within its sample
@@ -145,8 +154,9 @@ def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0],
 
 def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: int = 8,
              duration: float | None = None, engine: str = ENGINES[0], log: bool = False, jobs: int = 1,
-             scheduler: str | None = None) -> dict:
-    """The whole protocol: the document written to the tuned-gains file (``write_tuned``).
+             scheduler: str | None = None, family: str = DISTRIBUTION, flyable: bool = False) -> dict:
+    """The whole protocol: the document written to the tuned-gains file (``write_tuned``);
+    ``family``, ``flyable``: the training draws (``training_spec``).
     ``log``: print each channel's winner; ``jobs`` > 1: the laws in parallel, one Dask task each
     on a LocalCluster of ``jobs`` worker processes, or on the running cluster at ``scheduler``
     (the same result: each law's search is its own)."""
@@ -155,12 +165,13 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
             if (ch, law) not in BOUNDS:
                 raise ValueError(f"no declared bounds for the {ch} law '{law}'")
             law_class(ch, law)
-    base = training_spec(n_training, protocol.seed, duration)
+    base = training_spec(n_training, protocol.seed, duration, family, flyable)
     doc = {"protocol": {"budget": protocol.budget, "n_initial": protocol.n_initial, "margin": protocol.margin,
                         "extreme_growth": protocol.extreme_growth, "factors": list(FACTORS),
                         "seed": protocol.seed, "engine": engine},
-           "training": {"distribution": DISTRIBUTION, "samples": n_training, "seed": protocol.seed,
-                        "duration": duration, "sample_seeds": training_seeds(n_training, protocol.seed)},
+           "training": {"distribution": family, "flyable": flyable, "samples": n_training, "seed": protocol.seed,
+                        "duration": duration,
+                        "sample_seeds": training_seeds(n_training, protocol.seed, base.get("sample_ids"))},
            "bounds": {f"{ch}.{law}": {k: [b.low, b.high, "log" if b.log else "linear"]
                                       for k, b in sorted(BOUNDS[ch, law].items())}
                       for law in laws for ch in CHANNELS},

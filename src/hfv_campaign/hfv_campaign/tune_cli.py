@@ -10,7 +10,7 @@ from hfv_control.laws.tuned import TUNED_FILE
 from hfv_control.tuning import Protocol
 
 from .spec import ENGINES
-from .tune import TRAINING_SEED, tune_all, write_tuned
+from .tune import DISTRIBUTION, TRAINING_SEED, tune_all, write_tuned
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -24,6 +24,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--margin", type=float, default=0.05, help="max Re s <= -margin at factor 1, 1/s (default 0.05)")
     p.add_argument("--extreme-growth", type=float, default=0.5,
                    help="max Re s <= this at the frozen factors 0.6 and 1.4, 1/s (default 0.5)")
+    p.add_argument("--family", default=DISTRIBUTION,
+                   help=f"study whose distribution the training draws come from (default {DISTRIBUTION})")
+    p.add_argument("--flyable", action="store_true",
+                   help="train only on draws the oracle bound flies (rejection sampling, seeded)")
     p.add_argument("--duration", type=float, help="simulated seconds per flight (default: the scenario's)")
     p.add_argument("--engine", choices=ENGINES, default=ENGINES[0], help="campaign engine (default batch)")
     p.add_argument("--jobs", type=int, default=1,
@@ -50,7 +54,7 @@ def main(argv=None) -> int:
         if args.jobs < 1:
             raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
         doc = tune_all(laws, proto, args.training, args.duration, args.engine, log=True, jobs=args.jobs,
-                       scheduler=args.scheduler)
+                       scheduler=args.scheduler, family=args.family, flyable=args.flyable)
     except ValueError as exc:
         print(f"tune.py: {exc}", file=sys.stderr)
         return 2

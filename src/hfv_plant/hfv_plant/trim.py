@@ -283,12 +283,14 @@ def trim_arrays(V, h, gamma, c, p: ModelParams, z0, V_dot=0.0, gamma_dot=0.0, it
                 dz = np.zeros_like(z)
                 dz[j] = step
                 J[:, :, j] = ((F(z + dz) - r) / step).T
-            if it == iterations or np.max(np.abs(r), initial=0.0) < 1e-13:
+            # a column stops where it has converged, so that its result does not depend on the others
+            done = np.max(np.abs(r), axis=0) < 1e-13
+            if it == iterations or done.all():
                 break
             bad = ~(np.isfinite(J).all(axis=(1, 2)) & np.isfinite(r).all(axis=0))
             J[bad] = np.eye(5)
             step = np.linalg.solve(J, np.where(bad, 0.0, -r).T[..., None])[..., 0].T
-            z = np.where(bad, np.nan, z + step)
+            z = np.where(bad, np.nan, np.where(done, z, z + step))
             r = F(z)
         res = np.max(np.abs(r), axis=0)
     ok = np.isfinite(res) & (res < TOLERANCE) & (np.abs(z[0]) <= math.radians(30.0))

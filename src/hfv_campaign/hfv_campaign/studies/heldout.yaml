@@ -5,6 +5,7 @@
 # whose sample seeds are disjoint from the training set's (tests/test_claims.py). Both laws
 # fly every draw (paired); flexible plant. `python scripts/claims.py DIR` reads the claims.
 name: heldout
+family: per_coefficient_40
 description: HB vs TBC, tuned defaults, 200 held-out realisations (paper scenario, flexible plant)
 scenario: paper
 seed: 2027

@@ -2,6 +2,7 @@
 # (each law's gain set `untuned`, written out: HB's paper gains except K_h = 3, mu_h = 1.5 on
 # the flexible plant; TBC's hand-ranked gains), on the same 200 draws as heldout.yaml.
 name: heldout_untuned
+family: per_coefficient_40
 description: HB vs TBC, gains before tuning, the 200 held-out realisations of heldout.yaml
 scenario: paper
 seed: 2027

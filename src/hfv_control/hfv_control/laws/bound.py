@@ -23,8 +23,11 @@ Design (ours, documented in docs/campaigns.md):
   unstable in pitch, and with delta_e at its limit the LQR alone loses it.
 * Where no trim converges (the draw beyond authority there), the last design is kept.
 
-The two channels are one design: ``bound`` is registered for both, each law computing the
-whole u (the same numbers) and returning its own input.
+The two channels are one design: ``bound`` is registered for both. The velocity law
+computes the whole u and leaves it in ``_LAST`` with the state it answers; the altitude law of
+the same runs (the same Truths) given that very state takes it from there instead of
+computing it again (simulate and run_batch step velocity, then altitude, on one PlantState);
+an altitude bound without a velocity bound beside it computes u itself.
 """
 from __future__ import annotations
 
@@ -95,6 +98,11 @@ def _gains() -> dict:
     }
 
 
+#: the last u computed: (the PlantState it answers, the runs' truth key, u); holding the state
+#: keeps its id from being reused while the entry lives
+_LAST: list = [None]
+
+
 class OracleLQR:
     """The whole design, shared by both channels' laws (module docstring)."""
 
@@ -118,6 +126,7 @@ class OracleLQR:
         self.int_V = self.int_h = 0.0
         self.trim_z = self.K = self.J = self.B_Q = math.nan
         self.next_design = -math.inf
+        self._follower = False
 
     @staticmethod
     def _targets(r: ReferenceSample):
@@ -176,7 +185,9 @@ class OracleLQR:
             self.trim_z = np.where(np.isfinite(step).all(axis=1)[:, None], self.trim_z + step, self.trim_z)
         xt, ut = array_trim_state(self.trim_z.T, tg[0], tg[1], tg[2], tg[4])
         e = np.vstack([x - np.array(xt), np.broadcast_to(self.int_V, (width,)), np.broadcast_to(self.int_h, (width,))])
-        u = np.array(ut) - np.einsum("bmn,nb->mb", self.K, e)
+        # K e run by run, summed along K's contiguous last axis: no batch-size-dependent contraction
+        # order (einsum's), so a run's numbers do not depend on which runs share its batch
+        u = np.array(ut) - (self.K * e.T[:, None, :]).sum(axis=2).T
         # conditional integration: an integral holds where its advance pushes a limited command further out
         eV, eh = x[0] - tg[0], x[1] - tg[1]
         over = np.where(u > self._hi, 1.0, np.where(u < self._lo, -1.0, 0.0))
@@ -192,8 +203,21 @@ class OracleLQR:
         v = u[self.INDEX]
         return v if self.xp.name == "numpy" else float(v[0])
 
-    def _step(self, s, r):
+    def _shared_command(self, s, r):
+        """u of (x_k, r_k): the velocity law's, where it has just computed it for these runs."""
+        key = tuple(id(t.uncertainty) for t in self.truth.truths)
+        last = _LAST[0]
+        if self.INDEX == 1 and last is not None and last[0] is s and last[1] == key:
+            self._follower = True
+            return last[2]
+        if self._follower:
+            raise RuntimeError("altitude law 'bound': the velocity bound it followed stopped answering its states")
         u = self._command(s, r)
+        _LAST[0] = (s, key, u)
+        return u
+
+    def _step(self, s, r):
+        u = self._shared_command(s, r)
         v = self._out(u)
         err = (s.V - r.V) if self.channel == "velocity" else (s.h - r.h)
         diag = dict.fromkeys(DIAGNOSTICS[self.channel], 0.0)
