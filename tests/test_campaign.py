@@ -58,7 +58,7 @@ def _rows(path) -> list:
     ({"vary": {"uncertainty.amplitude": {"uniform": [0.3, 0.1]}}}, "uniform: min 0.3 > max 0.1"),
     ({"vary": {"initial.mach": 6.0}}, "unknown key 'mach'; allowed: velocity, altitude, flight_path_deg"),
     ({"plants": ["wooden"]}, "plants must be a non-empty list of flexible, rigid"),
-    ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: bound, hb, tbc"),
+    ({"laws": [{"velocity": "pid", "altitude": "hb"}]}, "unknown law 'pid'; allowed: bound, hb, hb_oracle, tbc, tbc_oracle"),
     ({"vary": {"gains.*.hb.N": {"grid": [2, 1]}}}, "gains.*.hb.N: law 'hb': gain 'N' must be an integer >= 2, got 1"),
     ({"vary": {"gains.velocity.hb.N": 2.5}}, "velocity law 'hb': gain 'N' must be an integer >= 2, got 2.5"),
     ({"vary": {"gains.*.hb.centres": {"grid": ["lattice", "hex"]}}},

@@ -46,7 +46,7 @@ def test_diagnostics_are_the_command_message_fields():
         fields = set(msg_fields(msg))
         assert set(DIAGNOSTICS[ch]) <= fields
         for name in available_laws(ch):
-            oracle = {"truth": Truth(P, Uncertainty.off())} if law_class(ch, name).TRUTH else {}
+            oracle = {"truth": Truth(P, Uncertainty.off())} if law_class(ch, name).needs_truth({}) else {}
             cmd = make_law(ch, name, DT, **oracle).step(state(), ref())
             assert set(cmd.diagnostics) == set(DIAGNOSTICS[ch])
 

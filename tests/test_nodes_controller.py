@@ -43,7 +43,7 @@ def test_unknown_law_is_rejected_with_the_reason_and_a_known_one_accepted():
 
         bad = set_law("nosuch")
         assert not bad.successful
-        assert bad.reason == "unknown velocity law 'nosuch'; available: bound, hb, tbc"
+        assert bad.reason == "unknown velocity law 'nosuch'; available: bound, hb, hb_oracle, tbc, tbc_oracle"
         assert get_law() == "hb"
         good = set_law("tbc")
         assert good.successful

@@ -44,7 +44,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from hfv_plant.backend import SCALAR
-from hfv_plant.params import ModelParams, load_params
+from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelParams, load_params
 
 
 class AltitudeDerivatives(NamedTuple):
@@ -88,9 +88,15 @@ class NominalModel:
         self.params = p
         self.xp = xp
         self.elevator_lift = bool(elevator_lift)
-        c = p.coefficients
         self.m, self.Iyy, self.S, self.cbar = p.m, p.Iyy, p.S, p.cbar
         self.z_T, self.h0, self.rho0, self.hs, self.g = p.z_T, p.h0, p.rho0, p.hs, p.g
+        self.use_coefficients(p.coefficient_vector())
+
+    def use_coefficients(self, vector) -> None:
+        """The model's coefficients from a vector in UNCERTAIN_COEFFICIENTS order (floats, or (B,)
+        arrays): the nominal ones at construction; an oracle law's (``model: true``) the plant's
+        own at each instant."""
+        c = dict(zip(UNCERTAIN_COEFFICIENTS, vector))
         self.beta = tuple(c[f"beta{j}"] for j in range(1, 9))
         self.CLa, self.CL0 = c["CL_alpha"], c["CL_0"]
         self.CLde = c["CL_delta_e"] if self.elevator_lift else 0.0

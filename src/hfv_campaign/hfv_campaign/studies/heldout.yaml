@@ -3,7 +3,8 @@
 # 13) judged on 200 held-out realisations of the same distribution (the robustness study's:
 # per-coefficient amplitude, frequency and phase, 2 s onset ramp) drawn with seed 2027,
 # whose sample seeds are disjoint from the training set's (tests/test_claims.py). Both laws
-# fly every draw (paired); flexible plant. `python scripts/claims.py DIR` reads the claims.
+# fly every draw (paired), and so do their oracle versions (hb_oracle, tbc_oracle); flexible
+# plant. `python scripts/claims.py DIR` reads the claims (of hb and tbc).
 name: heldout
 family: per_coefficient_40
 description: HB vs TBC, tuned defaults, 200 held-out realisations (paper scenario, flexible plant)
@@ -14,6 +15,9 @@ uncertainty_mode: independent
 laws:
   - {velocity: hb, altitude: hb}
   - {velocity: tbc, altitude: tbc}
+  # their oracle versions (laws/oracle.py): the same laws and gains on the plant's true model
+  - {velocity: hb_oracle, altitude: hb_oracle}
+  - {velocity: tbc_oracle, altitude: tbc_oracle}
 plants: [flexible]
 vary:
   uncertainty.amplitude: {uniform: [0.0, 0.4]}

@@ -10,9 +10,11 @@ import os
 from .base import (CHANNELS, DIAGNOSTICS, Command, ControlLaw, Gain, PlantState, ReferenceSample,
                    available_laws, law_class, make_law, register_law)
 from . import bound, hb, tbc  # noqa: F401  (registers the laws)
+from .oracle import register_oracles
 from .tuned import apply_tuned
 
 apply_tuned()   # the tuning protocol's winners become the defaults (laws/tuned_gains.yaml)
+register_oracles()   # hb_oracle, tbc_oracle: the same laws and gains on the plant's true model
 
 #: environment variable naming extra law modules to import (see the module docstring)
 LAW_MODULES_VARIABLE = "HFV_LAW_MODULES"

@@ -101,6 +101,32 @@ def tau_cross_gain(other: str) -> Gain:
                                     "in the nominal model, s; 0: the held value")
 
 
+#: the model a law inverts (gain ``model``): the nominal coefficients (the paper's), or the
+#: plant's own at each instant (an oracle version of the law, laws.base.Truth; laws.oracle)
+MODELS = ("nominal", "true")
+
+
+def model_gain() -> Gain:
+    return Gain(MODELS[0], "choice", "the law's model: nominal coefficients, or the plant's true ones at each "
+                "instant (an oracle: needs the plant's Truth)", choices=MODELS)
+
+
+class ModelChoice:
+    """Mixin of the laws with a ``model`` gain: with ``model: true`` the law is built with the
+    plant's Truth and its nominal model takes the plant's coefficients at each step's t
+    (NominalModel.use_coefficients) before it is evaluated; nothing else changes, so with the
+    uncertainty off it is the plain law bit for bit."""
+
+    @classmethod
+    def needs_truth(cls, gains: dict) -> bool:
+        return gains.get("model", cls.GAINS["model"].default) == "true"
+
+    def _true_model(self, t: float, model: NominalModel) -> None:
+        if self.truth is not None:
+            c = self.truth.coefficients(t)
+            model.use_coefficients(c if self.xp.name == "numpy" else tuple(float(v[0]) for v in c))
+
+
 class CrossInput:
     """Mixin of the laws whose nominal model needs the other channel's input (``tau_cross``).
 
@@ -128,7 +154,7 @@ class CrossInput:
 
 
 @register_law
-class HBVelocity(CrossInput, ControlLaw):
+class HBVelocity(ModelChoice, CrossInput, ControlLaw):
     """Eqs. 13-27: v_V = V_ref_dot - K_V1 V~ - K_V2 int V~ - 1/2 V~ phi psi'psi - V~/(2 rho^2)."""
 
     channel = "velocity"
@@ -140,6 +166,7 @@ class HBVelocity(CrossInput, ControlLaw):
         "rho_V": Gain(SQRT2, "positive", "robust term v_V4 = -V~/(2 rho_V^2) (eq. 27)"),
         "phi_hat0": Gain(0.0, "nonnegative", "initial phi_hat_V"),
         "tau_cross": tau_cross_gain("delta_e, in the drag"),
+        "model": model_gain(),
         **fwnn_gains(),
     }
     GAIN_SETS = {"paper": {"K_V1": 0.5, "K_V2": 0.8, "eta_V": 0.1, "rho_V": SQRT2, "tau_cross": 0.0}}
@@ -159,6 +186,7 @@ class HBVelocity(CrossInput, ControlLaw):
         self.cross = math.nan
 
     def _terms(self, s: PlantState, r: ReferenceSample):
+        self._true_model(s.t, self.model)
         x = sensed_state(s)
         Vt = x.V - r.V
         psq = self.net.psi_sq((x.V,))
@@ -337,6 +365,7 @@ class MeasuredRates:
 
     def _seed_rates(self, s: PlantState, Phi) -> None:
         """Bumpless start: this step's priors and notch states as the first step would seed them."""
+        self._true_model(s.t, self.geo.model)
         m = self._sensed(s)
         d, k = self._model_at(m, Phi, s.delta_e_applied)
         inputs = self._rate_inputs(m, d, k)
@@ -356,7 +385,7 @@ class MeasuredRates:
 
 
 @register_law
-class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
+class HBAltitude(ModelChoice, MeasuredRates, CrossInput, ControlLaw):
     """Eqs. 35-52: E_h = (d/dt + mu)^3 int e_h and
     v_h = gd''' - K_h E_h - (3 mu xi2 + 3 mu^2 xi1 + mu^3 e_h) - 1/2 E_h phi psi'psi - E_h/(2 rho^2),
     delta_e = F_hat_h^-1(x, v_h)."""
@@ -374,6 +403,7 @@ class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
         "synthetic_output": Gain(True, "bool", "regulate y = gamma - k(V) Q instead of gamma"),
         "elevator_lift": Gain(True, "bool", "keep C_L^de in the controller's nominal model"),
         "tau_cross": tau_cross_gain("Phi"),
+        "model": model_gain(),
         **rate_gains(notch_zeta=0.5),   # 0.7 departs under eq. 60
         **fwnn_gains(),
     }
@@ -421,6 +451,7 @@ class HBAltitude(MeasuredRates, CrossInput, ControlLaw):
 
     def _terms(self, s, r):
         """(e, xi1, xi2, y''' at the held delta_e, b, gamma_d, psi'psi) under the law's reading."""
+        self._true_model(s.t, self.geo.model)
         Phi = self._cross_value(s.Phi_applied)
         if not self._measured:
             d, k, y, y1, y2, y3, b, gd = self.geo.evaluate(s, r, Phi)

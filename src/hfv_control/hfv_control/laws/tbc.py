@@ -37,11 +37,12 @@ import math
 
 from ..nominal import NominalModel
 from .base import ControlLaw, Gain, register_law, sensed_state
-from .hb import DEG, AltitudeGeometry, CrossInput, MeasuredRates, rate_gains, rate_states, tau_cross_gain
+from .hb import (DEG, AltitudeGeometry, CrossInput, MeasuredRates, ModelChoice, model_gain, rate_gains, rate_states,
+                 tau_cross_gain)
 
 
 @register_law
-class TBCVelocity(CrossInput, ControlLaw):
+class TBCVelocity(ModelChoice, CrossInput, ControlLaw):
     """Dynamic inversion of eq. 1 with PI: poles of s^2 + k_P s + k_I."""
 
     channel = "velocity"
@@ -50,6 +51,7 @@ class TBCVelocity(CrossInput, ControlLaw):
         "k_P": Gain(1.44, "positive", "proportional gain, 1/s"),
         "k_I": Gain(0.81, "positive", "integral gain, 1/s^2"),
         "tau_cross": tau_cross_gain("delta_e, in the drag"),
+        "model": model_gain(),
     }
     STATE = ("integral", "cross")
 
@@ -62,6 +64,7 @@ class TBCVelocity(CrossInput, ControlLaw):
         self.cross = math.nan
 
     def _affine(self, s):
+        self._true_model(s.t, self.model)
         x = sensed_state(s)
         return self.model.velocity_affine(x.V, x.h, x.gamma, x.alpha, self._cross_value(s.delta_e_applied))
 
@@ -86,7 +89,7 @@ class TBCVelocity(CrossInput, ControlLaw):
 
 
 @register_law
-class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
+class TBCAltitude(ModelChoice, MeasuredRates, CrossInput, ControlLaw):
     """Command-filtered back-stepping gamma -> theta -> Q -> delta_e."""
 
     channel = "altitude"
@@ -104,6 +107,7 @@ class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
         "elevator_lift": Gain(False, "bool",
                               "gamma output only: keep C_L^de (at the held delta_e) in the model of gamma_dot"),
         "tau_cross": tau_cross_gain("Phi"),
+        "model": model_gain(),
         **rate_gains(notch_zeta=0.7),   # 0.5: mode 2 at -0.046 1/s, 0.3: unstable
     }
     #: the textbook strict-feedback reading: gamma output, elevator lift neglected
@@ -145,6 +149,7 @@ class TBCAltitude(MeasuredRates, CrossInput, ControlLaw):
         """Everything up to Q_d (stages 1-2) and the states used (x: the sensors' readings under
         ``derivatives: measured``, else the PlantState); initialises the filters on first use."""
         g = self.gains
+        self._true_model(s.t, self.model)
         Phi = self._cross_value(s.Phi_applied)
         m = self.model
         if self._measured:   # y_dot and V_dot measured; the model's derivatives drive the observer
