@@ -1,4 +1,4 @@
-"""Control laws: the shared interface and registry (base), HB (hb) and TBC (tbc).
+"""Control laws: the shared interface and registry (base), HB (hb), TBC (tbc) and the oracle bound (bound).
 
 At the first lookup of a law the plug-ins are loaded (``base.load_plugins``): the entry
 points of group ``hfv.laws`` of every installed distribution, then the modules named in the
@@ -11,10 +11,12 @@ gains.
 from .base import (CHANNELS, DIAGNOSTICS, ENTRY_POINT_GROUP, LAW_MODULES_VARIABLE, Command, ControlLaw, Gain,
                    LawPluginError, PlantState, ReferenceSample, available_laws, law_class, law_origin, load_plugins,
                    make_law, register_law)
-from . import hb, tbc  # noqa: F401  (registers the laws)
+from . import bound, hb, tbc  # noqa: F401  (registers the laws)
+from .oracle import register_oracles
 from .tuned import apply_tuned
 
 apply_tuned()   # the tuning protocol's winners become the defaults (laws/tuned_gains.yaml)
+register_oracles()   # hb_oracle, tbc_oracle: the same laws and gains on the plant's true model
 
 __all__ = ["CHANNELS", "DIAGNOSTICS", "ENTRY_POINT_GROUP", "LAW_MODULES_VARIABLE", "Command", "ControlLaw", "Gain",
            "LawPluginError", "PlantState", "ReferenceSample", "available_laws", "law_class", "law_origin",
