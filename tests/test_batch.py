@@ -5,8 +5,9 @@ phase, command statistics and counts, total variation, saturation, flexible peak
 bounded verdict), the number of states (where the run stopped), the departure verdict's
 text, the number of faults (refused non-finite commands) and the last state. The laws
 that misbehave on purpose (NaN, a diverging kick) are tests/ros/faulty_laws.py's, the
-ones the graph tests fly. Floats to 1e-12 relative: numpy's exp and arcsin differ from libm's in the
-last bit (hfv_plant.backend), everything else is the same code.
+ones the graph tests fly. Numbers under the one equality rule (hfv_control.equality): numpy's
+exp and arcsin differ from libm's in the last bit (hfv_plant.backend), everything else is the
+same code.
 """
 import dataclasses
 import math
@@ -16,6 +17,7 @@ import numpy as np
 import pytest
 
 from hfv_control.batch import RunSpec, run_batch
+from hfv_control.equality import differences, same
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
 from hfv_control.simulator import simulate
 from hfv_plant.actuators import ActuatorLimits
@@ -25,44 +27,25 @@ from hfv_plant.uncertainty import GridFactors, Uncertainty, onset_ramp, sine_fac
 from hfv_control.scoring import score_result
 
 SC = load_scenario()
-REL = 1e-12
 
 
-def _close(a, b, path, rel=REL):
-    if isinstance(a, dict):
-        assert set(a) == set(b), path
-        for k in a:
-            _close(a[k], b[k], f"{path}.{k}", rel)
-    elif isinstance(a, float) and isinstance(b, float):
-        assert (a != a and b != b) or a == pytest.approx(b, rel=rel, abs=1e-14), f"{path}: {a!r} vs {b!r}"
-    else:
-        assert a == b, f"{path}: {a!r} vs {b!r}"
-
-def _check(row, res, rel=REL):
+def _check(row, res):
+    """The batch's row is the scalar run's under the one equality rule (hfv_control.equality)."""
     expected = score_result(res)
     for key in ("bag", "metadata", "label"):
         expected.pop(key)
     got = {k: v for k, v in row.items() if k in expected}
-    _close(got, expected, "score", rel)
+    steps = len(res.t)
+    diff = differences(got, expected, steps)
+    assert not diff, diff
     assert row["states"] == len(res.t)
-    scale = np.maximum(np.abs(res.x).max(axis=0), 1e-3)
-    assert np.all(np.abs(np.array(row["final_state"]) - res.x[-1]) <= 1e-10 * scale), (row["final_state"], res.x[-1])
+    assert same(row["final_state"], tuple(float(v) for v in res.x[-1]), steps), (row["final_state"], res.x[-1])
     assert row["events"].get("fault", 0) == res.faults
     if res.diverged:
         assert row["departure"] is not None and row["departure"]["step"] == len(res.t) - 1
-        _same_text(row["departure"]["reason"], res.diverged, rel)
+        assert same(row["departure"]["reason"], res.diverged, steps), (row["departure"]["reason"], res.diverged)
     else:
         assert row["departure"] is None
-
-
-_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?|nan|inf")
-
-
-def _same_text(a, b, rel=REL):
-    """The same words, and the same numbers to ``rel`` relative (a verdict quotes states)."""
-    assert _NUMBER.split(a) == _NUMBER.split(b), (a, b)
-    for x, y in zip(_NUMBER.findall(a), _NUMBER.findall(b)):
-        assert float(x) == pytest.approx(float(y), rel=rel, abs=1e-14), (a, b)
 
 
 @pytest.fixture
@@ -136,9 +119,7 @@ def test_a_run_that_diverges_ends_at_its_last_finite_state_while_the_others_fly_
 
 def test_fwnn_structures_are_law_groups():
     """Runs with different FWNN sizes and layouts in one call: each flies as its scalar run;
-    one batched law cannot hold two sizes. At the hand-set gains (gain set untuned): the
-    tuned HB velocity gains (K_V2 = 3) amplify the engines' last-bit difference to 2e-12 of
-    Phi's total variation over these 6 s, past _check's 1e-12."""
+    one batched law cannot hold two sizes. At the hand-set gains (gain set untuned)."""
     from hfv_control.laws import law_class
 
     T = 6.0
@@ -274,11 +255,9 @@ def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
     """The altitude laws' measured reading (the sensors' readings computed on arrays) and the
     model's, side by side (structural: two law groups per law), under per-coefficient factors
     and eq. 60, flexible and rigid plants; runs with sensor errors of their own (noise and
-    bias, seeds, one sensor) beside exact ones. The noisy runs' scores to 1e-10 relative:
-    their states agree to rounding (final state within 9e-13 absolute), but a noisy loop
-    amplifies the last-bit differences more, and a small score such as a nominal-phase
-    velocity RMS of 0.0136 ft/s, a difference of states near 8000 ft/s, differed by 1.1e-11
-    relative (TBC, 0.1x TYPICAL_ERRORS)."""
+    bias, seeds, one sensor) beside exact ones. A noisy loop amplifies the last-bit
+    differences more: a nominal-phase velocity RMS of 0.0136 ft/s, a difference of states near
+    8000 ft/s, differed by 1.1e-11 relative (TBC, 0.1x TYPICAL_ERRORS), within the rule."""
     from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig
     T = 6.0
     rigid = load_params().rigid()
@@ -297,7 +276,7 @@ def test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs():
     for spec, row in zip(rows, out):
         res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains,
                        plant_params=spec.plant_params)
-        _check(row, res, REL if spec.scenario.sensors.exact else 1e-10)
+        _check(row, res)
     assert all(row["departure"] is None for row in out)
     # the noise reaches the commands (the noisy rows differ from the same rows noise-free)
     clean = run_batch([RunSpec(dataclasses.replace(r.scenario, sensors=SensorConfig()), r.velocity_law,
@@ -319,7 +298,7 @@ def test_observer_bandwidths_and_notch_dampings_mixed_in_one_call_equal_scalar_r
             del g["notch_zeta"]
     out = run_batch(rows)
     for spec, row in zip(rows, out):
-        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains), REL)
+        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
     assert len({row["final_state"] for row in out}) == len(rows)   # every setting flew its own run
 
 

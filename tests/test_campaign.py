@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 from hfv_campaign import cli
+from hfv_control.equality import same
 from hfv_campaign.engine import TIMING_COLUMNS, TRACE_COLUMNS, run_rows
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
@@ -126,10 +127,27 @@ def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
     assert cli.main(["--rerun", str(out), "3", "--bag", str(bag)]) == 0
     assert "rerun equals the row" in capsys.readouterr().out
     score = score_bag(bag)   # the bag's own score, read independently of the row
-    # the row is the batched engine's; the bag the scalar simulator's: equal to rounding
-    assert score["altitude"]["rms_error"]["uncertain"] == pytest.approx(row["altitude_rms_uncertain"], rel=1e-12)
-    assert score["velocity"]["max_abs_error"]["nominal"] == pytest.approx(row["velocity_max_nominal"], rel=1e-12)
+    # the row is the batched engine's; the bag the scalar simulator's: equal under the one rule
+    steps = score["states"]
+    assert same(score["altitude"]["rms_error"]["uncertain"], row["altitude_rms_uncertain"], steps)
+    assert same(score["velocity"]["max_abs_error"]["nominal"], row["velocity_max_nominal"], steps)
     assert json.loads(json.dumps(score["metadata"]))["seed"] == row["seed"]
+
+
+def test_every_bounded_row_of_a_robustness_campaign_reruns(tmp_path, capsys):
+    """``campaign.py robustness --runs 10``: 20 runs of 100 s, both laws; --rerun re-flies
+    each bounded row on the scalar simulator and finds it equal under the one equality rule
+    (row 0 of ``--runs 4`` used to fail it at 2.6e-12 relative against a fixed 1e-12)."""
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, str(SCRIPTS / "campaign.py"), "robustness", "--runs", "10", "--out",
+                           str(out), "--no-progress", "--workers", "1"], capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr
+    rows = pq.read_table(out / RESULTS).to_pylist()
+    bounded = [r for r in rows if r["bounded"]]
+    assert len(rows) == 20 and {r["velocity_law"] for r in bounded} == {"hb", "tbc"}
+    for r in bounded:
+        code = cli.main(["--rerun", str(out), str(r["run_id"]), "--bag", str(tmp_path / f"bag{r['run_id']}")])
+        assert code == 0 and "rerun equals the row" in capsys.readouterr().out, r["run_id"]
 
 
 def test_a_chunk_the_batch_refuses_flies_on_the_scalar_engine_and_says_so(monkeypatch, capsys):
@@ -148,12 +166,26 @@ def test_a_chunk_the_batch_refuses_flies_on_the_scalar_engine_and_says_so(monkey
     assert f"batched engine refused a chunk of {len(runs)} runs (a refusal for the test)" in err
 
 
+def _same_rows(batched: list, scalar: list, rate: float) -> None:
+    """The batched engine's rows are the scalar engine's under the one equality rule
+    (hfv_control.equality), wall time and step costs aside; no trace columns in a batched row."""
+    for b, s in zip(batched, scalar):
+        assert b.keys() == s.keys()
+        assert math.isnan(b["velocity_step_us"]) and s["velocity_step_us"] > 0   # only the scalar engine times a run
+        steps = round(s["simulated_s"] * rate) + 1
+        for k in b:
+            if k in TIMING_COLUMNS:
+                continue
+            if k in TRACE_COLUMNS:   # only the scalar engine keeps delta_e's trace
+                assert math.isnan(b[k]), k
+                continue
+            assert same(b[k], s[k], steps), (k, b[k], s[k])
+
+
 def test_the_batched_engine_gives_the_scalar_rows():
     """Both laws, independent per-coefficient factors with onset ramp and phase, rigid and flexible
     plants in one chunk, strong draws that make runs depart mid-batch: the default (batched)
-    engine's rows are the scalar engine's to 1e-12 relative, wall time and step costs aside;
-    a departed run's to 1e-11 (numpy's and libm's sin/exp differ in the last bit, and a
-    departure amplifies that: TBC on measured rates, rigid plant, draw 7, 1.3e-12)."""
+    engine's rows are the scalar engine's."""
     spec = parse_spec({**TINY, "duration": 5.0, "samples": 2, "plants": ["flexible", "rigid"],
                        "vary": {**TINY["vary"], "uncertainty.start": 1.0, "uncertainty.amplitude": {"uniform": [0, 0.9]},
                                 "uncertainty.frequency": {"uniform": [0.1, 8.0]}, "uncertainty.ramp": 0.3}})
@@ -162,20 +194,32 @@ def test_the_batched_engine_gives_the_scalar_rows():
     departed = [r["run_id"] for r in scalar if not r["bounded"]]
     assert 0 < len(departed) < len(runs) and {r["plant"] for r in scalar} == {"flexible", "rigid"}
     assert batched[0]["wall_time"] == batched[2]["wall_time"]   # one batch (flexible, both laws): its time per run
-    for b, s in zip(batched, scalar):
-        assert b.keys() == s.keys()
-        assert math.isnan(b["velocity_step_us"]) and s["velocity_step_us"] > 0   # only the scalar engine times a run
-        for k in b:
-            if k in TIMING_COLUMNS:
-                continue
-            if k in TRACE_COLUMNS:   # only the scalar engine keeps delta_e's trace
-                assert math.isnan(b[k]), k
-                continue
-            if isinstance(s[k], float):
-                rel = 1e-12 if s["bounded"] else 1e-11
-                assert (math.isnan(b[k]) and math.isnan(s[k])) or b[k] == pytest.approx(s[k], rel=rel, abs=1e-14), k
-            else:
-                assert b[k] == s[k], (k, b[k], s[k])
+    _same_rows(batched, scalar, scenario_of(spec, runs[0]).rate)
+
+
+def test_drawn_onsets_share_one_batch_per_plant(monkeypatch):
+    """A common factor (eq. 60's form) with drawn amplitude, frequency, phase and onset, both
+    laws, flexible and rigid: one batch per plant whatever the onsets (the onset is the run's,
+    the score's phase split too), every row the scalar engine's. (Grouped by onset, each draw
+    flew a batch of its own: B = 2, the whole per-step cost for two runs.)"""
+    from hfv_control import batch
+
+    widths = []
+    fly = batch._run_group
+    monkeypatch.setattr(batch, "_run_group", lambda runs: widths.append(len(runs)) or fly(runs))
+    spec = parse_spec({**TINY, "duration": 2.0, "samples": 3, "uncertainty_mode": "common",
+                       "plants": ["flexible", "rigid"],
+                       "vary": {"uncertainty.start": {"uniform": [0.5, 1.5]},
+                                "uncertainty.amplitude": {"uniform": [0.0, 0.4]},
+                                "uncertainty.frequency": {"uniform": [0.1, 1.0]},
+                                "uncertainty.phase": {"uniform": [0.0, 6.28]}}})
+    runs = list(expand(spec))
+    assert len({r["params"]["uncertainty.start"] for r in runs}) == 3 and len(runs) == 12
+    batched = run_rows(spec, runs)
+    assert sorted(widths) == [6, 6]
+    scalar = run_rows(spec, runs, "scalar")
+    assert all(r["bounded"] for r in scalar)
+    _same_rows(batched, scalar, scenario_of(spec, runs[0]).rate)
 
 
 def test_a_run_that_raises_is_a_row_with_its_reason(tmp_path):

@@ -16,10 +16,6 @@ from pathlib import Path
 from .engine import DEFAULT_CHUNK, ENGINES, default_chunk
 from .spec import SpecError, expand, load_spec, rescaled, studies
 
-#: a batched row equals the scalar rerun to rounding (hfv_campaign.engine)
-REL = 1e-12
-
-
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="campaign.py", description=__doc__.splitlines()[0])
     p.add_argument("spec", nargs="?", help=f"a study ({', '.join(studies())}) or a spec YAML file")
@@ -49,6 +45,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     """Fly one row again from the campaign's spec and seed, write its bag, compare its score with the row."""
     import pyarrow.parquet as pq
 
+    from hfv_control.equality import same
     from hfv_tools.score import score_bag
 
     from .engine import TIMING_COLUMNS, TRACE_COLUMNS, row_from_score, step_cost_us, trace_chattering
@@ -67,10 +64,11 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     from .engine import fly
 
     res = fly(spec, run, bag)
+    steps = len(res.t)   # a row equals its rerun under the one equality rule (hfv_control.equality)
     row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
                          trace_chattering(res))
     # a batched row has no trace columns (NaN): the rerun's own are printed, not compared
-    diff = [k for k in stored if k not in TIMING_COLUMNS and not _same(stored[k], row.get(k))
+    diff = [k for k in stored if k not in TIMING_COLUMNS and not same(stored[k], row.get(k), steps)
             and not (k in TRACE_COLUMNS and math.isnan(stored[k]))]
     print(f"bag: {bag}")
     for k in stored:
@@ -78,14 +76,6 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
             print(f"{k:<28} {stored[k]!s:<24} {row.get(k)!s:<24}{'' if k not in diff else '  DIFFERS'}")
     print("rerun equals the row" if not diff else f"rerun differs from the row in {', '.join(diff)}")
     return 0 if not diff else 1
-
-
-def _same(a, b) -> bool:
-    if isinstance(a, float) and isinstance(b, float):
-        return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=REL, abs_tol=1e-14)
-    if isinstance(a, list) and isinstance(b, list):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
-    return a == b
 
 
 def main(argv=None) -> int:

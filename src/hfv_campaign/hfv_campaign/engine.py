@@ -1,8 +1,8 @@
 """The engine: a chunk of runs -> rows (``run_rows``), batched by default.
 
 ``run_rows(spec, runs)`` is what the runner calls on a worker. The default engine, "batch",
-flies the whole chunk with hfv_control.batch.run_batch (one batch per plant model and
-uncertainty onset, the laws grouped inside it, runs that depart compacted away), so a chunk
+flies the whole chunk with hfv_control.batch.run_batch (one batch per plant model, each run
+with its own uncertainty and onset, the laws grouped inside it, runs that depart compacted away), so a chunk
 of a thousand runs costs a few runs' worth of numpy overhead per step. "scalar" flies each run with the simulator
 (``run_row``); it is also the fallback, row by row, for what a batch cannot fly: a scenario
 with scheduled swaps, or a chunk run_batch refuses or cannot start (a bad gain, a failed

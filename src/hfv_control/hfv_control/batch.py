@@ -33,7 +33,7 @@ last state), t, kind in {"envelope", "diverged"} and the simulator's verdict),
 batch's wall time divided by its runs). Results come back in the order of ``rows``.
 
 Rows are grouped by what the plant must share: plant data (by value), rate, sub-steps, number of
-steps, limits and the uncertainty onset (the score's phase split); each group is stepped
+steps and limits (each run keeps its own uncertainty, onset included, and its score's phase split); each group is stepped
 in batches of at most ``max_batch`` runs, one RK4 step for all of them. Within a batch
 each channel's runs are grouped by law (name and structural choices: boolean gains,
 tau_cross = 0), one batched law per group, on its runs' entries (runs are ordered by law group,
@@ -128,7 +128,7 @@ def _resolve(i: int, spec: RunSpec) -> _Run:
     if unc is None or isinstance(unc, bool):
         unc = sc.uncertainty.make(unc)
     params = spec.plant_params or default_params()
-    key = (_params_key(params), rate, sc.substeps, n, sc.limits, float(sc.uncertainty.start))
+    key = (_params_key(params), rate, sc.substeps, n, sc.limits)
     return _Run(i, spec, names, gains, structure, unc, params, n, key)
 
 
@@ -270,7 +270,7 @@ class _Score:
     STATE = ("step", "velocity", "altitude", "eta1", "eta2", "flight_path_angle", "pitch", "pitch_rate",
              "angle_of_attack")
 
-    def __init__(self, t_u: float, B: int, dt: float):
+    def __init__(self, t_u: np.ndarray, B: int, dt: float):
         self.states, self.errors, self.commands = new_signals(t_u, B)
         self.dt, self.B = dt, B
         self.ids = None
@@ -503,8 +503,8 @@ class _Flight:
         self.tables, self.which = _references(runs, self.n, self.dt)
         # one profile: Python floats broadcast
         self.shared = self.tables[0].tolist() if self.tables.shape[0] == 1 else None
-        # the score's phases split at the scenario's uncertainty onset (shared by the group), as in a bag's metadata
-        self.score = _Score(float(sc.uncertainty.start), self.B, self.dt)
+        # the score's phases split at each run's scenario's uncertainty onset, as in a bag's metadata
+        self.score = _Score(np.array([float(r.spec.scenario.uncertainty.start) for r in runs]), self.B, self.dt)
         self.ids = np.arange(self.B)
         self.alive = np.ones(self.B, dtype=bool)       # records its state at this step
         self.faults = np.zeros(self.B, dtype=int)      # refused commands, per active run
@@ -623,7 +623,7 @@ class _Flight:
             laws_j = dict(run.names)
             events = {"switch": 0, "fault": int(self.fault_count[j]), "departure": int(self.departure[j] is not None)}
             events = {kind: count for kind, count in events.items() if count or kind == "switch"}  # as score_bag counts
-            row = summarize(score.states.t_u, score.states, score.errors, score.commands, laws_j, events, j=j)
+            row = summarize(float(score.states.t_u[j]), score.states, score.errors, score.commands, laws_j, events, j=j)
             row.update(label=run_label({"laws": laws_j}), laws=laws_j, departure=self.departure[j],
                        final_state=tuple(float(v) for v in self.last_x[:, j]), wall_time=wall)
             out.append(row)

@@ -122,7 +122,7 @@ class Signals:
         if cols is None:
             self._add(t, columns, mask)
             return
-        sub = Signals(self.t_u, self.names, self.tv, self.limits, width=len(cols))
+        sub = Signals(self.t_u[cols] if np.ndim(self.t_u) else self.t_u, self.names, self.tv, self.limits, width=len(cols))
         for name in self.STATE:
             setattr(sub, name, _columns(getattr(self, name), cols))
         sub._add(t, columns, mask)
@@ -161,11 +161,12 @@ class Signals:
             first, lastrow = np.argmax(valid, axis=0), n - 1 - np.argmax(valid[::-1], axis=0)
             self.t_first = np.where(np.isnan(self.t_first) & seen, t[first], self.t_first)
             self.t_last = np.where(seen, t[lastrow], self.t_last)
-        nominal = t <= self.t_u
+        per_run = np.ndim(self.t_u) > 0
+        nominal = t[:, None] <= self.t_u if per_run else t <= self.t_u
         if every and (nominal.all() or not nominal.any()):   # one phase, every sample: no masking
-            masks = [("nominal" if nominal[0] else "uncertain", None)]
+            masks = [("nominal" if nominal.all() else "uncertain", None)]
         else:
-            nominal = nominal[:, None]
+            nominal = nominal if per_run else nominal[:, None]
             valid = np.ones((n, self.width), dtype=bool) if every else mask
             masks = [(phase, rows & valid) for phase, rows in (("nominal", nominal), ("uncertain", ~nominal))
                      if rows.any()]   # a block within one phase reduces once
