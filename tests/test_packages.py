@@ -21,7 +21,7 @@ NODE_SIDE = ("hfv_runtime", "hfv_plant", "hfv_control")
 #: Libraries of the bag/analysis side that the node side must not pull in
 ANALYSIS_ONLY = {"matplotlib", "rosbags", "mcap", "foxglove", "dask", "distributed", "pyarrow", "tqdm"}
 #: import name -> package.xml key (ROS packages are keyed by their own name)
-ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml",
+ROSDEP = {"numpy": "python3-numpy", "scipy": "python3-scipy", "yaml": "python3-yaml", "numba": "python3-numba",
           "matplotlib": "python3-matplotlib"}
 ROS = {"rclpy", "rcl_interfaces", "rosgraph_msgs", "ament_index_python", "builtin_interfaces", "std_msgs"}
 PIP_ONLY = {"rosbags", "mcap", "dask", "distributed", "pyarrow", "tqdm", "foxglove"}

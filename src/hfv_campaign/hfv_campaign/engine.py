@@ -1,13 +1,13 @@
 """The engine: a chunk of runs -> rows (``run_rows``), batched by default.
 
 ``run_rows(spec, runs)`` is what the runner calls on a worker. The default engine, "batch",
-flies the whole chunk with hfv_control.batch.run_batch (one batch per plant model, each run
-with its own uncertainty and onset, the laws grouped inside it, runs that depart compacted away), so a chunk
-of a thousand runs costs a few runs' worth of numpy overhead per step. "scalar" flies each run with the simulator
-(``run_row``); it is also the fallback, row by row, for what a batch cannot fly: a scenario
-with scheduled swaps, or a chunk run_batch refuses or cannot start (a bad gain, a failed
-trim: the scalar engine makes each such run a row with its reason). Both give the same rows to 1e-12 relative (numpy's exp/arcsin round
-differently from libm's in the last bit; tests/test_campaign.py), wall time aside: a batched
+flies the whole chunk with hfv_control.batch.run_batch on its compiled engine (one batch per
+plant model, each run with its own uncertainty and onset, the laws grouped inside it); "numpy"
+the same batch on numpy arrays (the engine before the compiled one, for comparisons). "scalar"
+flies each run with the simulator (``run_row``); it is also the fallback, row by row, for what a
+batch cannot fly: a scenario with scheduled swaps, or a chunk run_batch refuses or cannot start
+(a bad gain, a failed trim: the scalar engine makes each such run a row with its reason). All
+give the same rows under the one equality rule (hfv_control.equality; tests/test_campaign.py), wall time aside: a batched
 row's wall time is its batch's divided by its runs. The score is hfv_control.scoring's, the
 numbers score_bag gives on the run's bag, so ``--rerun`` with ``--bag`` checks the row against
 the bag it writes. A run that raises is a row with its reason, never an exception out of here.
@@ -48,7 +48,7 @@ TIMING_COLUMNS = ("velocity_step_us", "altitude_step_us", "wall_time")
 #: thousands (the robustness study's runs per CPU second at 500 / 1000 / 2000 runs per chunk:
 #: about 20 / 26 / 31 on a loaded machine, ``bench.py --only batch``, robustness_chunk; 4000
 #: runs on 2 local workers, quiet machine: 46.5 runs/s at 1000, 56.7 at 2000)
-DEFAULT_CHUNK = {"batch": 2000, "scalar": 2}
+DEFAULT_CHUNK = {"batch": 2000, "numpy": 2000, "scalar": 2}
 
 
 def default_chunk(engine: str, runs: int, workers: int) -> int:
@@ -172,7 +172,7 @@ def run_row(spec: Spec, run: dict) -> dict:
 BATCH_STEP_US = {"velocity": float("nan"), "altitude": float("nan")}
 
 
-def _batch_rows(spec: Spec, runs: list) -> list:
+def _batch_rows(spec: Spec, runs: list, engine: str) -> list:
     """Rows of the runs that fly in a batch; None where a run needs the scalar engine."""
     rows: list = [None] * len(runs)
     specs, where = [], []
@@ -187,7 +187,7 @@ def _batch_rows(spec: Spec, runs: list) -> list:
     if not specs:
         return rows
     try:
-        results = run_batch(specs)
+        results = run_batch(specs, engine="numpy" if engine == "numpy" else "compiled")
     except Exception as exc:   # a row the batch refuses or cannot trim: the chunk goes scalar, row by row
         print(f"campaign: the batched engine refused a chunk of {len(specs)} runs ({exc}); flying them one "
               "by one on the scalar engine (same rows, tens of times slower)", file=sys.stderr, flush=True)
@@ -204,5 +204,5 @@ def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0]) -> list:
     """The engine interface: a chunk of runs -> their rows, in order (see the module docstring)."""
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
-    rows = _batch_rows(spec, runs) if engine == "batch" else [None] * len(runs)
+    rows = _batch_rows(spec, runs, engine) if engine != "scalar" else [None] * len(runs)
     return [row if row is not None else run_row(spec, run) for row, run in zip(rows, runs)]

@@ -56,7 +56,7 @@ PER_COEFFICIENT = ("amplitude", "frequency", "phase")
 FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "noise", "readings", "none")
 #: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
 #: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
-ENGINES = ("batch", "scalar")
+ENGINES = ("batch", "numpy", "scalar")   # batch: the compiled engine; numpy: the batch on numpy arrays
 
 
 class SpecError(ValueError):

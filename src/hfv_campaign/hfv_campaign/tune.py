@@ -70,10 +70,11 @@ def tuned_names(channel: str, law: str) -> list:
     return sorted(BOUNDS[channel, law])
 
 
-def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[0]):
+def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[0], log=None):
     """evaluate(channel, law, gains_list) for tuning.tune: the spec ``base`` flown with one
     law pair per gain set (``law`` on both channels, ``fixed``: channel -> gains of the
-    partner channel), all sets and realisations in one call of the engine."""
+    partner channel), all sets and realisations in one call of the engine (one batch); ``log``
+    gets a line per call with its flights per second."""
 
     def evaluate(channel, law_, gains_list):
         pairs = []
@@ -84,7 +85,12 @@ def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[
             pairs.append({"velocity": law, "altitude": law, "vary": vary})
         spec = parse_spec(dict(base, laws=pairs), "tune")
         runs = list(expand(spec))
+        t0 = time.perf_counter()
         rows = run_rows(spec, runs, engine)
+        if log:
+            wall = time.perf_counter() - t0
+            log(f"{channel} {law}: {len(gains_list)} gain sets x {len(runs) // len(pairs)} realisations, "
+                f"{len(runs)} flights in {wall:.1f} s ({len(runs) / wall:.1f} flights/s)")
         per_set = [[] for _ in pairs]
         for run, row in zip(runs, rows):
             # runs are ordered sample, pair: a pair's index is its position within its sample
@@ -119,7 +125,7 @@ def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0],
     for channel in ORDER:
         fixed = {OTHER[channel]: current[OTHER[channel]]}
         t0 = time.perf_counter()
-        res = tune(channel, law, BOUNDS[channel, law], campaign_objective(base, law, fixed, engine),
+        res = tune(channel, law, BOUNDS[channel, law], campaign_objective(base, law, fixed, engine, log),
                    margin_callback(law, fixed), protocol)
         wall = time.perf_counter() - t0
         if not res.best:

@@ -55,6 +55,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 import time
 from dataclasses import dataclass
 
@@ -303,6 +304,24 @@ class _Score:
         self.c_mask[i] = False
         self.rows = i + 1
 
+    def block(self, k0: int, m: int, X, alpha, C, R, s_mask, c_mask):
+        """Rows k0 .. k0 + m - 1 at once, then a flush (the compiled engine): ``X`` (BLOCK, 9, B)
+        states, ``alpha`` (BLOCK, B), ``C`` (BLOCK, 6, B) each channel's (value, saturated,
+        tracking_error), ``R`` (m, 8, B) the references, masks (BLOCK, B)."""
+        s = self.s
+        s["step"][:m] = np.arange(k0, k0 + m)[:, None]
+        for name, q in zip(self.STATE[1:-1], (0, 1, 5, 7, 2, 3, 4)):
+            s[name][:m] = X[:m, q]
+        s["angle_of_attack"][:m] = alpha[:m]
+        self.e["velocity"][:m] = X[:m, 0] - R[:, 0]
+        self.e["altitude"][:m] = X[:m, 1] - R[:, 3]
+        for q, ch in enumerate(CHANNELS):
+            v, sat, err = self.c[ch]
+            v[:m], sat[:m], err[:m] = C[:m, 3 * q], C[:m, 3 * q + 1], C[:m, 3 * q + 2]
+        self.s_mask[:m], self.c_mask[:m] = s_mask[:m], c_mask[:m]
+        self.k0, self.rows = k0, m
+        self.flush()
+
     def command(self, k: int, cmds: dict, mask):
         """``cmds``: channel -> (value, saturated, tracking_error) of every active run."""
         i = k - self.k0
@@ -521,30 +540,36 @@ class _Flight:
                           self.Pa, self.da,
                           _sensed(k, self.sensor_errors, x, self.Pa, self.da, self.coeffs.at(t), self.p))
 
+    def _left_envelope(self, i: int, k: int, xj: tuple, alpha: float) -> None:
+        """Run i's state x_k is outside the envelope: its last state, with the verdict."""
+        self.last_x[:, i] = xj
+        r = StepResult(k, k * self.dt, xj, math.nan, math.nan, math.nan, False, False, math.nan, alpha)
+        self.departure[i] = {"step": k, "t": k * self.dt, "kind": "envelope", "reason": departure_verdict(r)}
+
+    def _left_domain(self, i: int, k: int, last: tuple, good: tuple, bad: tuple) -> None:
+        """Run i's integration k -> k + 1 diverged (to ``bad``): x_k is its last state, u_k was
+        sent (simulate keeps it), the verdict is Plant.step's."""
+        t = k * self.dt
+        self.last_x[:, i] = last
+        reason = _plant_verdict(self.runs[i], k, last, good)
+        self.departure[i] = {"step": k, "t": t, "kind": "diverged",
+                             "reason": reason or divergence_verdict(k, t, self.dt, bad, last)}
+
     def _ends_outside(self, k: int) -> np.ndarray:
-        """Active runs whose state x_k is outside the envelope: their last state, with the verdict."""
-        x, alpha, dt = self.x, self.alpha, self.dt
+        """Active runs whose state x_k is outside the envelope."""
+        x, alpha = self.x, self.alpha
         leaving = outside_envelope(alpha, x[2], x[3]) & self.alive
         for j in np.flatnonzero(leaving):
-            xj = tuple(float(v[j]) for v in x)
-            i = self.ids[j]
-            self.last_x[:, i] = xj
-            r = StepResult(k, k * dt, xj, math.nan, math.nan, math.nan, False, False, math.nan, float(alpha[j]))
-            self.departure[i] = {"step": k, "t": k * dt, "kind": "envelope", "reason": departure_verdict(r)}
+            self._left_envelope(self.ids[j], k, tuple(float(v[j]) for v in x), float(alpha[j]))
         return leaving
 
     def _diverged(self, k: int, x_k: tuple) -> np.ndarray:
-        """Active runs whose integration k -> k + 1 diverged: x_k is their last state, u_k was
-        sent (simulate keeps it), the verdict is Plant.step's."""
+        """Active runs whose integration k -> k + 1 diverged."""
         bad = diverged(self.x) & self.alive
-        t, good = k * self.dt, self.good
+        good = self.good
         for j in np.flatnonzero(bad):
-            last = tuple(float(v[j]) for v in x_k)
-            i = self.ids[j]
-            self.last_x[:, i] = last
-            reason = _plant_verdict(self.runs[i], k, last, (float(good[0][j]), float(good[1][j])))
-            self.departure[i] = {"step": k, "t": t, "kind": "diverged", "reason": reason or divergence_verdict(
-                k, t, self.dt, tuple(float(v[j]) for v in self.x), last)}
+            self._left_domain(self.ids[j], k, tuple(float(v[j]) for v in x_k),
+                              (float(good[0][j]), float(good[1][j])), tuple(float(v[j]) for v in self.x))
         return bad
 
     def _compact(self) -> np.ndarray:
@@ -616,6 +641,64 @@ class _Flight:
         self.last_x[:, self.ids[self.alive]] = np.array(self.x)[:, self.alive]
         self.fault_count[self.ids] = self.faults
 
+    def fly_compiled(self, block, layout) -> None:
+        """The whole flight on the compiled kernel (hfv_control.kernel), BLOCK steps per call:
+        the kernel steps every run and writes its states, commands and ends; the score, the
+        sensor errors and the verdicts are this class's, as in ``fly``."""
+        B, n, dt = self.B, self.n, self.dt
+        X = np.array(self.x, dtype=float)
+        U = np.array([self.Pa, self.da])
+        G = U.copy()
+        arrays = {}
+        for ch, prefix in (("velocity", "SV"), ("altitude", "SA")):
+            S = np.zeros((max(layout.slots[ch], 1), B))
+            which = np.zeros(B, dtype=np.int64)
+            for q, g in enumerate(layout.groups[ch]):
+                pos = np.arange(B)[g.group.sel] if g.group.sel is not None else np.arange(B)
+                which[pos] = q
+                for slot, v in enumerate(g.initial):
+                    S[g.slot + slot, pos] = v
+            arrays[prefix], arrays[prefix[1]] = S, which
+        P = np.zeros((max(len(layout.params), 1), B))
+        for ch in CHANNELS:
+            for g in layout.groups[ch]:
+                pos = np.arange(B)[g.group.sel] if g.group.sel is not None else np.arange(B)
+                for q, v in enumerate(g.params):
+                    P[g.param_first + q, pos] = v
+        from .kernel import uncertainty_table
+        UNC = uncertainty_table(self.runs, layout.per_coefficient)
+        REF, WHICH = np.ascontiguousarray(self.tables), self.which.astype(np.int64)
+        errors = self.sensor_errors
+        BIAS, NOISE = np.zeros((len(SENSORS), B)), np.zeros((len(SENSORS), BLOCK, B))
+        OX, OA, OC = np.empty((BLOCK, 9, B)), np.empty((BLOCK, B)), np.empty((BLOCK, 6, B))
+        SMASK, CMASK = np.zeros((BLOCK, B), dtype=bool), np.zeros((BLOCK, B), dtype=bool)
+        FAULTS, END, DIVX = np.zeros(B, dtype=np.int64), np.full((2, B), -1, dtype=np.int64), np.empty((9, B))
+        alive = np.ones(B, dtype=bool)
+        score = self.score
+        with np.errstate(all="ignore"):
+            for k0 in range(0, n + 1, BLOCK):
+                m = min(BLOCK, n + 1 - k0)
+                if layout.noisy:
+                    errors._draw(k0)
+                    for q, name in enumerate(SENSORS):
+                        BIAS[q] = errors.bias.get(name, 0.0)
+                        NOISE[q] = errors.noise[name] if name in errors.noise else 0.0
+                SMASK[:], CMASK[:] = False, False
+                block(k0, m, n, dt, alive, X, U, G, arrays["SV"], arrays["SA"], arrays["V"], arrays["A"], P, UNC,
+                      REF, WHICH, BIAS, NOISE, OX, OA, OC, SMASK, CMASK, FAULTS, END, DIVX)
+                score.block(k0, m, OX, OA, OC, REF[WHICH, k0:k0 + m].transpose(1, 2, 0), SMASK, CMASK)
+                if not alive.any():
+                    break
+        for j in np.flatnonzero(END[1] >= 0):
+            xj = tuple(float(v) for v in X[:, j])
+            if END[1, j] == 1:
+                self._left_envelope(j, int(END[0, j]), xj, xj[3] - xj[2])
+            else:
+                self._left_domain(j, int(END[0, j]), xj, (float(G[0, j]), float(G[1, j])),
+                                  tuple(float(v) for v in DIVX[:, j]))
+        self.last_x[:] = X
+        self.fault_count[:] = FAULTS
+
     def results(self, wall: float) -> list:
         out = []
         score = self.score
@@ -630,16 +713,45 @@ class _Flight:
         return out
 
 
-def _run_group(runs: list) -> list:
+#: the engines of run_batch: the compiled kernel (hfv_control.kernel), and the numpy one, on which
+#: a batch the kernel cannot fly (a law the trace cannot hold) flies instead, saying so on stderr
+ENGINES = ("compiled", "numpy")
+
+
+def _run_group(runs: list, engine: str = ENGINES[0]) -> list:
+    """The results of one batch, in order. On the compiled engine, the runs of a law group the
+    kernel cannot record fly on the numpy engine (one line on stderr says which and why), the
+    others compiled."""
     wall0 = time.perf_counter()
     flight = _Flight(runs)
-    flight.fly()
+    if engine == "compiled":
+        from .kernel import NotCompiled, compile_flight
+        try:
+            block, layout = compile_flight(flight)
+        except NotCompiled as exc:
+            apart = exc.positions if exc.positions is not None else np.arange(len(runs))
+            print(f"batch: {len(apart)} of {len(runs)} runs fly on the numpy engine: {exc}", file=sys.stderr,
+                  flush=True)
+            if len(apart) == len(runs):
+                return _run_group(runs, "numpy")
+            rest = np.setdiff1d(np.arange(len(runs)), apart)
+            out = [None] * len(runs)
+            for idx, eng in ((apart, "numpy"), (rest, "compiled")):
+                for i, res in zip(idx, _run_group([runs[i] for i in idx], eng)):
+                    out[i] = res
+            return out
+        flight.fly_compiled(block, layout)
+    else:
+        flight.fly()
     return flight.results((time.perf_counter() - wall0) / len(runs))
 
 
-def run_batch(rows: list, max_batch: int = 4096) -> list:
+def run_batch(rows: list, max_batch: int = 4096, engine: str = ENGINES[0]) -> list:
     """Fly every RunSpec of ``rows`` (grouped and batched, see the module docstring); one
-    result dict per row, in order. Bad rows raise ValueError naming the row, before any run."""
+    result dict per row, in order. Bad rows raise ValueError naming the row, before any run.
+    ``engine``: one of ENGINES."""
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     runs = [_resolve(i, spec) for i, spec in enumerate(rows)]
     groups: dict = {}
     for run in runs:
@@ -650,6 +762,6 @@ def run_batch(rows: list, max_batch: int = 4096) -> list:
         group = sorted(group, key=lambda run: _law_order(run, first_seen))
         for lo in range(0, len(group), max_batch):
             chunk = group[lo:lo + max_batch]
-            for run, res in zip(chunk, _run_group(chunk)):
+            for run, res in zip(chunk, _run_group(chunk, engine)):
                 results[run.index] = res
     return results

@@ -96,12 +96,12 @@ def _equations(xp) -> SimpleNamespace:
         Qdot, e1dd, e2dd = modal_accelerations(x, f, p)
         return (Vdot, hdot, gdot, x[4], Qdot, x[6], e1dd, x[8], e2dd)
 
-    def rk4_period(x, u, coeffs, t0: float, dt: float, substeps: int, p: ModelParams) -> tuple:
+    def rk4_period(x, u, coeffs, t0: float, dt: float, substeps: int, p: ModelParams, f=derivatives) -> tuple:
         """x(t0 + dt) by ``substeps`` RK4 steps under the held input ``u``; ``coeffs(t)``
-        gives the coefficient vector at a stage time (the plant's and the batch's loop)."""
+        gives the coefficient vector at a stage time (the plant's and the batch's loop);
+        ``f``: eqs. 1-7 (hfv_control.kernel passes the call of its compiled derivatives)."""
         h = dt / substeps
         h2, h6 = 0.5 * h, h / 6.0
-        f = derivatives
         for i in range(substeps):
             t = t0 + i * h
             c1, c2, c3 = coeffs(t), coeffs(t + h2), coeffs(t + h)

@@ -45,7 +45,7 @@ def hold(value, last_good):
     """(the command to integrate, whether ``value`` was refused): a non-finite command is
     not integrated, the channel's last good command ``last_good`` is held instead
     (hfv_plant.loop.PlantLoop; arrays: run by run)."""
-    if isinstance(value, np.ndarray):
+    if not isinstance(value, (float, int)):   # arrays, and the traced values of hfv_plant.trace
         ok = np.isfinite(value)
         return np.where(ok, value, last_good), ~ok
     return (value, False) if is_finite(value) else (last_good, True)

@@ -25,13 +25,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .backend import NUMPY
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
 
 _INDEX = {name: i for i, name in enumerate(UNCERTAIN_COEFFICIENTS)}
 
 
-def onset_ramp(t, start, ramp):
-    """s(t) of the module docstring: 0 up to ``start``, a smooth step over ``ramp`` s, 1 after."""
+def onset_ramp(t, start, ramp, xp=NUMPY):
+    """s(t) of the module docstring: 0 up to ``start``, a smooth step over ``ramp`` s, 1 after.
+    Floats take the branches; arrays (``xp``: numpy, or hfv_plant.trace's recorder) the same
+    values without them."""
     if isinstance(t, float) and isinstance(start, float) and isinstance(ramp, float):
         if t <= start:
             return 0.0
@@ -39,18 +42,21 @@ def onset_ramp(t, start, ramp):
             return 1.0
         x = (t - start) / ramp
         return x * x * (3.0 - 2.0 * x)
-    t, start, ramp = np.asarray(t, float), np.asarray(start, float), np.asarray(ramp, float)
-    x = np.clip((t - start) / np.where(ramp > 0.0, ramp, 1.0), 0.0, 1.0)
-    s = np.where(ramp > 0.0, x * x * (3.0 - 2.0 * x), 1.0)
-    return np.where(t <= start, 0.0, s)
+    if xp is NUMPY:
+        t, start, ramp = np.asarray(t, float), np.asarray(start, float), np.asarray(ramp, float)
+    x = xp.clip((t - start) / xp.where(ramp > 0.0, ramp, 1.0), 0.0, 1.0)
+    s = xp.where(ramp > 0.0, x * x * (3.0 - 2.0 * x), 1.0)
+    return xp.where(t <= start, 0.0, s)
 
 
-def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0):
-    """f(t) = 1 + amplitude sin(frequency t + phase) s(t): floats (math.sin) or numpy arrays."""
-    s = onset_ramp(t, start, ramp)
+def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0, xp=NUMPY):
+    """f(t) = 1 + amplitude sin(frequency t + phase) s(t): floats (math.sin) or arrays (``xp``)."""
+    s = onset_ramp(t, start, ramp, xp)
     if isinstance(s, float):
         return 1.0 if s == 0.0 else 1.0 + amplitude * math.sin(frequency * t + phase) * s
-    return 1.0 + np.asarray(amplitude) * np.sin(np.asarray(frequency) * t + phase) * s
+    if xp is NUMPY:
+        amplitude, frequency = np.asarray(amplitude), np.asarray(frequency)
+    return 1.0 + amplitude * xp.sin(frequency * t + phase) * s
 
 
 class GridFactors:
