@@ -1,7 +1,8 @@
-"""Campaign throughput (issues 12 and 14): runs of the robustness study (100 s paper scenario,
-HB and TBC, per-coefficient uncertainty) flown with the batched engine (the default), on 1
-local worker, on 2 local workers (LocalCluster) and through a Dask scheduler and 2 workers
-started with scripts/dask_scheduler.py and scripts/dask_worker.py. Reported: runs per second
+"""Campaign throughput (issues 12, 14 and 20): runs of the robustness study (100 s paper scenario,
+HB and TBC, per-coefficient uncertainty) flown with the batched engine (the default, compiled),
+on 1 local worker, on 2 local workers (LocalCluster) and through a Dask scheduler and 2 workers
+started with scripts/dask_scheduler.py and scripts/dask_worker.py; and on 2 local workers with
+the numpy engine (campaign engine "numpy"), in the same invocation. Reported: runs per second
 and simulated seconds per wall second (wall times include starting the cluster and writing
 the Parquet parts, as a user sees them), parallel efficiency = throughput on N workers /
 (N x throughput on 1), and the CPU time of the worker processes (runs per CPU second: what
@@ -48,13 +49,13 @@ def _children_cpu() -> float:
     return t.children_user + t.children_system
 
 
-def _measure(spec, chunk: int, workers: int, on_exit=None, **where) -> dict:
+def _measure(spec, chunk: int, workers: int, on_exit=None, engine: str = "batch", **where) -> dict:
     """One campaign; CPU time of the worker processes from the rusage of reaped children
     (``on_exit`` stops an external cluster so that its processes are reaped too)."""
     cpu0 = _children_cpu()
     with tempfile.TemporaryDirectory(prefix="hfv-bench-campaign-") as tmp:
         t0 = time.perf_counter()
-        table = run_campaign(spec, Path(tmp) / "out", progress=False, chunk=chunk,
+        table = run_campaign(spec, Path(tmp) / "out", progress=False, chunk=chunk, engine=engine,
                              **({"workers": workers} if "scheduler" not in where else {}), **where)
         wall = time.perf_counter() - t0
     if on_exit:
@@ -105,6 +106,10 @@ def run(quick: bool = False) -> dict:
            "study": {"runs": runs, "simulated_s_per_run": spec.duration or 100.0, "engine": "batch", "chunk": chunk}}
     out["local_1_worker"] = _measure(spec, chunk, 1)
     out[f"local_{WORKERS}_workers"] = _measure(spec, chunk, WORKERS)
+    # the numpy engine (before the compiled one) in the same invocation, for the ratio
+    out[f"numpy_local_{WORKERS}_workers"] = _measure(spec, chunk, WORKERS, engine="numpy")
+    out["compiled_over_numpy"] = round(out[f"local_{WORKERS}_workers"]["runs_per_s"]
+                                       / out[f"numpy_local_{WORKERS}_workers"]["runs_per_s"], 2)
     address, procs = _cluster(WORKERS)
     try:
         out[f"dask_scheduler_{WORKERS}_workers"] = _measure(spec, chunk, WORKERS, on_exit=lambda: _stop(procs),

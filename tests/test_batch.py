@@ -16,7 +16,7 @@ import re
 import numpy as np
 import pytest
 
-from hfv_control.batch import RunSpec, run_batch
+from hfv_control.batch import ENGINES, RunSpec, run_batch
 from hfv_control.equality import differences, same
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
 from hfv_control.simulator import simulate
@@ -66,10 +66,11 @@ def _scenario(start=2.0, amplitude=0.4, frequency=0.1 * math.pi, V=None, h=None)
     return sc
 
 
-def test_mixed_batch_equals_scalar_runs(faulty_laws):
+@pytest.mark.parametrize("engine", ENGINES)
+def test_mixed_batch_equals_scalar_runs(faulty_laws, engine):
     """HB and TBC (and a mix across channels), different gains, uncertainty realisations and
     initial trims in one call; one run of the paper's printed altitude gains diverges
-    mid-batch while the others fly on."""
+    mid-batch while the others fly on; on both engines (numpy: the compiled one's fallback)."""
     T = 6.0
     rows = [
         (RunSpec(_scenario(), "hb", "hb", duration=T), {}),
@@ -84,7 +85,7 @@ def test_mixed_batch_equals_scalar_runs(faulty_laws):
         (RunSpec(_scenario(), "nan_tbc", "hb", duration=T,
                  gains={"velocity": {"nan_tbc": {"nan_step": 0, "k_P": 1.2}}}), {}),
     ]
-    out = run_batch([spec for spec, _ in rows])
+    out = run_batch([spec for spec, _ in rows], engine=engine)
     diverged = 0
     for (spec, extra), row in zip(rows, out):
         res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains, **extra)
@@ -303,7 +304,7 @@ def test_observer_bandwidths_and_notch_dampings_mixed_in_one_call_equal_scalar_r
 
 
 def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, monkeypatch):
-    """Runs ending at different steps (diverging at once, kicks that diverge, one that leaves
+    """On both engines, runs ending at different steps (diverging at once, kicks that diverge, one that leaves
     the envelope, before the first score flush and between the first and the second): at each
     flush the batch drops them from its arrays (laws rebuilt on the kept runs with their
     states, a law group that lost all its runs gone, per-coefficient factors), and every run,
@@ -342,9 +343,12 @@ def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, m
             RunSpec(sc, "nan_tbc", "tbc", duration=T, gains={"velocity": {"nan_tbc": {"nan_step": 700}}})]
     rows = [dataclasses.replace(r, gains={**(r.gains or {}), "altitude": {r.altitude_law: {
         **(r.gains or {}).get("altitude", {}).get(r.altitude_law, {}), "derivatives": "model"}}}) for r in rows]
-    out = run_batch(rows)
-    for spec, row in zip(rows, out):
-        _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
+    out = run_batch(rows, engine="numpy")     # the numpy engine compacts; the compiled one skips ended runs
+    compiled = run_batch(rows)
+    for spec, row, row_c in zip(rows, out, compiled):
+        res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains)
+        _check(row, res)
+        _check(row_c, res)
     ended = [row["departure"]["step"] for row in out if row["departure"]]
     assert {row["departure"]["kind"] for row in out if row["departure"]} == {"diverged", "envelope"}
     expected, width = [], len(rows)
