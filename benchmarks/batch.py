@@ -91,8 +91,12 @@ def _drawn_onset(runs: int, duration: float | None):
 
 
 def _campaign_case(make, runs: int, duration: float | None) -> dict:
+    """A campaign chunk on both engines, the compiled one's kernels compiled first (a 0.1 s
+    flight of the same chunk: ``compile`` measures compilation on its own)."""
     from hfv_campaign.engine import run_rows
 
+    short, few = make(runs, 0.1)
+    run_rows(short, few, ENGINES["compiled"])
     spec, chunk = make(runs, duration)
     T = duration or PAPER_S
     return _side_by_side(lambda engine: run_rows(spec, chunk, ENGINES[engine]), len(chunk), T,
