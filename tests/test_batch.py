@@ -129,8 +129,8 @@ def test_fwnn_structures_are_law_groups():
              for g in ({"gain_set": "untuned"}, {"N": 5, "gain_set": "untuned"},
                        {"N": 20, "centres": "halton", "gain_set": "untuned"},
                        {"N": 20, "centres": "random", "gain_set": "untuned"})]
-    for spec, row in zip(specs, run_batch(specs)):
-        _check(row, simulate(spec.scenario, "hb", "hb", duration=T, gains=spec.gains))
+    for spec, row in zip(specs, run_batch(specs, engine="numpy")):   # grouping is the engines' common code;
+        _check(row, simulate(spec.scenario, "hb", "hb", duration=T, gains=spec.gains))   # numpy: no compilations
     with pytest.raises(ValueError, match="structural gain 'N' differs between runs of one batch"):
         law_class("altitude", "hb").batched(0.01, [{"N": 5}, {"N": 20}])
 
@@ -297,7 +297,7 @@ def test_observer_bandwidths_and_notch_dampings_mixed_in_one_call_equal_scalar_r
         g = r.gains["altitude"][r.altitude_law]
         if g["notch_zeta"] is None:
             del g["notch_zeta"]
-    out = run_batch(rows)
+    out = run_batch(rows, engine="numpy")   # the grouping is both engines'; numpy: eight law groups, no compilation
     for spec, row in zip(rows, out):
         _check(row, simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T, gains=spec.gains))
     assert len({row["final_state"] for row in out}) == len(rows)   # every setting flew its own run
