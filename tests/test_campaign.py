@@ -153,7 +153,7 @@ def test_every_bounded_row_of_a_robustness_campaign_reruns(tmp_path, capsys):
 def test_a_chunk_the_batch_refuses_flies_on_the_scalar_engine_and_says_so(monkeypatch, capsys):
     from hfv_campaign import engine
 
-    def refuse(specs):
+    def refuse(specs, **options):
         raise ValueError("a refusal for the test")
 
     monkeypatch.setattr(engine, "run_batch", refuse)
@@ -206,7 +206,7 @@ def test_drawn_onsets_share_one_batch_per_plant(monkeypatch):
 
     widths = []
     fly = batch._run_group
-    monkeypatch.setattr(batch, "_run_group", lambda runs: widths.append(len(runs)) or fly(runs))
+    monkeypatch.setattr(batch, "_run_group", lambda runs, *engine: widths.append(len(runs)) or fly(runs, *engine))
     spec = parse_spec({**TINY, "duration": 2.0, "samples": 3, "uncertainty_mode": "common",
                        "plants": ["flexible", "rigid"],
                        "vary": {"uncertainty.start": {"uniform": [0.5, 1.5]},
