@@ -41,7 +41,7 @@ PER_COEFFICIENT = ("amplitude", "frequency", "phase")
 FIGURES = ("robustness", "stability", "fwnn_size", "sampling", "flex_sweep", "noise", "readings", "none")
 #: how a chunk flies (hfv_campaign.engine), the default first: as one batch, or run by run
 #: (the scalar engine measures each run's control-step cost: fwnn_size needs it)
-ENGINES = ("batch", "scalar")
+ENGINES = ("batch", "numpy", "scalar")   # batch: the compiled engine; numpy: the batch on numpy arrays
 #: which sampled draws a spec keeps (``keep``): every one, or only those the oracle bound
 #: flies (rejection sampling, hfv_campaign.families.resolve: the kept sample indices are
 #: written into the spec as ``sample_ids``)
@@ -68,7 +68,8 @@ SPEC_KEYS = {
     "uncertainty_mode": Key(f"{' or '.join(MODES)}: independent draws the uncertainty's amplitude, frequency and "
                             "phase once per coefficient instead of once per run", MODES[0]),
     "figures": Key(f"which figures to draw: {', '.join(FIGURES)}", "none"),
-    "engine": Key(f"how a chunk flies: {' or '.join(ENGINES)} (scalar measures each run's control-step cost)",
+    "engine": Key(f"how a chunk flies: {' or '.join(ENGINES)} (batch: the compiled batched engine; numpy: the "
+                  "batch on numpy arrays; scalar: run by run, measuring each run's control-step cost)",
                   ENGINES[0]),
 }
 KEYS = tuple(SPEC_KEYS)
