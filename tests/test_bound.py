@@ -7,6 +7,7 @@ import pytest
 import scipy.linalg
 
 from hfv_control.batch import RunSpec, run_batch
+from hfv_control.equality import differences
 from hfv_control.laws import make_law
 from hfv_control.laws.bound import lqr_gains
 from hfv_control.scenario import UncertaintySettings, load_scenario
@@ -18,7 +19,6 @@ from hfv_plant.uncertainty import Uncertainty, coefficient_table
 
 from hfv_control.scoring import score_result
 
-from test_batch import _close
 
 SC = load_scenario()
 P = load_params()
@@ -81,9 +81,10 @@ def test_bound_flies_the_nominal_scenario_with_small_errors():
 
 def test_simulate_and_run_batch_give_the_same_rows():
     """Per-coefficient factors from 3 s (so the truth reaches the law), 6 s, two draws in one batch;
-    to 1e-9 relative, not 1e-12: the design's forward-difference Jacobians (steps 1e-7) amplify
-    the last-bit differences between the scalar plant (math) and the batched one (numpy) ~1e7-fold
-    in K (1.5e-11 in the V error's RMS, measured)."""
+    scores under the engines' one equality rule (hfv_control.equality), final states to 1e-9: the
+    design's forward-difference Jacobians (steps 1e-7) amplify the last-bit differences between
+    the scalar plant (math) and the batched one (numpy) ~1e7-fold in K (1.5e-11 in the V error's
+    RMS, measured: within the rule's 1024 n eps at n = 600)."""
     def draw(seed):
         rng = np.random.default_rng(seed)
         over = tuple((n, float(rng.uniform(0, 0.4)), float(rng.uniform(0.1, 1.0)), float(rng.uniform(0, 6.28)))
@@ -93,7 +94,7 @@ def test_simulate_and_run_batch_give_the_same_rows():
     for spec, row in zip(rows, run_batch(rows)):
         res = simulate(spec.scenario, "bound", "bound", duration=6.0)
         expected = {k: v for k, v in score_result(res).items() if k not in ("bag", "metadata", "label")}
-        _close({k: v for k, v in row.items() if k in expected}, expected, "score", 1e-9)
+        assert not differences({k: v for k, v in row.items() if k in expected}, expected, len(res.t))
         scale = np.maximum(np.abs(res.x).max(axis=0), 1e-3)
         assert np.all(np.abs(np.array(row["final_state"]) - res.x[-1]) <= 1e-9 * scale)
         assert row["departure"] is None and not res.diverged
