@@ -23,9 +23,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._support import use_sources  # noqa: E402
 
-use_sources("hfv_tools")
+use_sources("hfv_sim", "hfv_tools")
 
-from hfv_control import scoring  # noqa: E402
+from hfv_sim import scoring  # noqa: E402
 from hfv_tools import bag_io, score, synthetic  # noqa: E402
 
 

@@ -1,4 +1,4 @@
-"""Benchmark of the batched engine (hfv_control.batch): the compiled engine beside the numpy one.
+"""Benchmark of the batched engine (hfv_sim.batch): the compiled engine beside the numpy one.
 
 ``run(quick=False) -> dict``, every case flown by both engines in this one process (the
 100 s paper scenario; ``quick``: 10 s runs), CPU time of this process (single core: the figure
@@ -28,12 +28,12 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._support import use_sources  # noqa: E402
 
-use_sources("hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign")
+use_sources("hfv_plant", "hfv_control", "hfv_sim", "hfv_tools", "hfv_campaign")
 
-from hfv_control import kernel  # noqa: E402
-from hfv_control.batch import RunSpec, run_batch  # noqa: E402
+from hfv_sim import kernel  # noqa: E402
+from hfv_sim.batch import RunSpec, run_batch  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
-from hfv_control.simulator import simulate  # noqa: E402
+from hfv_sim.simulator import simulate  # noqa: E402
 
 PAPER_S = 100.0
 #: the campaign engines of run_rows: the compiled batch and the numpy one

@@ -28,7 +28,7 @@ if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._support import ROOT, use_sources  # noqa: E402
 
-use_sources("hfv_tools", "hfv_plant", "hfv_control", "hfv_campaign")
+use_sources("hfv_tools", "hfv_plant", "hfv_control", "hfv_sim", "hfv_campaign")
 
 from hfv_campaign.engine import default_chunk  # noqa: E402
 from hfv_campaign.runner import run_campaign  # noqa: E402

@@ -28,13 +28,13 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._support import stats, use_sources  # noqa: E402
 
-use_sources("hfv_plant", "hfv_control", "hfv_tools")
+use_sources("hfv_plant", "hfv_control", "hfv_sim", "hfv_tools")
 
 from hfv_control.fwnn import ConventionalFWNN  # noqa: E402
 from hfv_control.laws import PlantState, ReferenceSample, available_laws, law_class, make_law  # noqa: E402
 from hfv_control.laws.hb import HBAltitude, HBVelocity  # noqa: E402
 from hfv_control.scenario import load_scenario  # noqa: E402
-from hfv_control.simulator import default_params, initial_inputs, simulate  # noqa: E402
+from hfv_sim.simulator import default_params, initial_inputs, simulate  # noqa: E402
 from hfv_plant.sensors import measurement  # noqa: E402
 
 

@@ -23,7 +23,7 @@ def check(law: str, tmp: Path) -> dict:
     from ros.bag_compare import by_step, differences
 
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
 
     write_bag(simulate(load_scenario(), law, law), str(tmp / f"sim_{law}"))

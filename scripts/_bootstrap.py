@@ -32,7 +32,7 @@ LOCK_FILE = REPO / "requirements" / "jazzy-venv.lock"
 COMMON_FILE = REPO / "requirements" / "common.txt"
 #: The colcon packages, in dependency order (colcon resolves the build order itself; this
 #: order only fixes the stamps' hashing). All but hfv_msgs are pure Python, put on sys.path.
-PACKAGES = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign", "hfv_bringup")
+PACKAGES = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_sim", "hfv_tools", "hfv_campaign", "hfv_bringup")
 READY_VAR = "HFV_ENV_READY"
 
 

@@ -8,7 +8,7 @@ import _bootstrap  # noqa: E402
 
 _bootstrap.ensure()  # set up ros2_ws/ if needed and run inside it
 
-from hfv_control.derivative_study import main  # noqa: E402
+from hfv_sim.derivative_study import main  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.optimize import root
 
-from hfv_control.authority import COLUMNS, screen, trims_at
+from hfv_sim.authority import COLUMNS, screen, trims_at
 from hfv_control.reference import ReferenceGenerator
 from hfv_control.scenario import load_scenario
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params

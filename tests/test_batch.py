@@ -5,7 +5,7 @@ phase, command statistics and counts, total variation, saturation, flexible peak
 bounded verdict), the number of states (where the run stopped), the departure verdict's
 text, the number of faults (refused non-finite commands) and the last state. The laws
 that misbehave on purpose (NaN, a diverging kick) are tests/ros/faulty_laws.py's, the
-ones the graph tests fly. Numbers under the one equality rule (hfv_control.equality): numpy's
+ones the graph tests fly. Numbers under the one equality rule (hfv_sim.equality): numpy's
 exp and arcsin differ from libm's in the last bit (hfv_plant.backend), everything else is the
 same code.
 """
@@ -16,21 +16,21 @@ import re
 import numpy as np
 import pytest
 
-from hfv_control.batch import ENGINES, RunSpec, run_batch
-from hfv_control.equality import differences, same
+from hfv_sim.batch import ENGINES, RunSpec, run_batch
+from hfv_sim.equality import differences, same
 from hfv_control.scenario import Initial, Swap, UncertaintySettings, load_scenario
-from hfv_control.simulator import simulate
+from hfv_sim.simulator import simulate
 from hfv_plant.actuators import ActuatorLimits
 from hfv_plant.backend import NUMPY, SCALAR
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
 from hfv_plant.uncertainty import GridFactors, Uncertainty, onset_ramp, sine_factor
-from hfv_control.scoring import score_result
+from hfv_sim.scoring import score_result
 
 SC = load_scenario()
 
 
 def _check(row, res):
-    """The batch's row is the scalar run's under the one equality rule (hfv_control.equality)."""
+    """The batch's row is the scalar run's under the one equality rule (hfv_sim.equality)."""
     expected = score_result(res)
     for key in ("bag", "metadata", "label"):
         expected.pop(key)
@@ -202,7 +202,7 @@ def _independent(seed, start=1.0, ramp=0.5, coefficients=None):
 def test_generalised_uncertainty_factors_equal_the_plants():
     """BatchCoefficients (per-coefficient draws, phase, ramp, subsets, off, common mixed in) gives
     each run the coefficients and the reported factor of the scalar plant's _Coefficients."""
-    from hfv_control.batch import BatchCoefficients
+    from hfv_sim.batch import BatchCoefficients
     from hfv_plant.plant import _Coefficients
 
     p = load_params()
@@ -314,7 +314,7 @@ def test_runs_that_end_are_compacted_away_while_the_others_fly_on(faulty_laws, m
     laws on the model's rates: a run diverging on the measured rates with unlimited actuators
     amplifies last-bit differences past 1e-10 (also at B = 1, without compaction), which
     test_both_readings_of_the_rates_in_one_batch_equal_scalar_runs covers on bounded runs."""
-    from hfv_control import batch
+    from hfv_sim import batch
 
     T = 9.0
     widths = []

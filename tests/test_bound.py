@@ -6,18 +6,18 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from hfv_control.batch import RunSpec, run_batch
-from hfv_control.equality import differences
+from hfv_sim.batch import RunSpec, run_batch
+from hfv_sim.equality import differences
 from hfv_control.laws import make_law
 from hfv_control.laws.bound import lqr_gains
 from hfv_control.scenario import UncertaintySettings, load_scenario
-from hfv_control.simulator import simulate
+from hfv_sim.simulator import simulate
 from hfv_plant.linearize import jacobians_analytic, jacobians_fd_arrays
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty, coefficient_table
 
-from hfv_control.scoring import score_result
+from hfv_sim.scoring import score_result
 
 
 SC = load_scenario()
@@ -81,7 +81,7 @@ def test_bound_flies_the_nominal_scenario_with_small_errors():
 
 def test_simulate_and_run_batch_give_the_same_rows():
     """Per-coefficient factors from 3 s (so the truth reaches the law), 6 s, two draws in one batch;
-    scores under the engines' one equality rule (hfv_control.equality), final states to 1e-9: the
+    scores under the engines' one equality rule (hfv_sim.equality), final states to 1e-9: the
     design's forward-difference Jacobians (steps 1e-7) amplify the last-bit differences between
     the scalar plant (math) and the batched one (numpy) ~1e7-fold in K (1.5e-11 in the V error's
     RMS, measured: within the rule's 1024 n eps at n = 600)."""

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from hfv_campaign import cli
-from hfv_control.equality import same
+from hfv_sim.equality import same
 from hfv_campaign.engine import TIMING_COLUMNS, TRACE_COLUMNS, run_rows
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
@@ -168,7 +168,7 @@ def test_a_chunk_the_batch_refuses_flies_on_the_scalar_engine_and_says_so(monkey
 
 def _same_rows(batched: list, scalar: list, rate: float) -> None:
     """The batched engine's rows are the scalar engine's under the one equality rule
-    (hfv_control.equality), wall time and step costs aside; no trace columns in a batched row."""
+    (hfv_sim.equality), wall time and step costs aside; no trace columns in a batched row."""
     for b, s in zip(batched, scalar):
         assert b.keys() == s.keys()
         assert math.isnan(b["velocity_step_us"]) and s["velocity_step_us"] > 0   # only the scalar engine times a run
@@ -202,7 +202,7 @@ def test_drawn_onsets_share_one_batch_per_plant(monkeypatch):
     laws, flexible and rigid: one batch per plant whatever the onsets (the onset is the run's,
     the score's phase split too), every row the scalar engine's. (Grouped by onset, each draw
     flew a batch of its own: B = 2, the whole per-step cost for two runs.)"""
-    from hfv_control import batch
+    from hfv_sim import batch
 
     widths = []
     fly = batch._run_group

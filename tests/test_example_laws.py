@@ -17,10 +17,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 FLY = """
 import json
-from hfv_control.batch import RunSpec, run_batch
+from hfv_sim.batch import RunSpec, run_batch
 from hfv_control.scenario import load_scenario
-from hfv_control.scoring import score_result
-from hfv_control.simulator import simulate
+from hfv_sim.scoring import score_result
+from hfv_sim.simulator import simulate
 sc = load_scenario()
 s = score_result(simulate(sc, "pid", "pid"))
 row, = run_batch([RunSpec(sc, "pid", "pid", duration=5.0)])

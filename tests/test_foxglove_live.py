@@ -133,7 +133,7 @@ def test_foxglove_wait_needs_foxglove(tmp_path):
 def test_replay_serves_a_recorded_bag_with_the_derived_signals(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
     from ros.foxglove_client import FoxgloveClient
     from ros.support import ros_env

@@ -25,7 +25,7 @@ def _get(d, path):
 def test_realtime_scores_equal_lockstep_within_the_stated_tolerance(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
     from hfv_tools.score import score_bag
 

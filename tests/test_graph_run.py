@@ -27,7 +27,7 @@ def _messages(bag):
 
 def _simulate(bag, duration, swaps):
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
 
     write_bag(simulate(load_scenario(), duration=duration, swaps=swaps), str(bag))

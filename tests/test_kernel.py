@@ -1,4 +1,4 @@
-"""The compiled engine (hfv_control.kernel): the recorded step is the scalar path's arithmetic,
+"""The compiled engine (hfv_sim.kernel): the recorded step is the scalar path's arithmetic,
 and a law it cannot record still flies, on the numpy engine, with a note.
 
 Every path of the batch against simulate() is tests/test_batch.py's (run_batch's default
@@ -10,13 +10,13 @@ import math
 
 import pytest
 
-from hfv_control.batch import RunSpec, run_batch
-from hfv_control.equality import differences
+from hfv_sim.batch import RunSpec, run_batch
+from hfv_sim.equality import differences
 from hfv_control.laws import base
 from hfv_control.laws.tbc import TBCVelocity
 from hfv_control.scenario import UncertaintySettings, load_scenario
-from hfv_control.scoring import score_result
-from hfv_control.simulator import simulate
+from hfv_sim.scoring import score_result
+from hfv_sim.simulator import simulate
 from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig
 from hfv_plant.trace import TRACE, Tape, Untraceable
 

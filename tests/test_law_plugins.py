@@ -45,8 +45,8 @@ def test_an_entry_point_plugin_is_listed_with_its_origin_and_flies_offline_and_b
     entry = {(e["channel"], e["name"]): e for e in json.loads(run.stdout)}[("velocity", "demo")]
     assert entry["origin"] == "entry point entry = demo_plugin (demo-laws 0.3)"
     assert entry["gains"]["k_P"]["allowed"] == "> 0"
-    fly = run_py("from hfv_control.scenario import load_scenario; from hfv_control.simulator import simulate\n"
-                 "from hfv_control.batch import RunSpec, run_batch\n"
+    fly = run_py("from hfv_control.scenario import load_scenario; from hfv_sim.simulator import simulate\n"
+                 "from hfv_sim.batch import RunSpec, run_batch\n"
                  "sc = load_scenario()\n"
                  "res = simulate(sc, 'demo', 'hb', duration=0.2)\n"
                  "row, = run_batch([RunSpec(sc, velocity_law='demo', duration=0.2)])\n"

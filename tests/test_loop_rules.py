@@ -29,7 +29,7 @@ def test_finite_and_clip_agree_with_math_and_numpy_on_floats_and_arrays():
 
 
 def test_hold_diverged_and_the_actuator_clip_agree_on_floats_and_arrays():
-    """The rules the batched engine applies run by run (hfv_control.batch) give, entry by
+    """The rules the batched engine applies run by run (hfv_sim.batch) give, entry by
     entry, what the scalar loop's give: hold (PlantLoop), diverged (Plant.step), the clip
     of ActuatorLimits.apply (its checks aside)."""
     from hfv_plant.actuators import ActuatorLimits
@@ -218,7 +218,7 @@ def test_under_fallback_from_mid_flight_the_state_at_the_fault_is_held(channels,
     nominal model's: the integrals take up the difference). The former rule (no integral)
     swung +-250 ft with eq. 60's sine."""
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
 
     k0, sc = 3000, load_scenario()
     res = simulate(sc, uncertainty=uncertainty, duration=100.0, fallback={ch: k0 for ch in channels})
@@ -256,7 +256,7 @@ def test_channel_runner_swaps_at_the_first_step_with_t_at_least_T_bumplessly():
     from hfv_control.channel import ChannelRunner
     from hfv_control.laws import PlantState, ReferenceSample
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import default_params, initial_inputs, law_factory, simulate
+    from hfv_sim.simulator import default_params, initial_inputs, law_factory, simulate
     from hfv_plant.sensors import measurement
 
     sc = load_scenario()

@@ -10,8 +10,8 @@ import pytest
 from hfv_control.laws import PlantState, ReferenceSample, make_law
 from hfv_control.reference import ReferenceGenerator
 from hfv_control.scenario import ScenarioError, load_scenario, parse_scenario
-from hfv_control.simulator import default_params, initial_inputs, initial_state, law_factory, simulate
-from hfv_control.stability import closed_loop_modes, max_real
+from hfv_sim.simulator import default_params, initial_inputs, initial_state, law_factory, simulate
+from hfv_sim.stability import closed_loop_modes, max_real
 from hfv_plant.plant import Plant
 from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig, measurement
 from hfv_plant.uncertainty import Uncertainty

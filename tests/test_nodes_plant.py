@@ -17,7 +17,7 @@ def test_nan_command_is_a_fault_event_and_is_not_integrated():
 
     tr = trim(7846.4, 85000.0)
     env = ros_env()
-    env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_sim", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
     fake = start("fake_controllers.py", repr(tr.Phi), repr(tr.delta_e), "30", env=env)
     plant = subprocess.Popen([sys.executable, "-m", "hfv_plant.plant_node", "--ros-args", "-p", "duration:=1.0",
                               "-p", "expect_recorder:=false", "-p", "state_subscribers:=1"],
@@ -54,7 +54,7 @@ def test_clock_ticks_at_the_clock_rate():
 
 def _plant_node(*params: str, timeout: float = 60) -> subprocess.CompletedProcess:
     env = ros_env()
-    env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC / p) for p in ("hfv_control", "hfv_sim", "hfv_plant", "hfv_tools")] + [env.get("PYTHONPATH", "")])
     args = [sys.executable, "-m", "hfv_plant.plant_node", "--ros-args"]
     for p in params:
         args += ["-p", p]

@@ -5,11 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from hfv_control.batch import RunSpec, run_batch
+from hfv_sim.batch import RunSpec, run_batch
 from hfv_control.laws import make_law
 from hfv_control.laws.base import Truth
 from hfv_control.scenario import load_scenario
-from hfv_control.simulator import simulate
+from hfv_sim.simulator import simulate
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, load_params
 from hfv_plant.uncertainty import Uncertainty
 

@@ -1,5 +1,5 @@
 """The package dependency DAG:
-hfv_msgs <- hfv_runtime <- hfv_plant <- hfv_control <- hfv_tools <- hfv_campaign <- hfv_bringup.
+hfv_msgs <- hfv_runtime <- hfv_plant <- hfv_control <- hfv_sim <- hfv_tools <- hfv_campaign <- hfv_bringup.
 
 Every module's imports (also those inside functions) are read with ast: a package imports
 only packages below it, and its package.xml lists every ROS package and Python library it
@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
-ORDER = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_tools", "hfv_campaign", "hfv_bringup")
+ORDER = ("hfv_msgs", "hfv_runtime", "hfv_plant", "hfv_control", "hfv_sim", "hfv_tools", "hfv_campaign", "hfv_bringup")
 #: What the plant and controller nodes run from (the plant node is hfv_plant's, the controller
 #: and reference nodes hfv_control's)
 NODE_SIDE = ("hfv_runtime", "hfv_plant", "hfv_control")
@@ -94,7 +94,14 @@ def test_the_node_side_pulls_in_no_bag_or_plotting_library(pkg):
         assert not listed and not any(lib in text for lib in ANALYSIS_ONLY), f"{p}/package.xml names an analysis library"
 
 
-@pytest.mark.parametrize("pkg", ("hfv_plant", "hfv_control"))
+def test_the_offline_engines_pull_in_no_bag_plotting_or_distribution_library():
+    """hfv_sim may compute (numpy, numba, scipy) but writes no bag and draws nothing: those
+    are hfv_tools', the distribution is hfv_campaign's."""
+    for p in hfv_closure("hfv_sim"):
+        assert not imports_of(p) & ANALYSIS_ONLY, f"{p} imports {sorted(imports_of(p) & ANALYSIS_ONLY)}"
+
+
+@pytest.mark.parametrize("pkg", ("hfv_plant", "hfv_control", "hfv_sim"))
 def test_the_pure_cores_import_no_ros(pkg):
     """Packages by role: each holds its nodes, thin shells over cores that import no ROS."""
     for path in (SRC / pkg / pkg).rglob("*.py"):

@@ -14,9 +14,9 @@ from hfv_campaign.engine import TRACE_COLUMNS, run_rows
 from hfv_campaign.figures import draw, elevator_ratio_excess
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, plant_of, scenario_of
 from hfv_control.nominal import NominalModel
-from hfv_control.scoring import chattering, score_result
-from hfv_control.simulator import simulate
-from hfv_control.stability import closed_loop_modes, largest_stable_gain, max_real
+from hfv_sim.scoring import chattering, score_result
+from hfv_sim.simulator import simulate
+from hfv_sim.stability import closed_loop_modes, largest_stable_gain, max_real
 from hfv_plant.linearize import linearize
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS, ModelDataError, load_params
 from hfv_plant.plant import Plant

@@ -118,7 +118,7 @@ def _env():
     env["ROS_DOMAIN_ID"] = str(pick_domain(None))
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     env.pop("ROS_LOCALHOST_ONLY", None)
-    paths = [str(ROOT / "src" / p) for p in ("hfv_tools", "hfv_plant", "hfv_control")]
+    paths = [str(ROOT / "src" / p) for p in ("hfv_tools", "hfv_plant", "hfv_control", "hfv_sim")]
     env["PYTHONPATH"] = os.pathsep.join(paths + [env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
     return env
 

@@ -19,8 +19,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _simulator_missing() -> str:
     try:
-        if importlib.util.find_spec("hfv_control.simulator") is None:
-            return "hfv_control.simulator does not exist yet (the controllers' offline simulator)"
+        if importlib.util.find_spec("hfv_sim.simulator") is None:
+            return "hfv_sim.simulator does not exist yet (the controllers' offline simulator)"
     except ImportError as err:
         return f"hfv_control cannot be imported: {err}"
     return ""
@@ -115,7 +115,7 @@ def sim_bags(tmp_path_factory):
     if missing:
         pytest.skip(missing)
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
 
     tmp = tmp_path_factory.mktemp("sim")

@@ -84,7 +84,7 @@ def test_gains_and_swaps_are_read(tmp_path):
     assert sc.gains == {"altitude": {"tbc": {"k1": 0.8}}}
     assert [s.t for s in sc.swaps] == [10.0, 40.0]
     from hfv_control.laws import law_class
-    from hfv_control.simulator import law_factory     # the gains reach the law; others keep defaults
+    from hfv_sim.simulator import law_factory     # the gains reach the law; others keep defaults
     law = law_factory(sc, "altitude", 0.01)("tbc")
     assert law.gains["k1"] == 0.8 and law.gains["k2"] == law.GAINS["k2"].default
     assert law_factory(sc, "altitude", 0.01)("hb").gains["K_h"] == law_class("altitude", "hb").GAINS["K_h"].default

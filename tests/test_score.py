@@ -9,7 +9,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from hfv_control import scoring
+from hfv_sim import scoring
 from hfv_tools import bag_io, score, synthetic
 
 A_V, A_H = (1.0, 3.0), (10.0, 30.0)  # error amplitudes (nominal, uncertain) of the synthetic runs
@@ -226,7 +226,7 @@ def test_score_result_equals_score_of_its_bag(case, tmp_path):
     of the paper's printed altitude gains, which diverges (its bounded verdict and partial
     phases included)."""
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
 
     sc = load_scenario()

@@ -104,7 +104,7 @@ def test_measured_rates_follow_the_true_trajectory_under_eq_60():
     V_dot, gamma_dot and Q_dot equal 4th-order central differences of that true motion, while the
     nominal model's prediction at the same states is off by far more."""
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     p = load_params()
     res = simulate(load_scenario(), "tbc", "tbc", duration=70.0)
     unc = Uncertainty()

@@ -9,7 +9,7 @@ import pytest
 from hfv_control.laws import PlantState, ReferenceSample
 from hfv_control.scenario import DEFAULT_SCENARIO, Swap, load_scenario
 from hfv_tools.simulate_cli import main
-from hfv_control.simulator import initial_inputs, law_factory, simulate
+from hfv_sim.simulator import initial_inputs, law_factory, simulate
 from hfv_tools.sim_bag import write_bag
 from hfv_plant.plant import Plant
 from hfv_plant.sensors import measurement

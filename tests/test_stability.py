@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 
-from hfv_control.stability import READINGS, closed_loop_modes, max_real
+from hfv_sim.stability import READINGS, closed_loop_modes, max_real
 
 
 def test_paper_literal_readings_are_unstable_and_ours_fly_where_documented():

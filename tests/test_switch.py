@@ -9,7 +9,7 @@ import pytest
 
 from hfv_control.laws import PlantState, ReferenceSample, make_law
 from hfv_control.scenario import Swap, load_scenario
-from hfv_control.simulator import simulate
+from hfv_sim.simulator import simulate
 from hfv_plant.params import load_params
 from hfv_plant.sensors import exact_measurement
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hfv_control.tuning import FACTORS, Bound, Protocol, frozen_params, latin_hypercube, tune
+from hfv_sim.tuning import FACTORS, Bound, Protocol, frozen_params, latin_hypercube, tune
 
 BOUNDS = {"k1": Bound(0.1, 10.0, log=True), "k2": Bound(-1.0, 1.0)}
 
@@ -76,7 +76,7 @@ def test_the_margin_rule_at_factor_one_and_at_the_frozen_extremes():
 
 
 def test_frozen_params_scale_exactly_eq_60s_coefficients():
-    from hfv_control.simulator import default_params
+    from hfv_sim.simulator import default_params
     from hfv_plant.params import UNCERTAIN_COEFFICIENTS
     p, q = default_params(), frozen_params(1.4)
     assert FACTORS == (0.6, 1.0, 1.4)

@@ -18,6 +18,7 @@
   <exec_depend>hfv_tools</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>hfv_control</exec_depend>
+  <exec_depend>hfv_sim</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

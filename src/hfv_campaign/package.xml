@@ -9,6 +9,7 @@
 
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>hfv_control</exec_depend>
+  <exec_depend>hfv_sim</exec_depend>
   <exec_depend>hfv_tools</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

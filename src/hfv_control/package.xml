@@ -3,7 +3,7 @@
 <package format="3">
   <name>hfv_control</name>
   <version>0.1.0</version>
-  <description>FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, the channel side of the closed loop (hfv_control.channel), and the controller and reference nodes of the graph (the plant node is hfv_plant's).</description>
+  <description>The control laws (FWNN direct nonaffine hybrid HB, back-stepping TBC, the oracle bound, plug-ins), the reference generator, the channel side of the closed loop (hfv_control.channel), and the controller and reference nodes of the graph (the plant node is hfv_plant's; the offline engines are hfv_sim's).</description>
   <maintainer email="maintainers@hfv-ros.org">hfv-ros maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -15,7 +15,6 @@
   <exec_depend>hfv_runtime</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

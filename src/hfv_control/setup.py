@@ -15,7 +15,7 @@ setup(
     zip_safe=False,
     maintainer="hfv-ros maintainers",
     maintainer_email="maintainers@hfv-ros.org",
-    description="FWNN direct nonaffine hybrid (HB) and back-stepping (TBC) controllers, reference generator, offline simulator, the controller and reference nodes.",
+    description="Control laws (HB, TBC, plug-ins), reference generator, the controller and reference nodes.",
     license="Apache-2.0",
     entry_points={
         "console_scripts": [

@@ -10,7 +10,7 @@
   <!-- Also imported, but with no rosdep key (installed by pip, pinned in requirements/):
        rosbags (bag_io: writing and reading bags), mcap (recover: reading cut MCAP files) and
        foxglove (the foxglove-sdk package: foxglove_bridge_node's WebSocket server).
-       The analysis side: it imports hfv_plant and hfv_control (the pure cores, the
+       The analysis side: it imports hfv_plant, hfv_control (the pure cores) and hfv_sim (the
        simulator); the node side (hfv_runtime, hfv_plant, hfv_control) never imports it. -->
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
@@ -19,6 +19,7 @@
   <exec_depend>hfv_runtime</exec_depend>
   <exec_depend>hfv_plant</exec_depend>
   <exec_depend>hfv_control</exec_depend>
+  <exec_depend>hfv_sim</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

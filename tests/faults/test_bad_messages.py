@@ -65,7 +65,7 @@ def test_the_gate_keeps_one_command_per_step_the_plant_waits_for():
 def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step
 
@@ -92,7 +92,7 @@ def test_foreign_commands_are_rejected_counted_recorded_and_change_nothing(tmp_p
 def test_foreign_bad_states_and_references_are_rejected_by_both_controllers_and_change_nothing(tmp_path):
     require_ros()
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step, differences
 

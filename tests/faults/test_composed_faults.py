@@ -49,7 +49,7 @@ def _fly(tmp_path, on_fault: str, composed: bool, *extra: str):
 def test_a_crashed_controller_is_flown_by_the_fallback_as_in_process_mode(tmp_path, composed):
     import ros.faulty_laws  # noqa: F401  (registers raise_hb here too)
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_runtime.contract import EXIT_FALLBACK, STATE_X_FIELDS
 
     scenario, run, msgs = _fly(tmp_path, "fallback", composed)

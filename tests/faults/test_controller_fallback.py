@@ -70,7 +70,7 @@ def test_the_states_equal_the_offline_simulator_with_the_same_fallback(fallen):
     """The rule lives in the loop core: simulate() with the altitude channel lost at the same
     step flies the same states, bit for bit."""
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_runtime.contract import STATE_X_FIELDS
 
     g, _, _ = fallen

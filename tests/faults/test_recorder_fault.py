@@ -60,7 +60,7 @@ def test_the_bag_holds_every_message_once_and_needs_no_recovery(killed_recorder)
 
 def test_the_continued_bag_equals_the_offline_simulator(killed_recorder, tmp_path):
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
     from hfv_tools.sim_bag import write_bag
     from ros.bag_compare import by_step, differences
 

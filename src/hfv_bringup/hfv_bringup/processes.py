@@ -18,7 +18,7 @@ from pathlib import Path
 from .domains import REPO, port_files
 
 #: Packages whose sources a checkout's children import (composed mode needs hfv_bringup).
-SOURCE_PACKAGES = ("hfv_tools", "hfv_plant", "hfv_control", "hfv_bringup")
+SOURCE_PACKAGES = ("hfv_tools", "hfv_plant", "hfv_control", "hfv_sim", "hfv_bringup")
 #: Seconds a child has after SIGINT (then after SIGTERM) before the next signal, when the
 #: run is interrupted or a node failed.
 STOP_GRACE = {"SIGINT": 10.0, "SIGTERM": 3.0}

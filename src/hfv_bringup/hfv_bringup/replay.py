@@ -133,7 +133,7 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
     """
     from hfv_control.channel import ChannelRunner
     from hfv_control.laws import PlantState, ReferenceSample, make_law
-    from hfv_control.simulator import default_params
+    from hfv_sim.simulator import default_params
     from hfv_plant.sensors import measurement
 
     if channel not in COMMAND:
@@ -145,7 +145,7 @@ def rerun(path, channel: str, law_name: str, tolerance: float = DEFAULT_TOLERANC
         sc = _scenario_of(meta, scenario)
         first = {}
         if sc is not None:
-            from hfv_control.simulator import initial_inputs, law_factory
+            from hfv_sim.simulator import initial_inputs, law_factory
 
             rate = sc.rate
             make = law_factory(sc, channel, 1.0 / rate)

@@ -28,7 +28,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"runs per task and Parquet part (default: at most {DEFAULT_CHUNK['batch']}, scalar "
                         f"engine {DEFAULT_CHUNK['scalar']}, and at least one task per worker)")
     p.add_argument("--engine", choices=ENGINES, default=None,
-                   help="batch: each chunk flown as one batch (hfv_control.batch); scalar: run by run, each "
+                   help="batch: each chunk flown as one batch (hfv_sim.batch); scalar: run by run, each "
                         "run's control-step cost measured (default: the spec's engine key, else batch)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", nargs=2, metavar=("DIR", "RUN_ID"), help="re-fly one row of DIR and write its bag")
@@ -45,7 +45,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     """Fly one row again from the campaign's spec and seed, write its bag, compare its score with the row."""
     import pyarrow.parquet as pq
 
-    from hfv_control.equality import same
+    from hfv_sim.equality import same
     from hfv_tools.score import score_bag
 
     from .engine import (TIMING_COLUMNS, TRACE_COLUMNS, reference_columns, row_from_score, step_cost_us,
@@ -65,7 +65,7 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     from .engine import fly
 
     res = fly(spec, run, bag)
-    steps = len(res.t)   # a row equals its rerun under the one equality rule (hfv_control.equality)
+    steps = len(res.t)   # a row equals its rerun under the one equality rule (hfv_sim.equality)
     row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
                          trace_chattering(res))
     row.update(reference_columns(spec, [run])[0])

@@ -1,14 +1,14 @@
 """The engine: a chunk of runs -> rows (``run_rows``), batched by default.
 
 ``run_rows(spec, runs)`` is what the runner calls on a worker. The default engine, "batch",
-flies the whole chunk with hfv_control.batch.run_batch on its compiled engine (one batch per
+flies the whole chunk with hfv_sim.batch.run_batch on its compiled engine (one batch per
 plant model, each run with its own uncertainty and onset, the laws grouped inside it); "numpy"
 the same batch on numpy arrays (the engine before the compiled one, for comparisons). "scalar"
 flies each run with the simulator (``run_row``); it is also the fallback, row by row, for what a
 batch cannot fly: a scenario with scheduled swaps, or a chunk run_batch refuses or cannot start
 (a bad gain, a failed trim: the scalar engine makes each such run a row with its reason). All
-give the same rows under the one equality rule (hfv_control.equality; tests/test_campaign.py), wall time aside: a batched
-row's wall time is its batch's divided by its runs. The score is hfv_control.scoring's, the
+give the same rows under the one equality rule (hfv_sim.equality; tests/test_campaign.py), wall time aside: a batched
+row's wall time is its batch's divided by its runs. The score is hfv_sim.scoring's, the
 numbers score_bag gives on the run's bag, so ``--rerun`` with ``--bag`` checks the row against
 the bag it writes. A run that raises is a row with its reason, never an exception out of here.
 
@@ -16,7 +16,7 @@ Every row also says what its draw allows (``reference_columns``, docs/campaigns.
 oracle bound (hfv_control.laws.bound) flown on the run's draw (its plant, uncertainty,
 initial condition and reference: the law pair and gains aside), batched, once per distinct
 draw of the chunk, gives ``flyable`` and the bound's own scores; the authority screen
-(hfv_control.authority) gives the smallest margins to the actuator limits and the first
+(hfv_sim.authority) gives the smallest margins to the actuator limits and the first
 instant beyond authority.
 """
 from __future__ import annotations
@@ -30,10 +30,10 @@ from pathlib import Path
 
 import numpy as np
 
-from hfv_control import authority
-from hfv_control.batch import RunSpec, run_batch
-from hfv_control.simulator import default_params, simulate
-from hfv_control.scoring import chattering, score_result, stamp_time
+from hfv_sim import authority
+from hfv_sim.batch import RunSpec, run_batch
+from hfv_sim.simulator import default_params, simulate
+from hfv_sim.scoring import chattering, score_result, stamp_time
 from hfv_tools.sim_bag import write_bag
 
 from .spec import ENGINES, Spec, plant_of, scenario_of
@@ -46,7 +46,7 @@ SCORE_COLUMNS = (
     "eta1_std_uncertain", "eta2_std_uncertain", "throttle_saturated_s", "elevator_saturated_s", "simulated_s",
     "elevator_tv_per_s_nominal", "elevator_tv_per_s_uncertain", "elevator_hf_rms_nominal",
     "elevator_hf_rms_uncertain", "velocity_step_us", "altitude_step_us", "wall_time")
-#: delta_e's chattering computed from its trace (hfv_control.scoring.chattering), which only
+#: delta_e's chattering computed from its trace (hfv_sim.scoring.chattering), which only
 #: the scalar engine keeps: NaN in a batched row (the total variation per second is the score's)
 TRACE_COLUMNS = ("elevator_hf_rms_nominal", "elevator_hf_rms_uncertain")
 #: columns measured in wall time (not reproducible): the control-step costs and the run's wall time

@@ -281,7 +281,7 @@ def sampling_trace(table, spec: Spec, out: Path, until: float = 40.0):
     """delta_e of the rigid plant's PAPER_FLYING runs (eq. 60 on, the coarsest sub-steps)
     re-flown to ``until`` s (at most the runs' duration) at the slowest rate and at the slowest
     rate whose climb is smooth; None if the table has no such run."""
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
 
     from .spec import expand, plant_of, scenario_of
 
@@ -322,9 +322,9 @@ def _smooth(c: dict) -> np.ndarray:
 
 def flex_limits(psi_values, omega2_values, reading: str | None = None) -> dict:
     """Per (psi_scale, omega2_scale): the largest HB K_h (mu_h at its default) and mu_h (K_h at
-    its default) at which the sampled closed loop at trim is stable (hfv_control.stability),
+    its default) at which the sampled closed loop at trim is stable (hfv_sim.stability),
     HB's rates read as ``reading`` (None: its default)."""
-    from hfv_control.stability import largest_stable_gain
+    from hfv_sim.stability import largest_stable_gain
     from hfv_plant.params import load_params
 
     gains = {"derivatives": reading} if reading else {}
@@ -515,13 +515,13 @@ def readings(table, spec: Spec, out: Path) -> list:
     """Each law on each reading of its rates (``gains.altitude.<law>.derivatives``): the
     fraction bounded against the run's largest C_L^de / c_e excess (elevator_ratio_excess,
     binned); the sampled closed loop's max Re s at the trim against C_L^de alone scaled
-    (hfv_control.stability; the laws keep the nominal model); and, measured, the fraction
+    (hfv_sim.stability; the laws keep the nominal model); and, measured, the fraction
     bounded against the observers' bandwidth (``gains.altitude.<law>.omega_d``)."""
     import dataclasses
 
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import default_params
-    from hfv_control.stability import closed_loop_modes, max_real
+    from hfv_sim.simulator import default_params
+    from hfv_sim.stability import closed_loop_modes, max_real
 
     c = columns(table)
     sc = load_scenario(spec.scenario)

@@ -98,7 +98,7 @@ def step_times(law: str, seconds: float) -> dict:
     """channel -> {median_us, p99_us} of the law's control step (the simulator's compute_time)
     over ``seconds`` of the paper scenario."""
     from hfv_control.scenario import load_scenario
-    from hfv_control.simulator import simulate
+    from hfv_sim.simulator import simulate
 
     res = simulate(load_scenario(), law, law, duration=seconds)
     return {ch: {"median_us": float(np.median(t)) * 1e6, "p99_us": float(np.percentile(t, 99)) * 1e6}

@@ -3,7 +3,7 @@
 For each law (HB, TBC), the altitude channel first, then the velocity channel with the
 altitude winner (``ORDER``: the margin on the flexible plant is the altitude law's, and
 HB's untuned altitude gains on measured rates fail it at the frozen factor 1.4, so a
-velocity search beside them could admit no set): ``hfv_control.tuning.tune`` over the declared ``BOUNDS`` with one
+velocity search beside them could admit no set): ``hfv_sim.tuning.tune`` over the declared ``BOUNDS`` with one
 ``Protocol`` (budget, seeded Latin hypercube + compass search, margin rule) and one
 objective, the same for every law:
 
@@ -36,7 +36,7 @@ import yaml
 
 from hfv_control.laws import law_class
 from hfv_control.laws.tuned import TUNED_FILE, untuned_gains
-from hfv_control.tuning import BOUNDS, FACTORS, Protocol, frozen_margins, tune
+from hfv_sim.tuning import BOUNDS, FACTORS, Protocol, frozen_margins, tune
 
 from .engine import run_rows
 from .spec import ENGINES, expand, load_spec, parse_spec, sample_seed

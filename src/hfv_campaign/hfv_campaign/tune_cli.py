@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 from hfv_control.laws.tuned import TUNED_FILE
-from hfv_control.tuning import Protocol
+from hfv_sim.tuning import Protocol
 
 from .spec import ENGINES
 from .tune import DISTRIBUTION, TRAINING_SEED, tune_all, write_tuned

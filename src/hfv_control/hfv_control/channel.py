@@ -13,6 +13,7 @@
   before ``new.step(x_k, r_k)``; each switch is reported with the commands either side.
 
 The simulator holds one per channel; so does each controller node; replay's --rerun too.
+``law_factory`` makes their laws by name with the scenario's gains, for both alike.
 
 ``check_input`` is the rule for what a law may be fed at all: a state or a reference with
 a non-finite field, or one outside the model's domain, is rejected before any law (or its
@@ -28,9 +29,11 @@ from typing import Callable, NamedTuple
 
 from hfv_plant.loop import is_last
 from hfv_plant.rules import is_finite
+from hfv_plant.scenario import default_params
 
-from .laws import PlantState, ReferenceSample, available_laws
-from .laws.base import Command
+from .laws import PlantState, ReferenceSample, available_laws, law_class, make_law
+from .laws.base import Command, Truth
+from .scenario import Scenario
 
 
 #: Kinds of state or reference a controller rejects before its law (check_input)
@@ -182,3 +185,14 @@ class ChannelRunner:
         self.last_command = cmd.value
         return ChannelStep(cmd, self.law_name, switch)
 
+
+def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None, truth: Truth | None = None):
+    """name -> a fresh law of ``channel`` with the scenario's gains (overridden by ``gains``);
+    ``truth``: the plant's (laws.base.Truth), handed to the oracle laws only."""
+    def make(name: str):
+        g = dict(scenario.gains.get(channel, {}).get(name, {}))
+        g.update((gains or {}).get(name, {}))
+        if law_class(channel, name).needs_truth(g):
+            g["truth"] = truth
+        return make_law(channel, name, dt, params=default_params(), limits=scenario.limits, **g)
+    return make

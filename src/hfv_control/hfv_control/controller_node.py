@@ -12,7 +12,7 @@ swaps (the scenario's unless ``scenario_swaps:=false``, plus parameter ``swaps``
 entries "T=LAW") apply at the first step with t_k >= T, so they
 are deterministic in lockstep. Every switch is an Event of kind 'switch' stamped t_k.
 
-The arithmetic is the offline simulator's (same core calls: its law_factory and
+The arithmetic is the offline simulator's (hfv_sim.simulator; same core calls: law_factory and
 initial_inputs, same order, float64 fields), so a lockstep graph run equals an offline
 run of the same scenario; like the simulator, the last state x_N (N = duration*rate) gets
 no command.
@@ -31,12 +31,12 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from hfv_msgs.msg import AltitudeCommand, Event, Reference, State, VelocityCommand
-from hfv_control.channel import REJECTED_INPUT_KINDS, ChannelRunner, check_input
+from hfv_control.channel import REJECTED_INPUT_KINDS, ChannelRunner, check_input, law_factory
 from hfv_control.laws import DIAGNOSTICS, PlantState, ReferenceSample, available_laws
-from hfv_control.simulator import default_params, initial_inputs, law_factory
 from hfv_control.run_parameters import declare_run
 from hfv_runtime import node_runtime as rt
 from hfv_runtime.cdr import FlatReader
+from hfv_plant.scenario import default_params, initial_inputs
 from hfv_plant.sensors import measurement
 from hfv_runtime.contract import COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS
 

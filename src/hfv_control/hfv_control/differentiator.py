@@ -14,7 +14,7 @@ sampled image of an observer with all poles at s = -omega (Ackermann on (Phi, C 
 
 Why this one, and not a derivative filter or Levant's robust exact differentiator:
 * it is linear and time-invariant, so the sampled closed loop's modes on the flexible plant
-  (``hfv_control.stability``, which linearises the loop through the laws' STATE attributes)
+  (``hfv_sim.stability``, which linearises the loop through the laws' STATE attributes)
   include the estimator's states exactly; a sliding-mode differentiator has no linearisation
   (sign functions) and chatters at the sampling rate under noise and sampling;
 * it is exact, after its transient, for every sampled polynomial of degree < order (a

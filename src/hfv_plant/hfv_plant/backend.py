@@ -4,7 +4,7 @@ The equations (model.py, hfv_control's nominal model, FWNN and laws) use only ar
 and the functions below, so the same code runs on Python floats (``SCALAR``: ``math`` and
 plain conditionals, the fast path of the plant and controller nodes, ~6x faster than
 numpy at one run) and on numpy arrays of shape (B,), one entry per run (``NUMPY``: the
-batched engine, hfv_control.batch). Branches of the equations are written as ``where``;
+batched engine, hfv_sim.batch). Branches of the equations are written as ``where``;
 choices that change the structure of a law (a boolean gain, tau_cross = 0) stay Python
 branches and must be the same for every run of a batch (``uniform``).
 

@@ -99,7 +99,7 @@ def _equations(xp) -> SimpleNamespace:
     def rk4_period(x, u, coeffs, t0: float, dt: float, substeps: int, p: ModelParams, f=derivatives) -> tuple:
         """x(t0 + dt) by ``substeps`` RK4 steps under the held input ``u``; ``coeffs(t)``
         gives the coefficient vector at a stage time (the plant's and the batch's loop);
-        ``f``: eqs. 1-7 (hfv_control.kernel passes the call of its compiled derivatives)."""
+        ``f``: eqs. 1-7 (hfv_sim.kernel passes the call of its compiled derivatives)."""
         h = dt / substeps
         h2, h6 = 0.5 * h, h / 6.0
         for i in range(substeps):

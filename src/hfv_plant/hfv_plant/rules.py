@@ -13,7 +13,7 @@ import numpy as np
 
 #: Departure envelope: beyond these |alpha|, |gamma|, |theta| (deg) the curve fits of the
 #: model are meaningless, so a run that gets there has left the model and ends (the
-#: verdict). Not the scorer's "bounded" envelope (hfv_control.scoring), which is a quality line.
+#: verdict). Not the scorer's "bounded" envelope (hfv_sim.scoring), which is a quality line.
 ENVELOPE_DEG = {"alpha": 30.0, "gamma": 30.0, "theta": 45.0}
 #: math.degrees' factor: the test is made in degrees, as the verdict reports it
 _DEG_PER_RAD = 180.0 / math.pi

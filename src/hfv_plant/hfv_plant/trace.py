@@ -3,7 +3,7 @@
 The model, the laws and the loop's rules are written once against a math namespace
 (hfv_plant.backend). Run on ``Sym`` values with the namespace ``TRACE``, the very same code
 records each operation it performs, in order, as one line of Python on floats (``Tape``):
-what one run's step computes, with no object, dict or call left. hfv_control.kernel wraps
+what one run's step computes, with no object, dict or call left. hfv_sim.kernel wraps
 those lines in a loop over runs and steps and compiles it with numba, whose float arithmetic
 and libm calls (exp, sin, asin...) are the scalar path's, operation for operation.
 

@@ -61,7 +61,7 @@ def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0, xp=NUMPY):
 
 class GridFactors:
     """``sine_factor`` for a table of sines (numpy arrays, shape (..., B)) at times on a grid
-    t = t_a + j delta, without a sine per time: the batched engine's path (hfv_control.batch).
+    t = t_a + j delta, without a sine per time: the batched engine's path (hfv_sim.batch).
 
     An integrator's stage times lie on such a grid (RK4: t0 + i h, + h/2, + h; delta = h/2).
     ``at(t)`` snaps t - t_a to the grid and uses the angle addition

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hfv_control.scoring import run_label, uncertainty_start
+from hfv_sim.scoring import run_label, uncertainty_start
 
 from .bag_io import BagError, open_bag
 

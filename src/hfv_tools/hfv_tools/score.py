@@ -1,7 +1,7 @@
 """Offline scoring of hfv bags, and the score report (``score_bag`` CLI).
 
 One streaming pass per bag: the fields needed are read straight from the CDR bytes
-(bag_io.FieldReader) and folded into the running sums of hfv_control.scoring (phases,
+(bag_io.FieldReader) and folded into the running sums of hfv_sim.scoring (phases,
 errors, effort, boundedness: defined there), so memory stays flat in the bag's length.
 """
 from __future__ import annotations
@@ -11,7 +11,7 @@ import json
 import math
 import sys
 
-from hfv_control.scoring import (BLOCK, CHANNELS, MAX_PENDING, PHASES, REF_FIELDS, STAMP, STATE_FIELDS, new_signals,
+from hfv_sim.scoring import (BLOCK, CHANNELS, MAX_PENDING, PHASES, REF_FIELDS, STAMP, STATE_FIELDS, new_signals,
                                  run_label, summarize, uncertainty_start)
 
 from .bag_io import BagError, open_bag

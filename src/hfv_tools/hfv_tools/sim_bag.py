@@ -5,7 +5,7 @@ Kept on the bag side so that the simulator (hfv_control) needs no bag library.
 from __future__ import annotations
 
 from hfv_control.channel import Switch
-from hfv_control.simulator import SimResult
+from hfv_sim.simulator import SimResult
 from hfv_runtime.contract import (COMMAND_FIELD, REFERENCE_FIELDS, SENSED_FIELDS, STATE_X_FIELDS, TOPIC_CLOCK,
                                   TOPIC_COMMAND, TOPIC_EVENTS, TOPIC_REFERENCE, TOPIC_STATE)
 

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from hfv_control.laws import CHANNELS, available_laws
 from hfv_control.scenario import ScenarioError, Swap, load_scenario
-from hfv_control.simulator import initial_inputs, law_factory, simulate
+from hfv_sim.simulator import initial_inputs, law_factory, simulate
 from hfv_plant.params import ModelDataError
 from hfv_plant.trim import TrimError
 from hfv_runtime.contract import EXIT_DEPARTED

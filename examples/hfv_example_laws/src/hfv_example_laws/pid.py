@@ -14,7 +14,7 @@ Anti-windup by conditional integration: an integrator stops while its channel's 
 at an actuator limit and its error would push it further (the limits: ``self.limits``).
 Each law takes over bumplessly (``_match``): at its first step from the inputs the vehicle
 was flying with, at a swap from the last command. Written against ``self.xp``, so the batched
-engine (hfv_control.batch) flies it too. Sensors: ``sensed_state`` (as the built-in laws).
+engine (hfv_sim.batch) flies it too. Sensors: ``sensed_state`` (as the built-in laws).
 """
 from __future__ import annotations
 

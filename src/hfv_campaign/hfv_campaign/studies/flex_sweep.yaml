@@ -6,7 +6,7 @@
 # their rates measured (the default: notches at the shipped bending frequencies, observers) and
 # predicted by the model, paper scenario with eq. 60; the figure adds each cell's largest K_h
 # (and mu_h) at which the sampled closed loop at trim is stable
-# (hfv_control.stability.largest_stable_gain). The laws keep the nominal model (and notch
+# (hfv_sim.stability.largest_stable_gain). The laws keep the nominal model (and notch
 # frequencies) of the shipped data, as a controller designed on wrong flexible data would.
 name: flex_sweep
 description: the placeholder flexible data scaled (psi_i 0.5-2x, omega2 0.7-1.5x) against HB's K_h limit and HB vs TBC

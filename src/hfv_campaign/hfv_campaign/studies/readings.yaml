@@ -4,7 +4,7 @@
 # read both ways (gains.altitude.<law>.derivatives: measured, the default, and model); flexible
 # plant. The figure bins the runs by the largest C_L^de / c_e ratio their draws reach (the
 # synthetic output's gain k is the nominal ratio) and draws the sampled loop's max Re s against
-# C_L^de alone (hfv_control.stability); two more pairs per law fly the measured reading with the
+# C_L^de alone (hfv_sim.stability); two more pairs per law fly the measured reading with the
 # derivative observers' bandwidth omega_d at 5 and 20 rad/s (the default 10 is the first pair's).
 name: readings
 description: HB and TBC, tuned gains, altitude rates measured and model-predicted (and omega_d 5, 20), 200 held-out realisations

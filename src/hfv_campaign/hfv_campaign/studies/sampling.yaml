@@ -9,7 +9,7 @@
 # control still at 100 Hz) to tell the control rate from the integration step; a fourth, HB
 # at its defaults (K_h 3, mu_h 1.5, measured rates), at 100 and 300 Hz, as a smooth baseline.
 # Chattering: delta_e's total variation per second and its RMS above 10 Hz per phase
-# (hfv_control.scoring.chattering), which needs delta_e's trace: only the scalar engine keeps
+# (hfv_sim.scoring.chattering), which needs delta_e's trace: only the scalar engine keeps
 # it (a batch scores in running sums).
 name: sampling
 description: the paper's altitude gains at control rates 100-1000 Hz, eq. 60 off/on, rigid and flexible plant

@@ -16,7 +16,7 @@ simulator, the batch engine, Dask workers) sees the same laws.
 
 One law, two backends: a law's ``_configure``/``reset``/``_step`` are written against the
 math namespace ``self.xp`` (hfv_plant.backend), so ``ControlLaw.batched`` steps B runs at
-once with the very same code, its gains and states then (B,) arrays (hfv_control.batch).
+once with the very same code, its gains and states then (B,) arrays (hfv_sim.batch).
 Checks between gains go in ``_validate`` (run on every run's scalar gains).
 
 The one door to the plant's truth: a law with ``TRUTH = True`` (an oracle: ``laws.bound``,
@@ -202,7 +202,7 @@ class ControlLaw(ABC):
     #: named alternative gain sets, e.g. {'paper': {...}}; chosen with gain_set=...
     GAIN_SETS: ClassVar[dict] = {}
     #: names of the float attributes that hold the law's internal state (for analyses such as
-    #: hfv_control.stability, which linearises the closed loop through them)
+    #: hfv_sim.stability, which linearises the closed loop through them)
     STATE: ClassVar[tuple] = ()
     #: the math namespace of the law's equations (``batched`` laws: hfv_plant.backend.NUMPY)
     xp = SCALAR

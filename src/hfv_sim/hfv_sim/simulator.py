@@ -24,24 +24,12 @@ from hfv_plant.loop import FALLBACK_LAW, PlantLoop
 from hfv_plant.scenario import default_params, initial_condition, initial_inputs, initial_state, make_plant  # noqa: F401
 from hfv_plant.sensors import SENSORS
 
-from .channel import ChannelRunner, ChannelStep, Switch
-from .laws import CHANNELS, DIAGNOSTICS, PlantState, law_class, make_law
-from .laws.base import Command, Truth
-from .reference import ReferenceGenerator
-from .scenario import Scenario, Swap
+from hfv_control.channel import ChannelRunner, ChannelStep, Switch, law_factory
+from hfv_control.laws import CHANNELS, DIAGNOSTICS, PlantState
+from hfv_control.laws.base import Command, Truth
+from hfv_control.reference import ReferenceGenerator
+from hfv_control.scenario import Scenario, Swap
 
-
-
-def law_factory(scenario: Scenario, channel: str, dt: float, gains: dict | None = None, truth: Truth | None = None):
-    """name -> a fresh law of ``channel`` with the scenario's gains (overridden by ``gains``);
-    ``truth``: the plant's (laws.base.Truth), handed to the oracle laws only."""
-    def make(name: str):
-        g = dict(scenario.gains.get(channel, {}).get(name, {}))
-        g.update((gains or {}).get(name, {}))
-        if law_class(channel, name).needs_truth(g):
-            g["truth"] = truth
-        return make_law(channel, name, dt, params=default_params(), limits=scenario.limits, **g)
-    return make
 
 
 @dataclass

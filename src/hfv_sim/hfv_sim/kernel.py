@@ -13,11 +13,11 @@ in a later process loads the machine code instead of compiling it again.
 numba's arithmetic and libm calls are the scalar path's, operation for operation, and the
 coefficients are computed as the scalar plant computes them (sine_factor at each stage time),
 so a compiled run equals its ``simulate()`` run bit for bit where the two execute the same
-operations (tests/test_kernel.py); the equality rule (hfv_control.equality) is what is promised.
+operations (tests/test_kernel.py); the equality rule (hfv_sim.equality) is what is promised.
 
 A law the trace cannot hold (hfv_plant.trace.Untraceable, or any error while recording) makes
 ``compile_flight`` raise ``NotCompiled`` with the reason: the batch then flies on the numpy
-engine and says so on stderr (hfv_control.batch).
+engine and says so on stderr (hfv_sim.batch).
 """
 from __future__ import annotations
 
@@ -40,7 +40,7 @@ from hfv_plant.sensors import SENSORS, Measurement, measurement, true_readings
 from hfv_plant.trace import PRELUDE, TRACE, Tape, Untraceable
 from hfv_plant.uncertainty import sine_factor
 
-from .laws import CHANNELS, PlantState, ReferenceSample
+from hfv_control.laws import CHANNELS, PlantState, ReferenceSample
 
 #: where the generated kernels and numba's cache of them live: beside this module (in ros2_ws
 #: once installed); HFV_KERNEL_CACHE overrides
@@ -375,7 +375,7 @@ _HEADER = "import math\n\nimport numba\n" + PRELUDE + "\n"
 
 
 def compile_flight(flight):
-    """(kernel function, layout) for the batch ``flight`` (hfv_control.batch._Flight), or
+    """(kernel function, layout) for the batch ``flight`` (hfv_sim.batch._Flight), or
     NotCompiled with the reason. Each recorded function (the coefficients, eqs. 1-7, each law
     group's step) is a module of its own, named by the hash of its source, so batches that
     share a law or a plant share its compiled code; the loop is one more module."""

@@ -25,7 +25,7 @@ from hfv_plant.params import ModelParams
 from hfv_plant.trim import trim, trim_arrays
 from hfv_plant.uncertainty import Uncertainty
 
-from .reference import ReferenceGenerator
+from hfv_control.reference import ReferenceGenerator
 
 #: seconds between the screen's instants
 STEP = 0.5

@@ -9,7 +9,7 @@ and hfv_plant.plant.divergence_verdict),
 the uncertainty is uncertainty.sine_factor's on per-run parameters (a (27, B) matrix of
 factors where runs draw each coefficient's own), evaluated at the RK4 stage times by angle
 addition (``uncertainty.GridFactors``), and the score is
-hfv_control.scoring's own accumulators (``Signals`` with one column per run), fed every
+hfv_sim.scoring's own accumulators (``Signals`` with one column per run), fed every
 ``BLOCK`` steps, so memory stays O(BLOCK x B) whatever the duration.
 
 API (for campaigns)::
@@ -70,10 +70,10 @@ from hfv_plant.trim import trim
 from hfv_plant.sensors import SENSORS, Measurement, Sensors, measurement, true_readings
 from hfv_plant.uncertainty import GridFactors, Uncertainty
 
-from .laws import CHANNELS, PlantState, ReferenceSample, law_class
-from .laws.base import Truth
-from .reference import ReferenceGenerator
-from .scenario import Scenario
+from hfv_control.laws import CHANNELS, PlantState, ReferenceSample, law_class
+from hfv_control.laws.base import Truth
+from hfv_control.reference import ReferenceGenerator
+from hfv_control.scenario import Scenario
 from .scoring import new_signals, run_label, stamp_time, summarize
 from .simulator import default_params, initial_inputs, initial_state
 
@@ -649,7 +649,7 @@ class _Flight:
         self.fault_count[self.ids] = self.faults
 
     def fly_compiled(self, block, layout) -> None:
-        """The whole flight on the compiled kernel (hfv_control.kernel), BLOCK steps per call:
+        """The whole flight on the compiled kernel (hfv_sim.kernel), BLOCK steps per call:
         the kernel steps every run and writes its states, commands and ends; the score, the
         sensor errors and the verdicts are this class's, as in ``fly``."""
         B, n, dt = self.B, self.n, self.dt
@@ -720,7 +720,7 @@ class _Flight:
         return out
 
 
-#: the engines of run_batch: the compiled kernel (hfv_control.kernel), and the numpy one, on which
+#: the engines of run_batch: the compiled kernel (hfv_sim.kernel), and the numpy one, on which
 #: a batch the kernel cannot fly (a law the trace cannot hold) flies instead, saying so on stderr
 ENGINES = ("compiled", "numpy")
 

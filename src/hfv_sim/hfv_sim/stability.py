@@ -6,7 +6,7 @@ inputs held over the step) at a trim point, by central differences, and returns 
 continuous-equivalent eigenvalues s = ln(z)/dt. Max Re(s) < 0 is stability of the loop as
 flown; a real z < -1 (Im s = pi/dt) is a one-step algebraic loop through the held inputs.
 
-``python -m hfv_control.stability`` prints the tables of docs/controllers.md.
+``python -m hfv_sim.stability`` prints the tables of docs/controllers.md.
 """
 from __future__ import annotations
 
@@ -21,8 +21,8 @@ from hfv_plant.plant import Plant
 from hfv_plant.trim import trim
 from hfv_plant.uncertainty import Uncertainty
 
-from .laws import PlantState, ReferenceSample, make_law
-from .scenario import load_scenario
+from hfv_control.laws import PlantState, ReferenceSample, make_law
+from hfv_control.scenario import load_scenario
 from .simulator import default_params, simulate
 
 
@@ -157,7 +157,7 @@ def _print_sweep(title, K_values, mu_values, table):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m hfv_control.stability", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m hfv_sim.stability", description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller sweeps")
     args = ap.parse_args(argv)
     print("HB altitude law at the paper's gains K_h = 50, mu_h = 7 (HB velocity law, paper gains)")

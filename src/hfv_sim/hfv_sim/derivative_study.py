@@ -23,9 +23,9 @@ import numpy as np
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
 from hfv_plant.sensors import TYPICAL_ERRORS, SensorConfig, Sensors, true_readings
 
-from .differentiator import Differentiator
-from .laws import make_law
-from .scenario import load_scenario
+from hfv_control.differentiator import Differentiator
+from hfv_control.laws import make_law
+from hfv_control.scenario import load_scenario
 from .simulator import default_params, initial_inputs, initial_state, simulate
 from .stability import closed_loop_modes
 

@@ -330,7 +330,7 @@ def summarize(t_u: float, states: Signals, errors: dict, commands: dict, laws: d
 
 
 def score_result(res, metadata: dict | None = None) -> dict:
-    """The score of an in-memory run (hfv_control.simulator.SimResult): the dict score_bag
+    """The score of an in-memory run (hfv_sim.simulator.SimResult): the dict score_bag
     gives for that run's bag, with ``bag`` None and ``metadata`` the given one (default:
     the run's laws, swaps and uncertainty onset, which is what the label is made from)."""
     t_u = float(res.scenario.uncertainty.start)
