@@ -49,7 +49,7 @@ plugins:
       default_handler: python
       handlers:
         python:
-          paths: [src/hfv_runtime, src/hfv_plant, src/hfv_control, src/hfv_tools, src/hfv_campaign, src/hfv_bringup]
+          paths: [src/hfv_runtime, src/hfv_plant, src/hfv_control, src/hfv_sim, src/hfv_tools, src/hfv_campaign, src/hfv_bringup]
           options:
             docstring_style: null
             show_source: false
@@ -89,6 +89,7 @@ nav:
           - hfv_runtime: reference/api/hfv_runtime.md
           - hfv_plant: reference/api/hfv_plant.md
           - hfv_control: reference/api/hfv_control.md
+          - hfv_sim: reference/api/hfv_sim.md
           - hfv_tools: reference/api/hfv_tools.md
           - hfv_campaign: reference/api/hfv_campaign.md
           - hfv_bringup: reference/api/hfv_bringup.md
