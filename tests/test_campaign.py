@@ -215,9 +215,9 @@ def test_drawn_onsets_share_one_batch_per_plant(monkeypatch):
                                 "uncertainty.phase": {"uniform": [0.0, 6.28]}}})
     runs = list(expand(spec))
     assert len({r["params"]["uncertainty.start"] for r in runs}) == 3 and len(runs) == 12
-    batched = run_rows(spec, runs)
+    batched = run_rows(spec, runs, references=False)   # the laws' batches only (not the bound's)
     assert sorted(widths) == [6, 6]
-    scalar = run_rows(spec, runs, "scalar")
+    scalar = run_rows(spec, runs, "scalar", references=False)
     assert all(r["bounded"] for r in scalar)
     _same_rows(batched, scalar, scenario_of(spec, runs[0]).rate)
 
