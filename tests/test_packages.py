@@ -42,9 +42,15 @@ def imports_in(path: Path) -> set:
     return names
 
 
+def sources(pkg: str) -> list:
+    """The modules of src/<pkg>/<pkg>, without what runs write under __pycache__ (the batched
+    engine's generated kernels: kernel.py, which writes them, is checked itself)."""
+    return [p for p in (SRC / pkg / pkg).rglob("*.py") if "__pycache__" not in p.parts]
+
+
 def imports_of(pkg: str) -> set:
     """Top-level names imported by the modules of src/<pkg>/<pkg>."""
-    names = set().union(*(imports_in(path) for path in (SRC / pkg / pkg).rglob("*.py")))
+    names = set().union(*(imports_in(path) for path in sources(pkg)))
     return names - set(sys.stdlib_module_names) - {"__future__"}
 
 
@@ -104,7 +110,7 @@ def test_the_offline_engines_pull_in_no_bag_plotting_or_distribution_library():
 @pytest.mark.parametrize("pkg", ("hfv_plant", "hfv_control", "hfv_sim"))
 def test_the_pure_cores_import_no_ros(pkg):
     """Packages by role: each holds its nodes, thin shells over cores that import no ROS."""
-    for path in (SRC / pkg / pkg).rglob("*.py"):
+    for path in sources(pkg):
         if not path.name.endswith("_node.py"):
             ros = imports_in(path) & ROS_MODULES
             assert not ros, f"{path.relative_to(SRC)} imports {sorted(ros)}"
