@@ -114,3 +114,12 @@ def test_run_graph_stops_before_any_node_on_a_broken_plugin(tmp_path):
     assert run.returncode == 2
     assert run.stderr.startswith("run_graph: law plug-in 'entry = broken_plugin' (entry point group hfv.laws, "
                                  "distribution broken-laws 0.3) failed to load: RuntimeError: boom"), run.stderr
+
+
+def test_a_distribution_shadowed_further_down_the_path_is_not_loaded(tmp_path):
+    first = make_distribution(tmp_path / "first", "demo_plugin", PLUGIN, "demo_plugin")
+    later = make_distribution(tmp_path / "later", "broken_plugin", "raise RuntimeError('shadowed')\n", "broken_plugin")
+    run = run_py("from hfv_control.laws import available_laws; print(available_laws('velocity'))",
+                 Path(os.pathsep.join([str(first), str(later)])))
+    assert run.returncode == 0, run.stderr
+    assert "'demo'" in run.stdout
