@@ -4,7 +4,8 @@ lost, as a dead process is in process mode. 'fallback': the plant's watchdog fin
 channel silent at the step it waits for and flies it to the end, exit 4, and the states
 equal simulate(fallback=...) bit for bit, as the same crash gives in process mode; 'restart':
 the controller is re-created in the process and rejoins at that step, bumplessly, exit 0.
-No timing: the crash is at a step, every wait is on the run's end."""
+In realtime, 'fallback' from the plant's deadline, with the bag closed. No timing: the crash
+is at a step, every wait is on the run's end."""
 import os
 from pathlib import Path
 
@@ -21,23 +22,23 @@ STEPS = 600
 BUMP_BOUND = 1e-12  # tests/test_switch.py: |u_first - u_last| <= 1e-12 max(1, |u_last|)
 
 
-def _scenario(tmp_path) -> Path:
+def _scenario(tmp_path, crash: int = CRASH) -> Path:
     from hfv_plant.scenario import DEFAULT_SCENARIO   # the paper's scenario file
 
     data = yaml.safe_load(DEFAULT_SCENARIO.read_text())
     data.update(laws={"velocity": "hb", "altitude": "raise_hb"},
-                gains={"altitude": {"raise_hb": {"raise_step": CRASH}}})
+                gains={"altitude": {"raise_hb": {"raise_step": crash}}})
     path = tmp_path / "crash.yaml"
     path.write_text(yaml.safe_dump(data))
     return path
 
 
-def _fly(tmp_path, on_fault: str, composed: bool, *extra: str):
+def _fly(tmp_path, on_fault: str, composed: bool, *extra: str, crash: int = CRASH, steps: int = STEPS):
     require_ros()
     env = dict(os.environ, HFV_LAW_MODULES="ros.faulty_laws",
                PYTHONPATH=os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")]))
-    scenario = _scenario(tmp_path)
-    proc = start_script("run_graph.py", "--scenario", str(scenario), "--duration", str(STEPS / 100),
+    scenario = _scenario(tmp_path, crash)
+    proc = start_script("run_graph.py", "--scenario", str(scenario), "--duration", str(steps / 100),
                         "--bag", str(tmp_path / "bag"), "--on-fault", on_fault,
                         *(["--composed"] if composed else []), *extra, env=env)
     run = wait_script(proc, 180)
@@ -66,6 +67,24 @@ def test_a_crashed_controller_is_flown_by_the_fallback_as_in_process_mode(tmp_pa
     res = simulate(load_scenario(scenario), duration=STEPS / 100, fallback={"altitude": CRASH})
     graph = [tuple(getattr(m, f) for f in STATE_X_FIELDS) for m in msgs["/hfv/state"]]
     assert graph == [tuple(x) for x in res.x.tolist()]
+
+
+def test_in_realtime_the_composed_process_flies_a_crashed_controller_by_the_fallback_and_closes_the_bag(tmp_path):
+    """Realtime: the plant's deadline finds the channel silent; the end of the run, with the
+    lost channel's deadline firing meanwhile, closed no bag in about half the runs once
+    (tests/faults/test_composed_teardown.py forces that race; this is the whole run)."""
+    from hfv_runtime.contract import EXIT_FALLBACK
+
+    crash, steps = 50, 200
+    _, run, msgs = _fly(tmp_path, "fallback", True, "--realtime", crash=crash, steps=steps)
+    assert run.returncode == EXIT_FALLBACK, run.stderr
+    assert "run_graph: fault: node altitude_controller died (its callback raised RuntimeError" in run.stderr
+    assert [m.step for m in msgs["/hfv/state"]] == list(range(steps + 1))
+    (fb,) = [e for e in msgs["/hfv/events"] if e.kind == "fallback"]
+    assert fb.channel == "altitude" and crash < fb.step < steps
+    laws = {m.step: m.law for m in msgs["/hfv/altitude/command"]}
+    assert {laws[k] for k in range(crash)} == {"raise_hb"}
+    assert {laws[k] for k in range(fb.step, steps)} == {"fallback"}
 
 
 def test_a_crashed_controller_is_re_created_in_the_composed_process_and_rejoins(tmp_path):

@@ -5,10 +5,10 @@ from the same --params-file; only the transport differs (in-process instead of s
 memory between processes), so results are bit-for-bit those of the process graph while
 each message costs far less. The supervisor protocol on stdout/stdin is unchanged: each
 node reports HFV_READY, the plant waits for ``start`` and reports HFV_DONE. After the
-plant is done (or a signal), the other nodes finish (their data acknowledged) and are
-destroyed, so their publishers are gone; the recorder then drains as in its own process
-(until no publisher is left and its queue is empty) and closes the bag. ``--no-recorder``
-(before --ros-args; run_graph --no-record) leaves the recorder out.
+plant is done (or a signal), the other nodes finish (their data acknowledged); the recorder
+then drains until its queue is empty and closes the bag, and only then are the nodes
+destroyed (end_run says why). ``--no-recorder`` (before --ros-args; run_graph --no-record)
+leaves the recorder out.
 
 A controller whose callback raises is what a dead controller process is in process mode
 (docs/faults.md). With the plant's ``on_fault`` 'stop' the exception ends the process (exit
@@ -68,6 +68,33 @@ def lose_controller(executor, node, exc: BaseException, on_fault: str):
     return new
 
 
+def end_run(executor, others: list, lost: list, recorder, stop) -> int:
+    """After the run (``others`` finished: their data acknowledged): the lost controllers' data
+    acknowledged too, the recorder drains on the same executor, every node still in place, until
+    its queue is empty. The nodes are destroyed after that, once nothing spins any more (main).
+    1 if a node reports a failure, else 0.
+
+    Why nothing is removed or destroyed before the drain: rclpy 7.1.6's EventsExecutor
+    unregisters the callbacks of a removed node, or of a destroyed entity, only at its next
+    spin, and an event that DDS posts in between for one of their QoS event handlers is dropped
+    there without the GIL, together with the executor's last reference to the handler's wait
+    set, whose release calls into Python: a segfault in the recorder's drain, the bag left
+    unclosed (docs/faults.md). Events do come then: in realtime the plant's command readers
+    have deadline and liveliness handlers, a silent channel misses its deadline every 0.5 s and
+    a controller's writer destroyed changes their liveliness. Kept in place, every event is
+    handled as during the flight (the plant, done, ignores them)."""
+    code = 0
+    for node in others:
+        if getattr(node, "failure", None):
+            print(f"{node.get_name()}: {node.failure}", file=sys.stderr, flush=True)
+            code = 1
+    for node in lost:
+        rt.wait_acked(list(node.publishers))
+    if recorder is not None:
+        recorder.drain(executor, stop, acked=True)
+    return code
+
+
 def main(args=None) -> int:
     from rclpy.experimental import EventsExecutor
 
@@ -111,15 +138,7 @@ def main(args=None) -> int:
                     others.insert(1, new)
         for node in others:
             node.finish()
-        while others:
-            node = others.pop()
-            if getattr(node, "failure", None):
-                print(f"{node.get_name()}: {node.failure}", file=sys.stderr, flush=True)
-                code = 1
-            executor.remove_node(node)
-            node.destroy_node()
-        if recorder is not None:
-            recorder.drain(executor, stop)
+        code = end_run(executor, others, lost, recorder, stop)
     except Exception:
         traceback.print_exc()
         code = 1

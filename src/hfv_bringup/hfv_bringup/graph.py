@@ -181,7 +181,8 @@ class Graph:
         return next(c for c in self.children if c.name == name)
 
     def failed_children(self) -> list:
-        return [c for c in self.children if not c.alive() and c.proc.returncode != 0 and c.signalled is None
+        return [c for c in self.children if not c.alive() and c.proc.returncode != 0
+                and (c.signalled is None or c.crashed())
                 and not c.teardown_timed_out() and c not in self.fallen and c not in self.dead_since]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT):

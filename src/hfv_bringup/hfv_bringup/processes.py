@@ -131,6 +131,8 @@ class Child:
         self.stderr_tail = collections.deque(maxlen=TAIL_LINES)
         self.shm = set()
         self.signalled = None
+        #: every signal run_graph sent it (by name): a death by another one is a crash
+        self.sent = set()
         #: printed HFV_FINISHED: its data is acknowledged, only its teardown is left
         self.finished = False
         self._threads = [threading.Thread(target=self._read, args=(self.proc.stdout, on_line), daemon=True),
@@ -162,11 +164,19 @@ class Child:
         """Ended by node_runtime.guard_teardown's SIGALRM after its data was acknowledged."""
         return self.finished and self.proc.poll() == -signal.SIGALRM
 
+    def crashed(self) -> bool:
+        """Ended by a signal run_graph did not send it (SIGSEGV, SIGABRT...), not the teardown's
+        alarm: a crash, even after run_graph asked it to stop (its SIGINT)."""
+        rc = self.proc.poll()
+        return (rc is not None and rc < 0 and signal.Signals(-rc).name not in self.sent
+                and not self.teardown_timed_out())
+
     def signal(self, sig: int):
         """``sig`` to the child's process group, then SIGCONT: a stopped child (SIGSTOP, a
         debugger let go) handles it at once instead of after the grace period."""
         if self.alive():
             self.signalled = self.signalled or signal.Signals(sig).name
+            self.sent.add(signal.Signals(sig).name)
             try:
                 os.killpg(self.pid, sig)
                 os.killpg(self.pid, signal.SIGCONT)
@@ -207,6 +217,8 @@ class Child:
 def describe_exit(c: Child) -> str:
     """How a child ended, for a line naming it: 'killed by SIGKILL', 'exit 1', ..."""
     rc = c.proc.returncode
+    if c.crashed():
+        return f"killed by {signal.Signals(-rc).name}" + (f" after run_graph's {c.signalled}" if c.signalled else "")
     return (f"had to be stopped with {c.signalled}" if c.signalled is not None
             else f"killed by {signal.Signals(-rc).name}" if rc is not None and rc < 0 else f"exit {rc}")
 

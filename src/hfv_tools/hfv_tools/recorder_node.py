@@ -164,8 +164,12 @@ class Recorder(Node):
     def publishers_left(self) -> int:
         return sum(sub.get_publisher_count() for sub in self._subs.values())
 
-    def drain(self, executor, stop: rt.Stop) -> None:
-        """After a stop request: take messages until the publishers are gone and the queue is empty."""
+    def drain(self, executor, stop: rt.Stop, acked: bool = False) -> None:
+        """After a stop request: take messages until the publishers are gone and the queue is empty.
+
+        ``acked``: every publisher's data is acknowledged already, so it is in this reader's queue
+        and its events in the executor's (the nodes of a composed process, which stay until
+        the end: composed.end_run): done once the queue is empty, the publishers matched or not."""
         t0 = last = time.monotonic()
         before = seen = self.received
         while stop.signals < 2 and rclpy.ok():
@@ -173,10 +177,10 @@ class Recorder(Node):
             now = time.monotonic()
             if self.received != seen:
                 seen, last = self.received, now
-            left = self.publishers_left()
+            left = 0 if acked else self.publishers_left()
             if (not left and now - last >= DRAIN_QUIET) or (left and now - t0 >= self.drain_timeout):
                 break
-        self.drained = (self.received - before, time.monotonic() - t0, self.publishers_left())
+        self.drained = (self.received - before, time.monotonic() - t0, 0 if acked else self.publishers_left())
 
     def close(self) -> str:
         """Close the bag; a one-line report of what was written."""
