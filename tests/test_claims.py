@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from hfv_campaign.claims import ALPHA, claims, read_rows, table
+from hfv_campaign.claims import ALPHA, claims, measure_text, read_rows, table
 
 N = 10
 
@@ -87,6 +87,15 @@ def test_hb_departing_more_often_is_part_of_c1s_verdict():
     assert c1["bounded"]["p_sign"] == pytest.approx(26 / 2 ** 12) and c1["bounded"]["p_sign"] < ALPHA
     assert c1["verdict"] == "does not hold"
     assert c1["why"].startswith("HB departs more often; among the runs both keep bounded: holds only for RMS V")
+
+
+def test_a_measure_without_a_draw_both_keep_bounded_says_so():
+    rows = synthetic(4)
+    for r in rows:
+        r["bounded"] = r["velocity_law"] == "tbc"
+    measure = claims(rows)[0]["measures"]["RMS V error 50-100 s, ft/s"]
+    assert measure["pairs"] == 0 and measure["outcome"] == "not distinguishable"
+    assert measure_text(measure) == "no draw that HB and TBC both keep bounded: nothing to pair"
 
 
 def test_stable_region_and_step_cost_claims():

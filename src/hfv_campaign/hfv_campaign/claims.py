@@ -231,6 +231,8 @@ def _fmt(v: float) -> str:
 def measure_text(m: dict, laws: tuple = LAWS) -> str:
     """One paired measure (``paired``) in words."""
     (x, y), (A, B) = laws, map(_name, laws)
+    if not m["pairs"]:  # no statistic of an empty set: say so, not "median nan"
+        return f"no draw that {A} and {B} both keep bounded: nothing to pair"
     return (f"median {_fmt(m[x]['median'])} vs {_fmt(m[y]['median'])} (IQR {_fmt(m[x]['iqr'][0])}-"
             f"{_fmt(m[x]['iqr'][1])} vs {_fmt(m[y]['iqr'][0])}-{_fmt(m[y]['iqr'][1])}), paired {A}−{B} median "
             f"{_fmt(m['diff']['median'])}, {A} smaller in {m['diff'][f'{x}_smaller']:.0%} of {m['pairs']}, "
