@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from hfv_sim.tuning import FACTORS, Bound, Protocol, frozen_params, latin_hypercube, tune
+from hfv_sim.tuning import (DIRECTIONS, GROWTH, NOMINAL, POINTS, Bound, Protocol, frozen_params, latin_hypercube,
+                            point_params, tune)
 
 BOUNDS = {"k1": Bound(0.1, 10.0, log=True), "k2": Bound(-1.0, 1.0)}
 
@@ -20,7 +21,7 @@ def make_callbacks():
 
     def stability(channel, law, gains):
         # sets with k1 >= 6 "destabilise the modes" at factor 1, sets with k2 > 0.8 at a frozen extreme
-        return {1.0: -1.0 if gains["k1"] < 6.0 else +0.5, 1.4: 1.0 if gains["k2"] > 0.8 else 0.0}
+        return {NOMINAL: -1.0 if gains["k1"] < 6.0 else +0.5, "common x1.4": 1.0 if gains["k2"] > 0.8 else 0.0}
 
     return evaluate, stability, flown
 
@@ -65,24 +66,46 @@ def test_bad_protocol_and_bounds():
         Bound(0.0, 1.0, log=True)
 
 
-def test_the_margin_rule_at_factor_one_and_at_the_frozen_extremes():
-    proto = Protocol(margin=0.05, extreme_growth=0.5)
-    assert proto.admits({0.6: 0.5, 1.0: -0.05, 1.4: -3.0})
-    assert not proto.admits({0.6: 0.0, 1.0: -0.049, 1.4: 0.0})     # factor 1 must decay by the margin
-    assert not proto.admits({0.6: 0.0, 1.0: -1.0, 1.4: 0.501})     # an extreme may grow only so fast
-    assert not proto.admits({0.6: math.nan, 1.0: -1.0, 1.4: 0.0})  # a NaN admits nothing
+def test_the_margin_rule_at_the_nominal_plant_and_each_directions_extremes():
+    proto = Protocol(margin=0.05, growth=dict(GROWTH, CL_delta_e=2.0))
+    assert proto.admits({"common x0.6": GROWTH["common"], NOMINAL: -0.05, "CL_delta_e x1.4": 2.0})
+    assert not proto.admits({NOMINAL: -0.049})                          # the nominal plant must decay by the margin
+    assert not proto.admits({NOMINAL: -1.0, "common x1.4": GROWTH["common"] + 1e-3})   # each extreme its own limit
+    assert not proto.admits({NOMINAL: -1.0, "CL_delta_e x1.4": 2.001})
+    assert not proto.admits({"c_e x0.6": math.nan})                     # a NaN admits nothing
     with pytest.raises(ValueError, match="margin"):
         Protocol(margin=-0.1)
+    with pytest.raises(ValueError, match="growth"):
+        Protocol(growth={"common": 0.5})
 
 
-def test_frozen_params_scale_exactly_eq_60s_coefficients():
+def test_the_screens_points_scale_exactly_their_coefficients():
     from hfv_sim.simulator import default_params
     from hfv_plant.params import UNCERTAIN_COEFFICIENTS
-    p, q = default_params(), frozen_params(1.4)
-    assert FACTORS == (0.6, 1.0, 1.4)
-    for name, v in p.coefficients.items():
-        assert q.coefficients[name] == (v * 1.4 if name in UNCERTAIN_COEFFICIENTS else v)
-    assert len(UNCERTAIN_COEFFICIENTS) > 0 and frozen_params(1.0).coefficients == p.coefficients
+    p = default_params()
+    assert POINTS[0] == NOMINAL and len(POINTS) == 1 + 2 * len(DIRECTIONS)
+    assert {"CL_delta_e", "CM_alpha", "c_e"} <= {c for d in DIRECTIONS.values() if d for c in d}
+    for point in POINTS:
+        q = point_params(point)
+        factor = 1.0 if point == NOMINAL else float(point.split(" x")[1])
+        scaled = DIRECTIONS.get(point.split(" x")[0]) or UNCERTAIN_COEFFICIENTS
+        for name, v in p.coefficients.items():
+            assert q.coefficients[name] == (v * factor if name in scaled else v), (point, name)
+    assert frozen_params(1.0).coefficients == p.coefficients
+    with pytest.raises(ValueError, match="no coefficient 'nope'"):
+        frozen_params(1.4, ("nope",))
+
+
+def test_a_bound_with_levels_takes_only_its_levels_and_flies_each_set_once():
+    b = Bound(2.5, 20.0, log=True, levels=4)
+    assert [b.value(u) for u in (0.0, 0.2, 0.5, 1.0)] == pytest.approx([2.5, 5.0, 10.0, 20.0])
+    with pytest.raises(ValueError, match="levels"):
+        Bound(1.0, 2.0, levels=1)
+    ev, st, flown = make_callbacks()
+    r = tune("altitude", "x", {"k1": Bound(0.1, 10.0, log=True, levels=5), "k2": Bound(-1.0, 1.0, levels=3)},
+             ev, st, Protocol(budget=40, n_initial=6, seed=1))
+    keys = [(g["k1"], g["k2"]) for g in flown]
+    assert len(keys) == len(set(keys)) <= 15 and r.best["k2"] in (-1.0, 0.0, 1.0)
 
 
 # ------------------------------------------------------------------ the protocol on the campaign engine

@@ -17,8 +17,15 @@ objective, the same for every law:
   training seed: every gain set of a batch is one law pair of a campaign spec, so the
   engine (``engine.run_rows``, batched, the scalar engine where a batch cannot fly) flies
   all sets x realisations of a search step at once, every set on the same draws;
-* the margin is ``tuning.frozen_margins`` (eq. 60 frozen at 0.6, 1, 1.4), judged by
-  ``Protocol.admits``.
+* the margin is ``tuning.frozen_margins`` (the nominal plant, and each of
+  ``tuning.DIRECTIONS`` frozen at its extremes 0.6 and 1.4), judged by ``Protocol.admits``.
+
+Each law is searched from every one of ``SEARCH_SEEDS`` (the Latin hypercube and the compass
+search's order; the training draws are the same for every seed, ``TRAINING_SEED``). A law's
+pair of channel winners is judged on the training draws by ``pair_objective`` (departures
+first, then the mean of the altitude and velocity costs, ft + ft/s); the best seed's pair
+becomes the law's default only if it beats the pair it replaces (the tuned file's, kept as
+the gain set ``PREVIOUS``) on that same objective and the same draws.
 
 Every flight sets every tuned gain of both channels explicitly (the partner channel's at
 its untuned default, ``UNTUNED``, until its own winner exists), so a rerun reproduces the
@@ -27,6 +34,7 @@ winners from the seed whatever defaults the laws carry at the time.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 import time
 from pathlib import Path
@@ -35,8 +43,8 @@ import numpy as np
 import yaml
 
 from hfv_control.laws import law_class
-from hfv_control.laws.tuned import TUNED_FILE, untuned_gains
-from hfv_sim.tuning import BOUNDS, FACTORS, Protocol, frozen_margins, tune
+from hfv_control.laws.tuned import TUNED_FILE, read_tuned, untuned_gains
+from hfv_sim.tuning import BOUNDS, EXTREMES, POINTS, Protocol, frozen_margins, tune
 
 from .engine import run_rows
 from .spec import ENGINES, expand, load_spec, parse_spec, sample_seed
@@ -44,6 +52,10 @@ from .spec import ENGINES, expand, load_spec, parse_spec, sample_seed
 #: the training set's distribution: the robustness study's (its vary, mode and scenario)
 DISTRIBUTION = "robustness"
 TRAINING_SEED = 13
+#: the search seeds every law is tuned from (the spread of their winners is reported)
+SEARCH_SEEDS = (13, 14, 15)
+#: the gain set that keeps the winners a run replaces (the protocol of 2026-12-16)
+PREVIOUS = "tuned_2026_12_16"
 CHANNELS = ("velocity", "altitude")
 ORDER = ("altitude", "velocity")
 #: the objective's weight of one departing realisation: larger than any mean RMS of a bounded run
@@ -79,34 +91,58 @@ def tuned_names(channel: str, law: str) -> list:
     return sorted(BOUNDS[channel, law])
 
 
-def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[0], log=None):
-    """evaluate(channel, law, gains_list) for tuning.tune: the spec ``base`` flown with one
-    law pair per gain set (``law`` on both channels, ``fixed``: channel -> gains of the
-    partner channel), all sets and realisations in one call of the engine (one batch); ``log``
-    gets a line per call with its flights per second."""
+def _structure(law: str, gains: dict) -> tuple:
+    """The structural gains of a law pair's flights (``Gain.structural``: per_batch numbers
+    such as omega_d), the key that keeps one compiled kernel per batch."""
+    return tuple(sorted((f"{ch}.{k}", v) for ch, g in gains.items() for k, v in g.items()
+                        if law_class(ch, law).GAINS[k].structural))
 
-    def evaluate(channel, law_, gains_list):
-        pairs = []
-        for gains in gains_list:
-            vary = {f"gains.{channel}.{law}.{k}": float(v) for k, v in gains.items()}
-            for ch, g in fixed.items():
-                vary.update({f"gains.{ch}.{law}.{k}": float(v) for k, v in g.items()})
-            pairs.append({"velocity": law, "altitude": law, "vary": vary})
-        spec = parse_spec(dict(base, laws=pairs), "tune")
+
+def fly_pairs(base: dict, law: str, pairs: list, engine: str = ENGINES[0], log=None, label: str = "") -> list:
+    """The training draws of spec ``base`` flown under each of ``pairs`` ({channel: gains},
+    ``law`` on both channels): one list of rows per pair, in sample order. Pairs with the same
+    structural gains fly as one batch (one engine call), so a batch is one law group."""
+    groups: dict = {}
+    for i, gains in enumerate(pairs):
+        groups.setdefault(_structure(law, gains), []).append(i)
+    out = [None] * len(pairs)
+    for members in groups.values():
+        laws = [{"velocity": law, "altitude": law,
+                 "vary": {f"gains.{ch}.{law}.{k}": float(v) for ch, g in pairs[i].items() for k, v in g.items()}}
+                for i in members]
+        spec = parse_spec(dict(base, laws=laws), "tune")
         runs = list(expand(spec))
         t0 = time.perf_counter()
         rows = run_rows(spec, runs, engine, references=False)   # the draws are the same every step
         if log:
             wall = time.perf_counter() - t0
-            log(f"{channel} {law}: {len(gains_list)} gain sets x {len(runs) // len(pairs)} realisations, "
+            log(f"{label}: {len(members)} gain sets x {len(runs) // len(members)} realisations, "
                 f"{len(runs)} flights in {wall:.1f} s ({len(runs) / wall:.1f} flights/s)")
-        per_set = [[] for _ in pairs]
+        for i in members:
+            out[i] = []
         for run, row in zip(runs, rows):
             # runs are ordered sample, pair: a pair's index is its position within its sample
-            # a flight shorter than the onset has no uncertain phase (NaN): it adds nothing
-            cost = sum(v for v in (row[f"{channel}_rms_nominal"], row[f"{channel}_rms_uncertain"]) if v == v)
-            per_set[run["run_id"] % len(pairs)].append(cost if row["bounded"] and math.isfinite(cost) else math.inf)
-        return [objective(costs) for costs in per_set]
+            out[members[run["run_id"] % len(members)]].append(row)
+    return out
+
+
+def channel_cost(row: dict, channel: str) -> float:
+    """The channel's RMS error in the nominal phase plus that in the uncertain phase; inf when
+    the flight departs (a flight shorter than the onset has no uncertain phase: NaN adds nothing)."""
+    cost = sum(v for v in (row[f"{channel}_rms_nominal"], row[f"{channel}_rms_uncertain"]) if v == v)
+    return cost if row["bounded"] and math.isfinite(cost) else math.inf
+
+
+def campaign_objective(base: dict, law: str, fixed: dict, engine: str = ENGINES[0], log=None):
+    """evaluate(channel, law, gains_list) for tuning.tune: the spec ``base`` flown with one
+    law pair per gain set (``law`` on both channels, ``fixed``: channel -> gains of the
+    partner channel), every set on the same draws (``fly_pairs``); ``log`` gets a line per
+    batch with its flights per second."""
+
+    def evaluate(channel, law_, gains_list):
+        pairs = [{channel: dict(g), **fixed} for g in gains_list]
+        rows = fly_pairs(base, law, pairs, engine, log, f"{channel} {law}")
+        return [objective([channel_cost(r, channel) for r in rs]) for rs in rows]
 
     return evaluate
 
@@ -117,12 +153,24 @@ def objective(costs: list) -> float:
     return DEPARTURE * (len(costs) - len(ok)) + float(np.mean(ok)) if ok else math.inf
 
 
-def margin_callback(law: str, fixed: dict):
-    """stability(channel, law, gains) for tuning.tune: ``frozen_margins`` with the partner's gains."""
+def pair_objective(base: dict, law: str, pair: dict, engine: str = ENGINES[0]) -> dict:
+    """A law's gain pair ({channel: gains}) judged on the training draws: ``objective`` of
+    the altitude plus velocity cost of each draw (ft + ft/s), with each channel's own mean."""
+    rows = fly_pairs(base, law, [pair], engine)[0]
+    costs = {ch: [channel_cost(r, ch) for r in rows] for ch in CHANNELS}
+    total = objective([a + v for a, v in zip(costs["altitude"], costs["velocity"])])
+    return {"objective": total, "departed": sum(1 for c in costs["altitude"] if not math.isfinite(c)),
+            **{f"{ch}_mean": objective(c) % DEPARTURE if math.isfinite(objective(c)) else None
+               for ch, c in costs.items()}}
+
+
+def margin_callback(law: str, fixed: dict, protocol: Protocol):
+    """stability(channel, law, gains) for tuning.tune: ``frozen_margins`` with the partner's
+    gains, stopping at the first point the protocol refuses."""
 
     def stability(channel, law_, gains):
         g = {channel: gains, **fixed}
-        return frozen_margins(law, law, g["velocity"], g["altitude"])
+        return frozen_margins(law, law, g["velocity"], g["altitude"], admits=protocol.admits)
 
     return stability
 
@@ -135,7 +183,7 @@ def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0],
         fixed = {OTHER[channel]: current[OTHER[channel]]}
         t0 = time.perf_counter()
         res = tune(channel, law, BOUNDS[channel, law], campaign_objective(base, law, fixed, engine, log),
-                   margin_callback(law, fixed), protocol)
+                   margin_callback(law, fixed, protocol), protocol)
         wall = time.perf_counter() - t0
         if not res.best:
             raise RuntimeError(f"{channel} law '{law}': no admissible gain set within the budget")
@@ -149,56 +197,101 @@ def tune_law(law: str, protocol: Protocol, base: dict, engine: str = ENGINES[0],
             "partner": {k: float(f"{v:.6g}") for k, v in sorted(fixed[OTHER[channel]].items())},
             "history": [{"gains": {k: float(f"{v:.6g}") for k, v in sorted(h.gains.items())},
                          "objective": h.objective if math.isfinite(h.objective) else None,
-                         "modes": {str(f): round(m, 4) for f, m in h.modes.items()}, "stage": h.stage}
+                         "modes": {p: round(m, 4) for p, m in h.modes.items()}, "stage": h.stage}
                         for h in res.history],
         }
         if log:
-            log(f"{channel} {law}: objective {res.best_objective:.4g} after {res.evaluated} sets "
-                f"({out[channel]['refused_by_margin']} refused), {wall:.0f} s: {out[channel]['gains']}")
+            log(f"{channel} {law} seed {protocol.seed}: objective {res.best_objective:.4g} after {res.evaluated} "
+                f"sets ({out[channel]['refused_by_margin']} refused), {wall:.0f} s: {out[channel]['gains']}")
+    out["pair"] = pair_objective(base, law, {ch: current[ch] for ch in CHANNELS}, engine)
     return out
+
+
+def previous_pair(law: str, path: Path = TUNED_FILE) -> dict:
+    """The tuned pair a run replaces: the file's winners, every tuned gain explicit (those the
+    file does not name at the law's untuned default)."""
+    tuned = read_tuned(path)
+    return {ch: {k: float(tuned.get((ch, law), {}).get(k, untuned_gains(ch, law)[k])) for k in BOUNDS[ch, law]}
+            for ch in CHANNELS}
+
+
+def _gains(g: dict) -> dict:
+    return {k: float(f"{v:.6g}") for k, v in sorted(g.items())}
+
+
+def select(seeds: dict, previous_score: dict) -> dict:
+    """A law's choice over its seeds ({seed: tune_law's entry}): the best seed (lowest
+    ``pair`` objective), ``adopted`` if its pair beats the previous pair's ``previous_score``
+    on the same objective and draws (else the previous pair stays the default)."""
+    best = min(seeds, key=lambda s: seeds[s]["pair"]["objective"])
+    return {"best_seed": best, "adopted": bool(seeds[best]["pair"]["objective"] < previous_score["objective"]),
+            "previous": previous_score,
+            "seeds": {s: {**{ch: {k: v for k, v in e[ch].items() if k != "history"} for ch in CHANNELS},
+                          "pair": e["pair"]} for s, e in seeds.items()}}
 
 
 def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: int = 8,
              duration: float | None = None, engine: str = ENGINES[0], log: bool = False, jobs: int = 1,
-             scheduler: str | None = None, family: str = DISTRIBUTION, flyable: bool = False) -> dict:
-    """The whole protocol: the document written to the tuned-gains file (``write_tuned``);
-    ``family``, ``flyable``: the training draws (``training_spec``).
-    ``log``: print each channel's winner; ``jobs`` > 1: the laws in parallel, one Dask task each
-    on a LocalCluster of ``jobs`` worker processes, or on the running cluster at ``scheduler``
-    (the same result: each law's search is its own)."""
+             scheduler: str | None = None, family: str = DISTRIBUTION, flyable: bool = False,
+             seeds=(TRAINING_SEED,), training_seed: int = TRAINING_SEED, previous: Path = TUNED_FILE) -> dict:
+    """The whole protocol: the document written to the tuned-gains file (``write_tuned``).
+    ``family``, ``flyable``, ``training_seed``: the training draws (``training_spec``);
+    ``seeds``: the search seeds (``protocol.seed`` is replaced by each); ``previous``: the
+    tuned file whose pairs a law's winner must beat. ``log``: print each channel's winner;
+    ``jobs`` > 1: the (law, seed) searches in parallel, one Dask task each on a LocalCluster
+    of ``jobs`` worker processes, or on the running cluster at ``scheduler`` (the same
+    result: each search is its own)."""
     for law in laws:
         for ch in CHANNELS:
             if (ch, law) not in BOUNDS:
                 raise ValueError(f"no declared bounds for the {ch} law '{law}'")
             law_class(ch, law)
-    base = training_spec(n_training, protocol.seed, duration, family, flyable)
+    seeds = tuple(int(s) for s in seeds)
+    if not seeds or len(set(seeds)) != len(seeds) or min(seeds) < 0:
+        raise ValueError(f"search seeds must be distinct integers >= 0, got {seeds}")
+    t0 = time.perf_counter()
+    base = training_spec(n_training, training_seed, duration, family, flyable)
+    training_wall = time.perf_counter() - t0
     doc = {"protocol": {"budget": protocol.budget, "n_initial": protocol.n_initial, "margin": protocol.margin,
-                        "extreme_growth": protocol.extreme_growth, "factors": list(FACTORS),
-                        "seed": protocol.seed, "engine": engine},
-           "training": {"distribution": family, "flyable": flyable, "samples": n_training, "seed": protocol.seed,
-                        "duration": duration,
-                        "sample_seeds": training_seeds(n_training, protocol.seed, base.get("sample_ids"))},
-           "bounds": {f"{ch}.{law}": {k: [b.low, b.high, "log" if b.log else "linear"]
+                        "growth": dict(protocol.growth), "extremes": list(EXTREMES), "points": list(POINTS),
+                        "search_seeds": list(seeds), "engine": engine},
+           "training": {"distribution": family, "flyable": flyable, "samples": n_training, "seed": training_seed,
+                        "duration": duration, "sample_ids": base.get("sample_ids"),
+                        "sample_seeds": training_seeds(n_training, training_seed, base.get("sample_ids")),
+                        "wall_s": round(training_wall, 1)},
+           "bounds": {f"{ch}.{law}": {k: [b.low, b.high, "log" if b.log else "linear"] + ([b.levels] if b.levels else [])
                                       for k, b in sorted(BOUNDS[ch, law].items())}
                       for law in laws for ch in CHANNELS},
            "laws": {}}
     say = _print if log else None
-    if scheduler or (jobs > 1 and len(laws) > 1):
+    tasks = [(law, s) for law in laws for s in seeds]
+    protos = [dataclasses.replace(protocol, seed=s) for _, s in tasks]
+    olds = {law: previous_pair(law, previous) for law in laws}
+    if scheduler or (jobs > 1 and len(tasks) > 1):
         from .runner import dask_client
 
-        # one Dask task per law, on local worker processes or the cluster at ``scheduler``
-        client, cluster = dask_client(min(jobs, len(laws)), scheduler)
+        # one Dask task per (law, seed), on local worker processes or the cluster at ``scheduler``
+        client, cluster = dask_client(min(jobs, len(tasks)), scheduler)
         try:
-            n = len(laws)
-            found = client.gather(client.map(tune_law, laws, [protocol] * n, [base] * n, [engine] * n, [say] * n,
-                                             pure=False))
+            n = len(tasks)
+            futures = client.map(tune_law, [t[0] for t in tasks], protos, [base] * n, [engine] * n, [say] * n,
+                                 pure=False)
+            old_futures = client.map(pair_objective, [base] * len(laws), list(laws), [olds[law] for law in laws],
+                                     [engine] * len(laws), pure=False)
+            found, old_scores = client.gather(futures), client.gather(old_futures)
         finally:
             client.close()
             if cluster is not None:
                 cluster.close()
     else:
-        found = [tune_law(law, protocol, base, engine, say) for law in laws]
-    doc["laws"] = dict(zip(laws, found))
+        found = [tune_law(law, p, base, engine, say) for (law, _), p in zip(tasks, protos)]
+        old_scores = [pair_objective(base, law, olds[law], engine) for law in laws]
+    doc["history"] = {law: {s: found[i] for i, (lw, s) in enumerate(tasks) if lw == law} for law in laws}
+    doc["selection"] = {law: select(doc["history"][law], score) for law, score in zip(laws, old_scores)}
+    doc["gain_sets"] = {PREVIOUS: {law: {ch: _gains(olds[law][ch]) for ch in CHANNELS} for law in laws}}
+    doc["laws"] = {law: {ch: {"gains": dict(sel["seeds"][sel["best_seed"]][ch]["gains"] if sel["adopted"]
+                                            else doc["gain_sets"][PREVIOUS][law][ch])} for ch in CHANNELS}
+                   for law, sel in doc["selection"].items()}
     return doc
 
 
@@ -208,13 +301,19 @@ def _print(line: str) -> None:
 
 
 def write_tuned(doc: dict, path: Path = TUNED_FILE, history: Path | None = None) -> None:
-    """The winners (and the protocol that chose them) to ``path``; every evaluation to ``history``."""
-    slim = copy.deepcopy(doc)
-    for law in slim["laws"].values():
-        for ch in law.values():
-            ch.pop("history")
-    text = ("# Written by `python scripts/tune.py` (hfv_campaign.tune): the common tuning protocol's winners,\n"
-            "# the laws' defaults (hfv_control.laws.tuned); the hand-set defaults stay as gain set 'untuned'.\n")
-    Path(path).write_text(text + yaml.safe_dump(slim, sort_keys=False, default_flow_style=None))
+    """The chosen pairs, the selection and the protocol to ``path`` (the laws' defaults, and
+    the replaced pairs as gain set PREVIOUS); every evaluation of every seed to ``history``."""
+    slim = {k: v for k, v in doc.items() if k != "history"}
+    text = ("# Written by `python scripts/tune.py` (hfv_campaign.tune): the common tuning protocol's choice,\n"
+            "# the laws' defaults (hfv_control.laws.tuned); the hand-set defaults stay as gain set 'untuned',\n"
+            f"# the pairs this run replaced as gain set '{PREVIOUS}' (gain_sets).\n")
+    Path(path).write_text(text + yaml.dump(slim, Dumper=_Plain, sort_keys=False, default_flow_style=None))
     if history is not None:
-        Path(history).write_text(yaml.safe_dump(doc["laws"], sort_keys=False, default_flow_style=None))
+        Path(history).write_text(yaml.dump(doc["history"], Dumper=_Plain, sort_keys=False, default_flow_style=None))
+
+
+class _Plain(yaml.SafeDumper):
+    """Every value written out where it appears (no anchors: the file is read by people)."""
+
+    def ignore_aliases(self, data):
+        return True

@@ -7,10 +7,10 @@ import time
 from pathlib import Path
 
 from hfv_control.laws.tuned import TUNED_FILE
-from hfv_sim.tuning import Protocol
+from hfv_sim.tuning import DIRECTIONS, GROWTH, Protocol
 
 from .spec import ENGINES
-from .tune import DISTRIBUTION, TRAINING_SEED, tune_all, write_tuned
+from .tune import DISTRIBUTION, SEARCH_SEEDS, TRAINING_SEED, tune_all, write_tuned
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -20,10 +20,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--initial", type=int, default=24, help="Latin-hypercube sample size (default 24)")
     p.add_argument("--training", type=int, default=8, help="training realisations (default 8)")
     p.add_argument("--seed", type=int, default=TRAINING_SEED,
-                   help=f"seed of the search and of the training set (default {TRAINING_SEED})")
-    p.add_argument("--margin", type=float, default=0.05, help="max Re s <= -margin at factor 1, 1/s (default 0.05)")
-    p.add_argument("--extreme-growth", type=float, default=0.5,
-                   help="max Re s <= this at the frozen factors 0.6 and 1.4, 1/s (default 0.5)")
+                   help=f"seed of the training set (default {TRAINING_SEED})")
+    p.add_argument("--search-seeds", default=",".join(map(str, SEARCH_SEEDS)),
+                   help="seeds every law is searched from, comma-separated (default %(default)s)")
+    p.add_argument("--margin", type=float, default=0.05,
+                   help="max Re s <= -margin at the nominal plant, 1/s (default 0.05)")
+    p.add_argument("--growth", action="append", default=[], metavar="DIRECTION=G",
+                   help="max Re s <= G (1/s) at the direction's frozen extremes (directions: "
+                        f"{', '.join(DIRECTIONS)}; defaults {GROWTH})")
     p.add_argument("--family", default=DISTRIBUTION,
                    help=f"study whose distribution the training draws come from (default {DISTRIBUTION})")
     p.add_argument("--flyable", action="store_true",
@@ -38,6 +42,26 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _integers(text: str, option: str) -> tuple:
+    try:
+        return tuple(int(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise ValueError(f"{option}: comma-separated integers, got {text!r}") from None
+
+
+def _growth(items: list) -> dict:
+    out = {}
+    for item in items:
+        name, _, value = item.partition("=")
+        if name not in DIRECTIONS:
+            raise ValueError(f"--growth: no direction '{name}' (one of {', '.join(DIRECTIONS)})")
+        try:
+            out[name] = float(value)
+        except ValueError:
+            raise ValueError(f"--growth {name}: a number, got {value!r}") from None
+    return out
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     laws = tuple(n for n in args.laws.split(",") if n)
@@ -46,15 +70,17 @@ def main(argv=None) -> int:
             raise ValueError("--training must be >= 1 and --duration > 0")
         if args.seed < 0:
             raise ValueError(f"--seed must be >= 0, got {args.seed}")
+        seeds = _integers(args.search_seeds, "--search-seeds")
         proto = Protocol(budget=args.budget, n_initial=args.initial, margin=args.margin,
-                         extreme_growth=args.extreme_growth, seed=args.seed)
+                         growth={**GROWTH, **_growth(args.growth)})
         if not args.out.parent.is_dir():
             raise ValueError(f"--out: no directory {args.out.parent}")
         t0 = time.perf_counter()
         if args.jobs < 1:
             raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
         doc = tune_all(laws, proto, args.training, args.duration, args.engine, log=True, jobs=args.jobs,
-                       scheduler=args.scheduler, family=args.family, flyable=args.flyable)
+                       scheduler=args.scheduler, family=args.family, flyable=args.flyable, seeds=seeds,
+                       training_seed=args.seed)
     except ValueError as exc:
         print(f"tune.py: {exc}", file=sys.stderr)
         return 2
