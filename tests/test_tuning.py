@@ -96,6 +96,29 @@ def test_the_screens_points_scale_exactly_their_coefficients():
         frozen_params(1.4, ("nope",))
 
 
+@pytest.mark.parametrize("law, unstable, stable", [("hb", "CL_delta_e x1.4", "CL_delta_e x0.6"),
+                                                     ("tbc", "c_e x0.6", "c_e x1.4")])
+def test_the_screens_ratio_directions_agree_with_flights_of_the_frozen_plant(law, unstable, stable):
+    """Independent of the linearisation: the closed loop flown (simulate, 4.5 s at the trim of
+    the frozen plant, no command yet) at the 2026-12-16 winners. Where the screen finds a mode
+    growing faster than 2 1/s the flight leaves the envelope or swings the elevator across its
+    whole range; where it finds every mode decaying, alpha stays within a degree."""
+    from hfv_campaign.tune import PREVIOUS
+    from hfv_control.laws.tuned import read_gain_sets
+    from hfv_control.scenario import load_scenario
+    from hfv_sim.simulator import simulate
+    from hfv_sim.tuning import frozen_margins
+    g = {ch: read_gain_sets()[PREVIOUS][(ch, law)] for ch in ("velocity", "altitude")}
+    modes = frozen_margins(law, law, g["velocity"], g["altitude"], points=(unstable, stable))
+    assert modes[unstable] > 2.0 and modes[stable] < 0.0
+    flights = {p: simulate(load_scenario(), law, law, uncertainty=False, duration=4.5,
+                           gains={ch: {law: v} for ch, v in g.items()}, plant_params=point_params(p))
+               for p in (unstable, stable)}
+    bad, good = flights[unstable], flights[stable]
+    assert bad.diverged or np.degrees(np.ptp(bad.de_applied)) >= 39.9
+    assert not good.diverged and np.degrees(np.ptp(good.alpha)) < 1.0
+
+
 def test_a_bound_with_levels_takes_only_its_levels_and_flies_each_set_once():
     b = Bound(2.5, 20.0, log=True, levels=4)
     assert [b.value(u) for u in (0.0, 0.2, 0.5, 1.0)] == pytest.approx([2.5, 5.0, 10.0, 20.0])
@@ -150,27 +173,36 @@ def test_training_set_is_the_robustness_distribution_with_its_own_seed():
     assert training_seeds(3) == training_seeds(3) != training_seeds(3, seed=TRAINING_SEED + 1)
 
 
-def test_the_protocol_reproduces_from_its_seed(tmp_path):
-    """Two runs of the whole protocol (both laws, both channels) on a tiny budget, one law after
-    the other and as two Dask tasks on two local workers, give the same winners, objectives and histories; the file
-    written makes them the laws' defaults."""
+def test_the_protocol_reproduces_from_its_seeds(tmp_path):
+    """Two runs of the whole protocol (two search seeds, both channels) on a tiny budget, one
+    search after the other and as Dask tasks on two local workers, give the same winners,
+    objectives and histories; the seeds search differently on the same training draws; the
+    file written makes the chosen pair the law's default and keeps the replaced pair."""
     import yaml
 
-    from hfv_campaign.tune import tune_all, write_tuned
+    from hfv_campaign.tune import PREVIOUS, previous_pair, tune_all, write_tuned
     from hfv_control.laws import law_class
-    from hfv_control.laws.tuned import apply_tuned, read_tuned
-    proto = Protocol(budget=3, n_initial=3, seed=2)
-    a, b = (tune_all(("hb", "tbc"), proto, n_training=1, duration=6.0, jobs=jobs) for jobs in (1, 2))
-    strip = lambda d: {law: {ch: {k: v for k, v in e.items() if k != "wall_s"} for ch, e in c.items()}  # noqa: E731
-                       for law, c in d["laws"].items()}
-    assert strip(a) == strip(b)
-    assert all(e["flown"] <= 3 for c in a["laws"].values() for e in c.values())
-    assert a["laws"]["tbc"]["velocity"]["partner"] == a["laws"]["tbc"]["altitude"]["gains"]   # altitude first
+    from hfv_control.laws.tuned import apply_tuned, read_gain_sets, read_tuned
+    proto = Protocol(budget=3, n_initial=3, growth=dict.fromkeys(DIRECTIONS, 50.0))
+    a, b = (tune_all(("tbc",), proto, n_training=1, duration=6.0, jobs=jobs, seeds=(2, 3)) for jobs in (1, 2))
+    strip = lambda d: {s: {ch: {k: v for k, v in e.items() if k != "wall_s"} if ch in ("altitude", "velocity") else e  # noqa: E731
+                           for ch, e in c.items()} for s, c in d["history"]["tbc"].items()}
+    assert strip(a) == strip(b) and a["laws"] == b["laws"]
+    seeds = a["history"]["tbc"]
+    assert seeds[2]["altitude"]["history"][0]["gains"] != seeds[3]["altitude"]["history"][0]["gains"]
+    assert all(e["flown"] <= 3 for c in seeds.values() for ch, e in c.items() if ch != "pair")
+    assert seeds[2]["velocity"]["partner"] == seeds[2]["altitude"]["gains"]          # altitude first
+    sel = a["selection"]["tbc"]
+    assert sel["best_seed"] == min(seeds, key=lambda s: seeds[s]["pair"]["objective"])
+    winner = {ch: seeds[sel["best_seed"]][ch]["gains"] for ch in ("altitude", "velocity")}
+    kept = a["gain_sets"][PREVIOUS]["tbc"]
+    assert kept == {ch: pytest.approx(g) for ch, g in previous_pair("tbc").items()}
+    assert {ch: e["gains"] for ch, e in a["laws"]["tbc"].items()} == (winner if sel["adopted"] else kept)
     path = tmp_path / "tuned.yaml"
     write_tuned(a, path)
-    tuned = read_tuned(path)
-    assert tuned[("altitude", "hb")] == a["laws"]["hb"]["altitude"]["gains"]
-    assert "history" not in yaml.safe_load(path.read_text())["laws"]["hb"]["altitude"]
+    assert read_tuned(path)[("altitude", "tbc")] == a["laws"]["tbc"]["altitude"]["gains"]
+    assert read_gain_sets(path)[PREVIOUS][("velocity", "tbc")] == kept["velocity"]
+    assert "history" not in yaml.safe_load(path.read_text())
     bad = tmp_path / "bad.yaml"
     bad.write_text("laws: {tbc: {velocity: {gains: {nope: 1.0}}}}")
     with pytest.raises(ValueError, match="no gain 'nope'"):
@@ -178,16 +210,50 @@ def test_the_protocol_reproduces_from_its_seed(tmp_path):
     assert "nope" not in law_class("velocity", "tbc").GAINS
 
 
-def test_the_laws_defaults_are_the_tuned_file_and_untuned_is_kept():
-    from hfv_control.laws import law_class
-    from hfv_control.laws.tuned import UNTUNED, read_tuned
+def test_a_law_adopts_its_best_seed_only_if_it_beats_the_previous_pair():
+    from hfv_campaign.tune import select
+    seeds = {s: {"altitude": {"gains": {}}, "velocity": {"gains": {}}, "pair": {"objective": v}}
+             for s, v in ((13, 3e6 + 2.0), (14, 2e6 + 9.0), (15, 2e6 + 1.0))}
+    assert select(seeds, {"objective": 2e6 + 1.5}) | {"seeds": None} == \
+        {"best_seed": 15, "adopted": True, "previous": {"objective": 2e6 + 1.5}, "seeds": None}
+    assert not select(seeds, {"objective": 2e6 + 1.0})["adopted"]        # a tie keeps the previous pair
+
+
+def test_the_laws_defaults_are_the_tuned_file_and_the_other_gain_sets_are_kept():
+    from hfv_campaign.tune import PREVIOUS
+    from hfv_control.laws import law_class, make_law
+    from hfv_control.laws.tuned import UNTUNED, read_gain_sets, read_tuned
     tuned = read_tuned()
     assert tuned, "laws/tuned_gains.yaml is missing"
     for (ch, law), gains in tuned.items():
         cls = law_class(ch, law)
         assert {k: cls.GAINS[k].default for k in gains} == gains
         assert set(cls.GAIN_SETS[UNTUNED]) == set(gains)
+    previous = read_gain_sets()[PREVIOUS]
+    assert set(previous) == set(tuned)
+    for (ch, law), gains in previous.items():                  # selectable like untuned and paper
+        assert make_law(ch, law, 0.01, gain_set=PREVIOUS).gains | gains == make_law(ch, law, 0.01, gain_set=PREVIOUS).gains
+    assert previous[("altitude", "hb")]["K_h"] == 2.66657 and previous[("altitude", "hb")]["omega_d"] == 10.0
     assert law_class("altitude", "hb").GAIN_SETS["paper"]["K_h"] == 50.0   # the paper's set stays
+
+
+def test_the_training_draws_are_flyable_and_disjoint_from_every_studys_draws():
+    """The committed run's training draws: >= 32, the per-coefficient +-40 % family kept
+    flyable, and no sample seed any study may fly (every candidate of a rejection sampling)."""
+    import yaml
+
+    from hfv_campaign import families
+    from hfv_campaign.spec import load_spec, sample_seed, studies
+    from hfv_campaign.tune import training_seeds
+    from hfv_control.laws.tuned import TUNED_FILE
+    train = yaml.safe_load(TUNED_FILE.read_text())["training"]
+    assert train["samples"] >= 32 and train["flyable"] and len(set(train["sample_seeds"])) == train["samples"]
+    assert load_spec(train["distribution"]).raw["vary"] == load_spec("heldout").raw["vary"]
+    assert train["sample_seeds"] == training_seeds(train["samples"], train["seed"], train["sample_ids"])
+    for name in studies():
+        spec = load_spec(name)
+        limit = families.MAX_TRIES * spec.samples if spec.keep == "flyable" else spec.samples
+        assert not {sample_seed(spec.seed, i) for i in range(limit)} & set(train["sample_seeds"]), name
 
 
 def test_cli_refuses_bad_input_with_one_line_and_exit_2(capsys, tmp_path):
@@ -195,6 +261,9 @@ def test_cli_refuses_bad_input_with_one_line_and_exit_2(capsys, tmp_path):
     assert main(["--laws", "nope", "--out", str(tmp_path / "t.yaml")]) == 2
     assert main(["--budget", "2", "--initial", "5", "--out", str(tmp_path / "t.yaml")]) == 2
     assert main(["--out", str(tmp_path / "no" / "t.yaml")]) == 2
+    assert main(["--search-seeds", "1,x", "--out", str(tmp_path / "t.yaml")]) == 2
+    assert main(["--growth", "CM_q=1", "--out", str(tmp_path / "t.yaml")]) == 2
+    assert main(["--search-seeds", "1,1", "--budget", "1", "--initial", "1", "--out", str(tmp_path / "t.yaml")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 3 and all(line.startswith("tune.py: ") for line in err)
+    assert len(err) == 6 and all(line.startswith("tune.py: ") for line in err)
     assert not list(tmp_path.iterdir())

@@ -312,6 +312,38 @@ def write_tuned(doc: dict, path: Path = TUNED_FILE, history: Path | None = None)
         Path(history).write_text(yaml.dump(doc["history"], Dumper=_Plain, sort_keys=False, default_flow_style=None))
 
 
+def summary(doc: dict) -> str:
+    """The markdown table of a tuned file (``write_tuned``'s document): per law, each search
+    seed's winners and objectives, the previous pair on the same draws, and which became the
+    default (docs/verdict.md §2 is this table)."""
+    n = doc["training"]["samples"]
+    lines = ["| law | search seed | altitude winner | velocity winner | altitude stage: departed; mean cost "
+             "| velocity stage | the pair: departed of " f"{n}; mean h + V cost | flown / refused by the "
+             "margin (altitude, velocity) | wall (s) |", "|" + "---|" * 9]
+
+    def fmt(g):
+        return ", ".join(f"{k} {v:.3g}" for k, v in g.items())
+
+    def pair(p):
+        return f"{p['departed']}; {p['objective'] % DEPARTURE:.3g}" if math.isfinite(p["objective"]) else "all"
+
+    for law, sel in doc["selection"].items():
+        for seed, e in sel["seeds"].items():
+            mark = " (best)" if seed == sel["best_seed"] else ""
+            lines.append(f"| {law} | {seed}{mark} | {fmt(e['altitude']['gains'])} | {fmt(e['velocity']['gains'])} | "
+                         f"{e['altitude']['departed']}; {e['altitude']['mean_cost']:.3g} ft | "
+                         f"{e['velocity']['departed']}; {e['velocity']['mean_cost']:.3g} ft/s | {pair(e['pair'])} | "
+                         f"{e['altitude']['flown']} / {e['altitude']['refused_by_margin']}, "
+                         f"{e['velocity']['flown']} / {e['velocity']['refused_by_margin']} | "
+                         f"{e['altitude']['wall_s'] + e['velocity']['wall_s']:.0f} |")
+        prev = doc["gain_sets"][PREVIOUS][law]
+        lines.append(f"| {law} | {PREVIOUS} | {fmt(prev['altitude'])} | {fmt(prev['velocity'])} | | | "
+                     f"{pair(sel['previous'])} | | |")
+        lines.append(f"| {law} | **default** | {'best seed' if sel['adopted'] else PREVIOUS} "
+                     f"({'better' if sel['adopted'] else 'not better'} on the pair's objective) | | | | | | |")
+    return "\n".join(lines)
+
+
 class _Plain(yaml.SafeDumper):
     """Every value written out where it appears (no anchors: the file is read by people)."""
 

@@ -6,11 +6,13 @@ import sys
 import time
 from pathlib import Path
 
+import yaml
+
 from hfv_control.laws.tuned import TUNED_FILE
 from hfv_sim.tuning import DIRECTIONS, GROWTH, Protocol
 
 from .spec import ENGINES
-from .tune import DISTRIBUTION, SEARCH_SEEDS, TRAINING_SEED, tune_all, write_tuned
+from .tune import DISTRIBUTION, SEARCH_SEEDS, TRAINING_SEED, summary, tune_all, write_tuned
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -39,6 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="ADDR", help="tune the laws on the Dask cluster at ADDR (tcp://HOST:PORT)")
     p.add_argument("--out", type=Path, default=TUNED_FILE, help=f"winners file (default {TUNED_FILE.name} of the laws)")
     p.add_argument("--history", type=Path, help="also write every evaluated gain set to this YAML file")
+    p.add_argument("--summary", type=Path, metavar="TUNED",
+                   help="only print the markdown table of a tuned file (seeds, winners, the previous pair)")
     return p
 
 
@@ -64,6 +68,12 @@ def _growth(items: list) -> dict:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    if args.summary is not None:
+        if not args.summary.is_file():
+            print(f"tune.py: --summary: no file {args.summary}", file=sys.stderr)
+            return 2
+        print(summary(yaml.safe_load(args.summary.read_text())))
+        return 0
     laws = tuple(n for n in args.laws.split(",") if n)
     try:
         if args.training < 1 or (args.duration is not None and not args.duration > 0):
@@ -89,5 +99,6 @@ def main(argv=None) -> int:
         return 1
     doc["wall_s"] = round(time.perf_counter() - t0, 1)
     write_tuned(doc, args.out, args.history)
+    print(summary(doc))
     print(f"wrote {args.out} ({doc['wall_s']:.0f} s)")
     return 0
