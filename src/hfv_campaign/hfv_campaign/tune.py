@@ -44,7 +44,7 @@ import yaml
 
 from hfv_control.laws import law_class
 from hfv_control.laws.tuned import TUNED_FILE, read_tuned, untuned_gains
-from hfv_sim.tuning import BOUNDS, EXTREMES, POINTS, Protocol, frozen_margins, tune
+from hfv_sim.tuning import BOUNDS, EXTREMES, NOMINAL, POINTS, Protocol, frozen_margins, point_direction, tune
 
 from .engine import run_rows
 from .spec import ENGINES, expand, load_spec, parse_spec, sample_seed
@@ -341,6 +341,23 @@ def summary(doc: dict) -> str:
                      f"{pair(sel['previous'])} | | |")
         lines.append(f"| {law} | **default** | {'best seed' if sel['adopted'] else PREVIOUS} "
                      f"({'better' if sel['adopted'] else 'not better'} on the pair's objective) | | | | | | |")
+    return "\n".join(lines)
+
+
+def margins_table(doc: dict) -> str:
+    """The markdown table of the screen's points (max Re s, 1/s) for each law's previous pair
+    and each seed's pair of a tuned file, with the rule's limit on top (docs/verdict.md §1)."""
+    proto = Protocol(margin=doc["protocol"]["margin"], growth=doc["protocol"]["growth"])
+    lines = ["| law, pair | " + " | ".join(POINTS) + " | admitted |", "|" + "---|" * (len(POINTS) + 2),
+             "| the rule | " + " | ".join(f"<= {-proto.margin:g}" if p == NOMINAL else
+                                         f"<= {proto.growth[point_direction(p)]:g}" for p in POINTS) + " | |"]
+    for law, sel in doc["selection"].items():
+        pairs = {PREVIOUS: doc["gain_sets"][PREVIOUS][law],
+                 **{f"seed {s}": {ch: e[ch]["gains"] for ch in CHANNELS} for s, e in sel["seeds"].items()}}
+        for name, pair in pairs.items():
+            modes = frozen_margins(law, law, pair["velocity"], pair["altitude"])
+            lines.append(f"| {law}, {name} | " + " | ".join(f"{modes[p]:+.3f}" for p in POINTS) +
+                         f" | {'yes' if proto.admits(modes) else 'no'} |")
     return "\n".join(lines)
 
 

@@ -12,7 +12,7 @@ from hfv_control.laws.tuned import TUNED_FILE
 from hfv_sim.tuning import DIRECTIONS, GROWTH, Protocol
 
 from .spec import ENGINES
-from .tune import DISTRIBUTION, SEARCH_SEEDS, TRAINING_SEED, summary, tune_all, write_tuned
+from .tune import DISTRIBUTION, SEARCH_SEEDS, TRAINING_SEED, margins_table, summary, tune_all, write_tuned
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -42,7 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=TUNED_FILE, help=f"winners file (default {TUNED_FILE.name} of the laws)")
     p.add_argument("--history", type=Path, help="also write every evaluated gain set to this YAML file")
     p.add_argument("--summary", type=Path, metavar="TUNED",
-                   help="only print the markdown table of a tuned file (seeds, winners, the previous pair)")
+                   help="only print the markdown tables of a tuned file: seeds, winners and the previous pair; "
+                        "their margins at the screen's points (recomputed)")
     return p
 
 
@@ -72,7 +73,8 @@ def main(argv=None) -> int:
         if not args.summary.is_file():
             print(f"tune.py: --summary: no file {args.summary}", file=sys.stderr)
             return 2
-        print(summary(yaml.safe_load(args.summary.read_text())))
+        doc = yaml.safe_load(args.summary.read_text())
+        print(summary(doc) + "\n\n" + margins_table(doc))
         return 0
     laws = tuple(n for n in args.laws.split(",") if n)
     try:
