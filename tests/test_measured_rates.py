@@ -136,9 +136,14 @@ def test_a_state_without_readings_is_refused_by_the_measured_reading_only():
 
 @pytest.mark.parametrize("law", ["hb", "tbc"])
 def test_the_linearisation_holds_the_estimator_states(law):
-    """Flexible plant at the initial trim: both readings stable; measured, the observer's and
-    notches' states are in the loop (HB: 3 observers x 3 + 2 notches x 2, TBC: 3 + 4)."""
-    meas, model = closed_loop_modes(law, law), closed_loop_modes(law, law, altitude_gains={"derivatives": "model"})
+    """Flexible plant at the initial trim, the 2026-12-16 winners (tuned for both readings'
+    stability; HB's 2026-12-22 gains are tuned on measured rates only, +0.44 1/s on the
+    model's): both readings stable; measured, the observer's and notches' states are in the
+    loop (HB: 3 observers x 3 + 2 notches x 2, TBC: 3 + 4)."""
+    from hfv_control.laws.tuned import read_gain_sets
+    g = {ch: read_gain_sets()["tuned_2026_12_16"][(ch, law)] for ch in ("velocity", "altitude")}
+    meas = closed_loop_modes(law, law, g["velocity"], g["altitude"])
+    model = closed_loop_modes(law, law, g["velocity"], {**g["altitude"], "derivatives": "model"})
     assert max_real(meas) < -0.04 and max_real(model) < -0.08
     assert len(meas) - len(model) == {"hb": 13, "tbc": 7}[law]
 
