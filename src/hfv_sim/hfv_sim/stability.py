@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import dataclasses
 import math
 import sys
 
@@ -110,6 +111,34 @@ def largest_stable_gain(gain: str = "K_h", low: float = 0.1, high: float = 1000.
     return low
 
 
+def ratio_window(altitude_law: str = "hb", altitude_gains: dict | None = None, rel_tol: float = 0.01) -> tuple:
+    """(lo, hi): the C_L^de factors of the plant (every other coefficient nominal, frozen) between
+    which the sampled closed loop at the paper's trim is stable, bisected on a log scale from the
+    nominal ratio (stable) out to 1/10 and 10, to ``rel_tol``; HB velocity law. Scaling C_L^de
+    by f scales the plant's C_L^de/c_e ratio by f: the window of ratios the altitude law's
+    synthetic output flies (hb_robust: k_scale scales it)."""
+    base = default_params()
+
+    def stable(f):
+        p = dataclasses.replace(base, coefficients=dict(base.coefficients,
+                                                        CL_delta_e=base.coefficients["CL_delta_e"] * f))
+        return max_real(closed_loop_modes("hb", altitude_law, altitude_gains=altitude_gains, plant_params=p)) < 0.0
+
+    if not stable(1.0):
+        raise ValueError(f"altitude law '{altitude_law}': the loop is unstable at the nominal ratio already")
+    edges = []
+    for far in (0.1, 10.0):
+        if stable(far):
+            edges.append(far)
+            continue
+        inside = 1.0
+        while max(far / inside, inside / far) > 1.0 + rel_tol:
+            mid = math.sqrt(inside * far)
+            inside, far = (mid, far) if stable(mid) else (inside, mid)
+        edges.append(inside)
+    return tuple(edges)
+
+
 def readings_table(K=50.0, mu=7.0) -> list:
     rows = []
     for label, opts in READINGS.items():
@@ -159,7 +188,14 @@ def _print_sweep(title, K_values, mu_values, table):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m hfv_sim.stability", description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller sweeps")
+    ap.add_argument("--ratio", action="store_true", help="only the ratio margin screen of hb and hb_robust")
     args = ap.parse_args(argv)
+    if args.ratio:
+        for law in ("hb", "hb_robust"):
+            lo, hi = ratio_window(law)
+            print(f"{law} (default gains): stable for a C_L^de/c_e ratio of {lo:.3f} to {hi:.3f} x nominal "
+                  f"(log centre {math.sqrt(lo * hi):.3f})")
+        return 0
     print("HB altitude law at the paper's gains K_h = 50, mu_h = 7 (HB velocity law, paper gains)")
     print(f"{'reading':<40} {'rigid plant: max Re s (|Im|)':>30} {'flexible plant':>24}")
     for label, (r1, i1), (r2, i2) in readings_table():

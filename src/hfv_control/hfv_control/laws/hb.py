@@ -327,8 +327,9 @@ class MeasuredRates:
                              "plant (simulate, run_batch, the graph) or set derivatives: model")
         return m
 
-    def _model_at(self, m, Phi, de0):
-        """The nominal model's derivatives and k at the measured state."""
+    def _model_at(self, m, Phi, de0, t):
+        """The nominal model's derivatives and k at the measured state (``t``: for a subclass whose k
+        moves with time, hb_robust)."""
         model = self.geo.model
         d = model.altitude_derivatives(m.V, m.h, m.gamma, m.alpha, m.Q, Phi, de0)
         return d, (model.synthetic_gain(m.V) if self.geo.synthetic else 0.0)
@@ -367,7 +368,7 @@ class MeasuredRates:
         """Bumpless start: this step's priors and notch states as the first step would seed them."""
         self._true_model(s.t, self.geo.model)
         m = self._sensed(s)
-        d, k = self._model_at(m, Phi, s.delta_e_applied)
+        d, k = self._model_at(m, Phi, s.delta_e_applied, s.t)
         inputs = self._rate_inputs(m, d, k)
         self._set_notches()
         for o, (y, derivs) in inputs.items():
@@ -458,7 +459,7 @@ class HBAltitude(ModelChoice, MeasuredRates, CrossInput, ControlLaw):
             x = sensed_state(s)
             return y - gd.value, y1 - gd.d1, y2 - gd.d2, y3, b, gd, self.net.psi_sq((x.gamma, x.theta, x.Q))
         m = self._sensed(s)
-        d, k = self._model_at(m, Phi, s.delta_e_applied)
+        d, k = self._model_at(m, Phi, s.delta_e_applied, s.t)
         inputs = self._rate_inputs(m, d, k)
         post = self._observe(inputs)
         model, xp = self.geo.model, self.xp

@@ -154,7 +154,7 @@ class TBCAltitude(ModelChoice, MeasuredRates, CrossInput, ControlLaw):
         m = self.model
         if self._measured:   # y_dot and V_dot measured; the model's derivatives drive the observer
             x = self._sensed(s)
-            d, k = self._model_at(x, Phi, s.delta_e_applied)
+            d, k = self._model_at(x, Phi, s.delta_e_applied, s.t)
             Ga, q, qa, qde = d.G_alpha, d.Q1, d.q_alpha, d.q_de
             Y = self._observe(self._rate_inputs(x, d, k))["y"][0]
             self._f_hat = m.output_derivatives(d, k)[2:]
