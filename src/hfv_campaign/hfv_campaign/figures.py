@@ -70,8 +70,8 @@ def robustness(table, spec: Spec, out: Path) -> list:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     written.append(path)
-    if len(laws) == 2:
-        written.append(_paired(c, labels, laws, spec, out))
+    if len(laws) >= 2:   # the study's first two pairs (HB and TBC in the held-out studies)
+        written.append(_paired(c, labels, laws[:2], spec, out))
     return written
 
 

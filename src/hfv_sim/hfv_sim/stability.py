@@ -193,8 +193,9 @@ def main(argv=None) -> int:
     if args.ratio:
         for law in ("hb", "hb_robust"):
             lo, hi = ratio_window(law)
-            print(f"{law} (default gains): stable for a C_L^de/c_e ratio of {lo:.3f} to {hi:.3f} x nominal "
-                  f"(log centre {math.sqrt(lo * hi):.3f})")
+            edge = "below 0.1 (the search's end)" if lo == 0.1 else f"{lo:.3f}"
+            print(f"{law} (default gains): stable for a C_L^de/c_e ratio from {edge} to {hi:.3f} x nominal"
+                  + ("" if lo == 0.1 else f" (log centre {math.sqrt(lo * hi):.3f})"))
         return 0
     print("HB altitude law at the paper's gains K_h = 50, mu_h = 7 (HB velocity law, paper gains)")
     print(f"{'reading':<40} {'rigid plant: max Re s (|Im|)':>30} {'flexible plant':>24}")

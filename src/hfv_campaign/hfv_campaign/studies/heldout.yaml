@@ -18,6 +18,9 @@ laws:
   # their oracle versions (laws/oracle.py): the same laws and gains on the plant's true model
   - {velocity: hb_oracle, altitude: hb_oracle}
   - {velocity: tbc_oracle, altitude: tbc_oracle}
+  # this project's extension (laws/hb_robust.py): HB's altitude law, k from the ratio margin
+  # screen, HB's velocity law; HB's tuned gains (docs/controllers.md, 'hb_robust')
+  - {velocity: hb, altitude: hb_robust}
 plants: [flexible]
 vary:
   uncertainty.amplitude: {uniform: [0.0, 0.4]}

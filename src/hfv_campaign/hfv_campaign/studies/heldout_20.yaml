@@ -11,6 +11,9 @@ uncertainty_mode: independent
 laws:
   - {velocity: hb, altitude: hb}
   - {velocity: tbc, altitude: tbc}
+  # this project's extension (laws/hb_robust.py): HB's altitude law, k from the ratio margin
+  # screen, HB's velocity law; HB's tuned gains (docs/controllers.md, 'hb_robust')
+  - {velocity: hb, altitude: hb_robust}
 plants: [flexible]
 vary:
   uncertainty.amplitude: {uniform: [0.0, 0.2]}
