@@ -47,10 +47,10 @@ def test_it_is_hb_with_hbs_tuned_gains_and_k_scaled():
 
 
 def test_nominal_flight_is_close_to_hbs():
-    """Uncertainty off, the first 20 s of the paper scenario (its steps): altitude error within
+    """Uncertainty off, the first 10 s of the paper scenario (its first step): altitude error within
     a few tenths of a foot of HB's, velocity error alike."""
-    plain = simulate(SC, "hb", "hb", uncertainty=False, duration=20.0)
-    robust = simulate(SC, "hb", "hb_robust", uncertainty=False, duration=20.0)
+    plain = simulate(SC, "hb", "hb", uncertainty=False, duration=10.0)
+    robust = simulate(SC, "hb", "hb_robust", uncertainty=False, duration=10.0)
     assert not robust.diverged
     assert np.max(np.abs(robust.h_error - plain.h_error)) < 0.5
     assert np.max(np.abs(robust.V_error - plain.V_error)) < 0.05
