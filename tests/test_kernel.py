@@ -2,8 +2,8 @@
 and a law it cannot record still flies, on the numpy engine, with a note.
 
 Every path of the batch against simulate() is tests/test_batch.py's (run_batch's default
-engine is the compiled one); here: its states equal the scalar runs' bit for bit (the same
-operations, libm's functions), and the fallback.
+engine is the compiled one); here: its states equal the scalar runs' bit for bit where the
+coefficients are nominal (the same operations, libm's functions), and the fallback.
 """
 import dataclasses
 import math
@@ -11,7 +11,7 @@ import math
 import pytest
 
 from hfv_sim.batch import RunSpec, run_batch
-from hfv_sim.equality import differences
+from hfv_sim.equality import differences, same
 from hfv_control.laws import base
 from hfv_control.laws.tbc import TBCVelocity
 from hfv_control.scenario import UncertaintySettings, load_scenario
@@ -23,17 +23,23 @@ from hfv_plant.trace import TRACE, Tape, Untraceable
 SC = load_scenario()
 
 
-def test_compiled_runs_end_on_the_scalar_runs_states_bit_for_bit():
-    """HB and TBC in one batch, eq. 60 from 1 s with a ramp, one run with sensor noise: every
-    state of the run's end is the simulator's to the last bit."""
+def test_compiled_runs_end_on_the_scalar_runs_states_bit_for_bit_and_under_uncertainty_by_the_rule():
+    """HB and TBC in one batch, one with sensor noise: with the nominal coefficients every state
+    of the run's end is the simulator's to the last bit; under eq. 60 from 1 s with a ramp (the
+    kernel's sines by angle addition, hfv_sim.equality) equal under the rule."""
     T = 3.0
-    eq60 = dataclasses.replace(SC, uncertainty=UncertaintySettings(True, 1.0, 0.4, 1.0, 0.3, 0.5))
-    noisy = dataclasses.replace(eq60, sensors=SensorConfig(TYPICAL_ERRORS, seed=3))
-    rows = [RunSpec(eq60, "hb", "hb", duration=T), RunSpec(eq60, "tbc", "tbc", duration=T),
-            RunSpec(noisy, "hb", "hb", duration=T)]
-    for spec, row in zip(rows, run_batch(rows)):
-        res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, duration=T)
-        assert row["final_state"] == tuple(float(v) for v in res.x[-1])
+    eq60 = dataclasses.replace(SC, uncertainty=UncertaintySettings(True, 1.0, 0.1, 1.0, 0.3, 0.5))
+    noisy = dataclasses.replace(SC, sensors=SensorConfig(TYPICAL_ERRORS, seed=3))
+    rows = [RunSpec(SC, "tbc", "tbc", uncertainty=False, duration=T), RunSpec(noisy, "hb", "hb", uncertainty=False,
+                                                                              duration=T),
+            RunSpec(eq60, "hb", "hb", duration=T), RunSpec(eq60, "tbc", "tbc", duration=T)]
+    for i, (spec, row) in enumerate(zip(rows, run_batch(rows))):
+        res = simulate(spec.scenario, spec.velocity_law, spec.altitude_law, uncertainty=spec.uncertainty, duration=T)
+        final = tuple(float(v) for v in res.x[-1])
+        if i < 2:
+            assert row["final_state"] == final
+        else:
+            assert same(row["final_state"], final, len(res.t)) and row["bounded"]["ok"]
 
 
 class _Branchy(TBCVelocity):

@@ -41,20 +41,29 @@ def _literal(v) -> str:
 
 
 class Tape:
-    """The recorded lines, in order; ``value(name)`` makes an input."""
+    """The recorded lines, in order; ``value(name)`` makes an input.
+
+    An expression recorded before is not recorded again: its earlier value is the same
+    number (every recorded expression is a pure function of names assigned once), so the
+    source is shorter (numba's compile time grows with it) and a call whose arguments repeat
+    an earlier one's reads the same variables (``kernel`` memoises its calls on them)."""
 
     def __init__(self, prefix: str = "v"):
         self.lines: list = []
         self.prefix = prefix
         self.count = 0
+        self.seen: dict = {}
 
     def value(self, name: str) -> "Sym":
         return Sym(self, name)
 
     def emit(self, expr: str) -> "Sym":
-        name = f"{self.prefix}{self.count}"
-        self.count += 1
-        self.lines.append(f"{name} = {expr}")
+        name = self.seen.get(expr)
+        if name is None:
+            name = f"{self.prefix}{self.count}"
+            self.count += 1
+            self.lines.append(f"{name} = {expr}")
+            self.seen[expr] = name
         return Sym(self, name)
 
     def call(self, fn: str, args, n: int) -> tuple:

@@ -29,6 +29,9 @@ from .backend import NUMPY
 from .params import UNCERTAIN_COEFFICIENTS, ModelParams
 
 _INDEX = {name: i for i, name in enumerate(UNCERTAIN_COEFFICIENTS)}
+#: steps (of per_step grid points) between two exact evaluations of the sines by angle addition
+#: (GridFactors, hfv_sim.kernel): their rounding grows at most linearly in it
+SPAN = 16
 
 
 def onset_ramp(t, start, ramp, xp=NUMPY):
@@ -59,6 +62,31 @@ def sine_factor(t, start, amplitude, frequency, phase=0.0, ramp=0.0, xp=NUMPY):
     return 1.0 + amplitude * xp.sin(frequency * t + phase) * s
 
 
+def grid_wave(S, C, a_cos, a_sin):
+    """a sin(x + d) by angle addition, from (S, C) = (sin x, cos x) and the tabulated
+    a cos(d), a sin(d): ``GridFactors``' and the compiled engine's (hfv_sim.kernel) formula."""
+    return S * a_cos + C * a_sin
+
+
+def grid_tables(a, w, delta: float, per_step: int) -> tuple:
+    """What the angle additions read, for sines a sin(w t + p) on a grid of spacing ``delta``:
+    [a cos(w j delta)] and [a sin(w j delta)] for j = 0..per_step, and (cos, sin) of the
+    step's angle w per_step delta (numpy arrays of any shape)."""
+    angles = [w * (j * delta) for j in range(per_step + 1)]
+    return [a * np.cos(x) for x in angles], [a * np.sin(x) for x in angles], (np.cos(angles[-1]), np.sin(angles[-1]))
+
+
+def anchored(w, t, p, xp=NUMPY) -> tuple:
+    """(sin x, cos x) of x = w t + p, evaluated afresh: where the angle additions start again."""
+    x = w * t + p
+    return xp.sin(x), xp.cos(x)
+
+
+def rotated(S, C, cos_d, sin_d) -> tuple:
+    """(sin, cos) of x + d from (sin x, cos x) and (cos d, sin d): the anchor moved on by d."""
+    return S * cos_d + C * sin_d, C * cos_d - S * sin_d
+
+
 class GridFactors:
     """``sine_factor`` for a table of sines (numpy arrays, shape (..., B)) at times on a grid
     t = t_a + j delta, without a sine per time: the batched engine's path (hfv_sim.batch).
@@ -79,23 +107,19 @@ class GridFactors:
     #: a time is on the grid if it is within this fraction of delta of a grid point
     SNAP = 1e-6
 
-    def __init__(self, start, amplitude, frequency, phase, ramp, delta: float, per_step: int, span: int = 16):
+    def __init__(self, start, amplitude, frequency, phase, ramp, delta: float, per_step: int, span: int = None):
         self.start, self.ramp = np.asarray(start, float), np.asarray(ramp, float)
         self.a = np.asarray(amplitude, float)
         self.w, self.p = np.broadcast_arrays(np.asarray(frequency, float), np.asarray(phase, float))
-        self.delta, self.per_step, self.span = float(delta), int(per_step), int(span)
-        angles = [self.w * (j * self.delta) for j in range(self.per_step + 1)]
-        self.a_cos = [self.a * np.cos(x) for x in angles]
-        self.a_sin = [self.a * np.sin(x) for x in angles]
-        self.rot = (np.cos(angles[-1]), np.sin(angles[-1]))
+        self.delta, self.per_step, self.span = float(delta), int(per_step), int(SPAN if span is None else span)
+        self.a_cos, self.a_sin, self.rot = grid_tables(self.a, self.w, self.delta, self.per_step)
         self.ramped = float(np.max(self.start + self.ramp)) if self.start.size else -math.inf
         self.base = None     # t_a + m per_step delta, the time of (S, C)
         self.key = None
         self.f = None
 
     def _anchor(self, t: float) -> None:
-        x = self.w * t + self.p
-        self.S, self.C = np.sin(x), np.cos(x)
+        self.S, self.C = anchored(self.w, t, self.p)
         self.t_a, self.m, self.base = t, 0, t
 
     def take(self, keep) -> None:
@@ -114,8 +138,7 @@ class GridFactors:
         d = (t - self.base) / self.delta
         j = round(d)
         if j > self.per_step and j <= 2 * self.per_step and self.m < self.span and abs(d - j) <= self.SNAP:
-            cs, sn = self.rot
-            self.S, self.C = self.S * cs + self.C * sn, self.C * cs - self.S * sn
+            self.S, self.C = rotated(self.S, self.C, *self.rot)
             self.m += 1
             self.base = self.t_a + self.m * self.per_step * self.delta
             d = (t - self.base) / self.delta
@@ -126,7 +149,7 @@ class GridFactors:
         key = (self.t_a, self.m, j)
         if key != self.key:
             self.key = key
-            wave = self.S * self.a_cos[j] if j == 0 else self.S * self.a_cos[j] + self.C * self.a_sin[j]
+            wave = grid_wave(self.S, self.C, self.a_cos[j], self.a_sin[j])
             if t <= self.ramped:      # some run is before or in its onset ramp
                 wave *= onset_ramp(t, self.start, self.ramp)
             self.f = wave + 1.0

@@ -673,7 +673,9 @@ class _Flight:
                 for q, v in enumerate(g.params):
                     P[g.param_first + q, pos] = v
         from .kernel import uncertainty_table
-        UNC = uncertainty_table(self.runs, layout.per_coefficient)
+        UNC = uncertainty_table(self.runs, layout.rows, dt, self.substeps)
+        SC = np.zeros((B, 2 * layout.rows.m + 1))
+        SC[:, -1] = -2.0                               # no step's sines yet (kernel._factors_function)
         REF, WHICH = np.ascontiguousarray(self.tables), self.which.astype(np.int64)
         errors = self.sensor_errors
         BIAS, NOISE = np.zeros((len(SENSORS), B)), np.zeros((len(SENSORS), BLOCK, B))
@@ -691,7 +693,7 @@ class _Flight:
                         BIAS[q] = errors.bias.get(name, 0.0)
                         NOISE[q] = errors.noise[name] if name in errors.noise else 0.0
                 SMASK[:], CMASK[:] = False, False
-                block(k0, m, n, dt, alive, X, U, G, arrays["SV"], arrays["SA"], arrays["V"], arrays["A"], P, UNC,
+                block(k0, m, n, dt, alive, X, U, G, arrays["SV"], arrays["SA"], arrays["V"], arrays["A"], P, UNC, SC,
                       REF, WHICH, BIAS, NOISE, OX, OA, OC, SMASK, CMASK, FAULTS, END, DIVX)
                 score.block(k0, m, OX, OA, OC, REF[WHICH, k0:k0 + m].transpose(1, 2, 0), SMASK, CMASK)
                 if not alive.any():

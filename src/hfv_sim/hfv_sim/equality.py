@@ -1,8 +1,11 @@
 """When two flights of one run are the same flight: the one equality rule between engines.
 
-The batched engine and ``simulate()`` evaluate the same equations, but numpy's exp, sin and
-arcsin round differently from libm's in the last bit for some inputs (hfv_plant.backend), so
-the two flights part at rounding level. Each step can add such a difference, relative
+The batched engines and ``simulate()`` evaluate the same equations, but numpy's exp, sin and
+arcsin round differently from libm's in the last bit for some inputs (hfv_plant.backend), and
+both engines evaluate the uncertainty's sines by angle addition (hfv_plant.uncertainty's
+GridFactors formulas, in numpy and in the compiled kernel), which differs from a sine by a
+few EPS growing at most linearly over the SPAN steps between two exact evaluations, so the
+two flights part at rounding level. Each step can add such a difference, relative
 EPS = 2^-52, to the states. In a run that stays bounded the closed loop does not amplify it
 exponentially, but the integrating states (the plant's V and h, the laws' integrals and
 adaptive estimates) accumulate it, at most linearly: after n steps a state differs by about

@@ -10,10 +10,15 @@ steps (``_TEMPLATE``), written to a file named by its hash under ``CACHE`` and c
 by numba with ``cache=True``: a batch of the same structure (laws, plant data, rate, limits)
 in a later process loads the machine code instead of compiling it again.
 
-numba's arithmetic and libm calls are the scalar path's, operation for operation, and the
-coefficients are computed as the scalar plant computes them (sine_factor at each stage time),
-so a compiled run equals its ``simulate()`` run bit for bit where the two execute the same
-operations (tests/test_kernel.py); the equality rule (hfv_sim.equality) is what is promised.
+numba's arithmetic and libm calls are the scalar path's, operation for operation, so with the
+nominal coefficients a compiled run equals its ``simulate()`` run bit for bit
+(tests/test_kernel.py). The uncertainty's sines f_i = 1 + a_i sin(w_i t + p_i) s(t) are the
+one exception: they were about 60 % of the kernel's time in a per-coefficient run-step as 27 libm sines
+at each of 7 stage times (docs/batch.md, the profile), so the kernel evaluates them as the numpy
+engine does (uncertainty.GridFactors' formulas: ``grid_wave``, ``rotated``, ``anchored``), by
+angle addition on the grid of stage times, each run's (sin, cos) moved on by the step's angle
+and evaluated afresh every SPAN steps; with them the equality rule (hfv_sim.equality) is what
+is promised, as for the numpy engine.
 
 A law the trace cannot hold (hfv_plant.trace.Untraceable, or any error while recording) makes
 ``compile_flight`` raise ``NotCompiled`` with the reason: the batch then flies on the numpy
@@ -38,7 +43,7 @@ from hfv_plant.params import UNCERTAIN_COEFFICIENTS
 from hfv_plant.rules import diverged, hold, outside_envelope
 from hfv_plant.sensors import SENSORS, Measurement, measurement, true_readings
 from hfv_plant.trace import PRELUDE, TRACE, Tape, Untraceable
-from hfv_plant.uncertainty import sine_factor
+from hfv_plant.uncertainty import SPAN, anchored, grid_tables, grid_wave, onset_ramp, rotated
 
 from hfv_control.laws import CHANNELS, PlantState, ReferenceSample
 
@@ -120,9 +125,25 @@ def _function(name: str, args: list, lines: list, result: str, prologue=(), epil
     return f"{_JIT}\ndef {name}({', '.join(args)}):\n" + _indent(body, 4) + "\n"
 
 
+class _TracedTruth:
+    """An oracle law's Truth in the trace: the plant's coefficients at the step's t, as the
+    kernel computes them for the plant (the law function's arguments ``tc0..tc26``)."""
+
+    def __init__(self, coefficients: tuple):
+        self._c = coefficients
+
+    def coefficients(self, t) -> tuple:
+        return self._c
+
+
+#: an oracle law's extra arguments: the plant's coefficients at t
+_TRUTH_ARGS = [f"tc{i}" for i in range(len(UNCERTAIN_COEFFICIENTS))]
+
+
 def _law_function(law) -> tuple:
-    """The source of one law group's step, a function of the State fields, the run's column j
-    of the parameter table P (from row prow) and of the state table S (from row srow, updated)."""
+    """The source of one law group's step, a function of the State fields (and, for an oracle
+    law, the plant's coefficients at t), the run's column j of the parameter table P (from row
+    prow) and of the state table S (from row srow, updated)."""
     tape = Tape("v")
     k, t, *rest = [tape.value(a) for a in _LAW_ARGS]
     x, (alpha, qbar, Pa, da), meas, R = rest[:9], rest[9:13], rest[13:24], rest[24:]
@@ -130,6 +151,9 @@ def _law_function(law) -> tuple:
     r = ReferenceSample(k, t, *R)
     params: list = []
     clone = _clone(law, tape, law_width(law), params, {})
+    oracle = getattr(law, "truth", None) is not None
+    if oracle:
+        clone.truth = _TracedTruth(tuple(tape.value(a) for a in _TRUTH_ARGS))
     names = tuple(law.STATE)
     for name in names:
         setattr(clone, name, tape.value(f"s_{name}"))
@@ -142,7 +166,8 @@ def _law_function(law) -> tuple:
         [f"s_{name} = S[srow + {q}, j]" for q, name in enumerate(names)]
     stores = [f"S[srow + {q}, j] = {v}" for q, v in enumerate(new)]
     result = f"(float({tape.ref(value)}), bool({tape.ref(sat)}), float({tape.ref(diag['tracking_error'])}))"
-    return _function("step", _LAW_ARGS + ["P", "prow", "S", "srow", "j"], tape.lines, result, loads, stores), params
+    args = _LAW_ARGS + (_TRUTH_ARGS if oracle else []) + ["P", "prow", "S", "srow", "j"]
+    return _function("step", args, tape.lines, result, loads, stores), params, oracle
 
 
 def law_width(law) -> int:
@@ -160,46 +185,119 @@ def _derivatives_function(p) -> str:
     return _function("derivatives", args, tape.lines, "(" + ", ".join(tape.ref(v) for v in d) + ",)")
 
 
-def _coefficients_function(p, per_coefficient: bool) -> tuple:
-    """c(t) of run j (the scalar plant's rule, plant._Coefficients): the nominal vector up to the
-    onset, then fixed_i + f_i(t) scaled_i with f_i = sine_factor of the run's row of UNC."""
+class _Rows:
+    """Where each number of a run's row of the uncertainty table (``uncertainty_table``) is:
+    ``m`` sines (27 if any run of the batch draws each coefficient's own, else its one common
+    factor), ``G`` points of the grid of RK4 stage times (spacing h/2) per step."""
+
+    def __init__(self, m: int, G: int):
+        self.m, self.G = m, G
+        nc = len(UNCERTAIN_COEFFICIENTS)
+        self.w, self.p, self.cos_step, self.sin_step = (2 + q * m for q in range(4))
+        self.grid = 2 + 4 * m                       # then a cos(w g delta) (m), a sin(w g delta) (m) per point g
+        self.fixed = self.grid + 2 * m * G
+        self.scaled = self.fixed + nc
+        self.count = self.scaled + nc
+
+
+def _stage_grid(dt: float, substeps: int) -> list:
+    """The grid point (multiple of h/2 from the step's t) of each stage time rk4_period asks the
+    coefficients at, in the order it asks: from the same rk4_period on floats."""
+    times = []
+    zeros = (0.0,) * 9
+
+    def coeffs(t):
+        times.append(t)
+        return ()
+    model.SCALAR_EQUATIONS.rk4_period(zeros, (0.0, 0.0), coeffs, 0.0, dt, substeps, None, lambda x, u, c, p: zeros)
+    delta = 0.5 * dt / substeps
+    points = [round(t / delta) for t in times]
+    if any(abs(t / delta - g) > 1e-6 or not 0 <= g <= 2 * substeps for t, g in zip(times, points)):
+        raise NotCompiled(f"rk4_period asks the coefficients off the grid of h/2: {times}")
+    return points
+
+
+def _coefficients_function(p, rows: _Rows) -> str:
+    """c(t) of run j at grid point g of the step (the scalar plant's rule, plant._Coefficients):
+    the nominal vector up to the onset, then fixed_i + f_i(t) scaled_i with f_i = 1 + wave_i s(t),
+    wave_i = a_i sin(w_i t + p_i) by angle addition from the run's (sin, cos) at the step's t
+    (SC, kept by ``factors``) and its tabulated a cos(w g delta), a sin(w g delta)."""
     tape = Tape("v")
     t = tape.value("t")
-    nc = len(UNCERTAIN_COEFFICIENTS)
-    m = nc if per_coefficient else 1
-    rows = ["start", "ramp"] + [f"{n}{i}" for n in ("a", "w", "ph") for i in range(m)] + \
-        [f"fx{i}" for i in range(nc)] + [f"sc{i}" for i in range(nc)]
-    u = {name: tape.value(f"u_{name}") for name in rows}
+    m, nc = rows.m, len(UNCERTAIN_COEFFICIENTS)
+    u = {name: tape.value(f"u_{name}") for name in ["start", "ramp"] + [f"{n}{i}" for n in ("S", "C", "ac", "as")
+                                                                          for i in range(m)] +
+         [f"{n}{q}" for n in ("fx", "sc") for q in range(nc)]}
+    s = onset_ramp(t, u["start"], u["ramp"], TRACE)
     out, f = [], None
-    for i in range(nc):
-        if per_coefficient or f is None:
-            q = i if per_coefficient else 0
-            f = sine_factor(t, u["start"], u[f"a{q}"], u[f"w{q}"], u[f"ph{q}"], u["ramp"], TRACE)
-        out.append(u[f"fx{i}"] + f * u[f"sc{i}"])
+    for q in range(nc):
+        if m > 1 or f is None:
+            i = q if m > 1 else 0
+            f = grid_wave(u[f"S{i}"], u[f"C{i}"], u[f"ac{i}"], u[f"as{i}"]) * s + 1.0
+        out.append(u[f"fx{q}"] + f * u[f"sc{q}"])
     nominal = "(" + ", ".join(tape.ref(v) for v in p.coefficient_vector()) + ",)"
-    body = [f"if t <= UNC[0, j]:", f"    return {nominal}"] + [f"u_{n} = UNC[{q}, j]" for q, n in enumerate(rows)]
-    return _function("coefficients", ["t", "UNC", "j"], tape.lines, "(" + ", ".join(tape.ref(v) for v in out) + ",)",
-                     body), rows
+    body = ["if t <= UNC[j, 0]:", f"    return {nominal}", "u_start = UNC[j, 0]", "u_ramp = UNC[j, 1]",
+            f"o = {rows.grid} + g * {2 * m}"]
+    body += [f"u_S{i} = SC[j, {i}]" for i in range(m)] + [f"u_C{i} = SC[j, {m + i}]" for i in range(m)]
+    body += [f"u_ac{i} = UNC[j, o + {i}]" for i in range(m)] + [f"u_as{i} = UNC[j, o + {m + i}]" for i in range(m)]
+    body += [f"u_fx{q} = UNC[j, {rows.fixed + q}]" for q in range(nc)]
+    body += [f"u_sc{q} = UNC[j, {rows.scaled + q}]" for q in range(nc)]
+    return _function("coefficients", ["t", "g", "UNC", "j", "SC"], tape.lines,
+                     "(" + ", ".join(tape.ref(v) for v in out) + ",)", body)
 
 
-def uncertainty_table(runs: list, per_coefficient: bool) -> np.ndarray:
-    """(rows, B): start, ramp, then amplitude, frequency, phase (27 each if per coefficient),
-    then the fixed and scaled coefficients (27 each) of every run (plant._Coefficients)."""
-    cols = []
-    for run in runs:
+def _factors_function(rows: _Rows) -> str:
+    """At the start of step k (time t): run j's (sin, cos) of each sine at t into SC, rotated
+    from the previous step's by the step's angle, or evaluated afresh every SPAN steps, after
+    a step that skipped them, and at the first; skipped while the step's stage times cannot
+    pass the onset (they return the nominal vector). SC[j, 2m]: the last step they hold."""
+    m = rows.m
+    rot, fresh = Tape("r"), Tape("a")
+    moved = [rotated(rot.value(f"S{i}"), rot.value(f"C{i}"), rot.value(f"cs{i}"), rot.value(f"sn{i}"))
+             for i in range(m)]
+    t = fresh.value("t")
+    anew = [anchored(fresh.value(f"w{i}"), t, fresh.value(f"p{i}"), TRACE) for i in range(m)]
+    body = [f"if (k + 2) * dt <= UNC[j, 0]:", "    return 0", f"if SC[j, {2 * m}] == k - 1 and k % {SPAN} != 0:"]
+    body += [f"    S{i} = SC[j, {i}]" for i in range(m)] + [f"    C{i} = SC[j, {m + i}]" for i in range(m)]
+    body += [f"    cs{i} = UNC[j, {rows.cos_step + i}]" for i in range(m)]
+    body += [f"    sn{i} = UNC[j, {rows.sin_step + i}]" for i in range(m)]
+    body += ["    " + line for line in rot.lines]
+    body += [f"    SC[j, {i}] = {rot.ref(a)}" for i, (a, _) in enumerate(moved)]
+    body += [f"    SC[j, {m + i}] = {rot.ref(b)}" for i, (_, b) in enumerate(moved)]
+    body += ["else:"] + [f"    w{i} = UNC[j, {rows.w + i}]" for i in range(m)]
+    body += [f"    p{i} = UNC[j, {rows.p + i}]" for i in range(m)] + ["    " + line for line in fresh.lines]
+    body += [f"    SC[j, {i}] = {fresh.ref(a)}" for i, (a, _) in enumerate(anew)]
+    body += [f"    SC[j, {m + i}] = {fresh.ref(b)}" for i, (_, b) in enumerate(anew)]
+    body += [f"SC[j, {2 * m}] = k"]
+    return _function("factors", ["k", "t", "dt", "UNC", "j", "SC"], [], "0", body)
+
+
+def uncertainty_table(runs: list, rows: _Rows, dt: float, substeps: int) -> np.ndarray:
+    """(B, rows.count), one contiguous row per run: start (inf if inactive), ramp, then per sine
+    (``rows.m``: 27 if per coefficient) w, p and the cos, sin of the step's angle w dt, the
+    tabulated a cos(w g delta), a sin(w g delta) of each grid point g, then the fixed and
+    scaled coefficients (27 each, plant._Coefficients)."""
+    B, m, nc = len(runs), rows.m, len(UNCERTAIN_COEFFICIENTS)
+    T = np.zeros((B, rows.count))
+    a, w, ph = np.zeros((B, m)), np.zeros((B, m)), np.zeros((B, m))
+    for j, run in enumerate(runs):
         u, p = run.uncertainty, run.params
         names = u.coefficients if u.active else frozenset()
-        fixed = [0.0 if n in names else p.coefficients[n] for n in UNCERTAIN_COEFFICIENTS]
-        scaled = [p.coefficients[n] if n in names else 0.0 for n in UNCERTAIN_COEFFICIENTS]
-        if per_coefficient:
-            own = {name: (a, w, ph) for name, a, w, ph in u.sines()}
-            sines = [own.get(n, (0.0, 0.0, 0.0)) for n in UNCERTAIN_COEFFICIENTS]
-            a, w, ph = ([s[i] for s in sines] for i in range(3))
+        T[j, rows.fixed:rows.fixed + nc] = [0.0 if n in names else p.coefficients[n] for n in UNCERTAIN_COEFFICIENTS]
+        T[j, rows.scaled:rows.scaled + nc] = [p.coefficients[n] if n in names else 0.0 for n in UNCERTAIN_COEFFICIENTS]
+        if m > 1:
+            own = {name: (x, y, z) for name, x, y, z in u.sines()}
+            a[j], w[j], ph[j] = np.array([own.get(n, (0.0, 0.0, 0.0)) for n in UNCERTAIN_COEFFICIENTS]).T
         else:
-            a, w, ph = [u.amplitude], [u.frequency], [u.phase]
-        start = u.start if u.active else math.inf
-        cols.append([start, u.ramp, *a, *w, *ph, *fixed, *scaled])
-    return np.array(cols, dtype=float).T.copy()
+            a[j], w[j], ph[j] = u.amplitude, u.frequency, u.phase
+        T[j, 0], T[j, 1] = (u.start if u.active else math.inf), u.ramp
+    a_cos, a_sin, (cos_step, sin_step) = grid_tables(a, w, 0.5 * dt / substeps, rows.G - 1)
+    for q, v in ((rows.w, w), (rows.p, ph), (rows.cos_step, cos_step), (rows.sin_step, sin_step)):
+        T[:, q:q + m] = v
+    for g in range(rows.G):
+        o = rows.grid + 2 * m * g
+        T[:, o:o + m], T[:, o + m:o + 2 * m] = a_cos[g], a_sin[g]
+    return T
 
 
 def _indent(lines, n: int) -> str:
@@ -218,8 +316,9 @@ def _record(flight) -> tuple:
         functions[name] = source
         return name
 
-    coeff_src, rows = _coefficients_function(p, per_coefficient)
-    fc, fd = named("coefficients", coeff_src), named("derivatives", _derivatives_function(p))
+    rows = _Rows(len(UNCERTAIN_COEFFICIENTS) if per_coefficient else 1, 2 * substeps + 1)
+    fc, fd = named("coefficients", _coefficients_function(p, rows)), named("derivatives", _derivatives_function(p))
+    ff = named("factors", _factors_function(rows))
     layout = SimpleNamespace(groups={}, params=[], rows=rows, per_coefficient=per_coefficient,
                              noisy=flight.sensor_errors.active, slots={})
     calls = {}
@@ -227,12 +326,12 @@ def _record(flight) -> tuple:
         layout.groups[ch], slot = [], 0
         for i, g in enumerate(flight.laws[ch]):
             try:
-                src, params = _law_function(g.law)
+                src, params, oracle = _law_function(g.law)
             except Exception as exc:   # this group's runs fly on the numpy engine
                 positions = np.arange(flight.B)[g.sel] if g.sel is not None else np.arange(flight.B)
                 raise NotCompiled(f"{ch} law '{g.law.name}': {type(exc).__name__}: {exc}", positions) from None
             entry = SimpleNamespace(group=g, fn=named("law", src), params=params, param_first=len(layout.params),
-                                    slot=slot, initial=[getattr(g.law, n) for n in g.law.STATE])
+                                    slot=slot, initial=[getattr(g.law, n) for n in g.law.STATE], oracle=oracle)
             layout.params += params
             slot += len(entry.initial)
             layout.groups[ch].append(entry)
@@ -242,7 +341,15 @@ def _record(flight) -> tuple:
     tape = Tape("m")
     x = tuple(tape.value(f"x{i}") for i in range(9))
     Pa, da, gP, gd, t, k = (tape.value(n) for n in ("Pa", "da", "gP", "gd", "t", "k"))
-    coeffs = lambda tt: tape.call(fc, (tt, tape.value("UNC"), tape.value("j")), len(UNCERTAIN_COEFFICIENTS))  # noqa: E731
+    at_point: dict = {}
+
+    def coeffs_at(g: int, tt):   # each grid point's coefficients computed once per step
+        if g not in at_point:
+            at_point[g] = tape.call(fc, (tt, g, tape.value("UNC"), tape.value("j"), tape.value("SC")),
+                                    len(UNCERTAIN_COEFFICIENTS))
+        return at_point[g]
+    stages = iter(_stage_grid(dt, substeps))
+    coeffs = lambda tt: coeffs_at(next(stages), tt)  # noqa: E731
     f = lambda xx, uu, cc, _p: tape.call(fd, (*xx, *uu, *cc), 9)  # noqa: E731
     # the state's segment: its angle of attack and the envelope test
     alpha = x[3] - x[2]
@@ -250,7 +357,8 @@ def _record(flight) -> tuple:
     seg_state = (list(tape.lines), tape.ref(alpha), tape.ref(out))
     tape.lines.clear()
     # what the laws see: the State message of x_k, the sensors' readings with each run's errors
-    readings = list(true_readings(x, (Pa, da), coeffs(t), p, TRACED_EQUATIONS))
+    c_t = coeffs_at(0, t)
+    readings = list(true_readings(x, (Pa, da), c_t, p, TRACED_EQUATIONS))
     if layout.noisy:
         readings = [v + tape.value(f"bz{i}") + tape.value(f"nz{i}") for i, v in enumerate(readings)]
     meas = measurement(readings, p.g)
@@ -261,7 +369,7 @@ def _record(flight) -> tuple:
     laws = []
     for ch, arr, sel in (("velocity", "SV", "gv"), ("altitude", "SA", "ga")):
         for i, e in enumerate(calls[ch]):
-            args = ", ".join(tape.ref(v) for v in state_args)
+            args = ", ".join(tape.ref(v) for v in state_args + (list(c_t) if e.oracle else []))
             laws += [f"{'if' if i == 0 else 'elif'} {sel} == {i}:",
                      f"    cmd_{ch[0]}, sat_{ch[0]}, err_{ch[0]} = {e.fn}({args}, P, {e.param_first}, {arr}, {e.slot}, j)"]
     # the loop's rules and the plant's period
@@ -271,7 +379,7 @@ def _record(flight) -> tuple:
     xn = TRACED_EQUATIONS.rk4_period(x, (aP, ad), coeffs, t, dt, substeps, p, f)
     div = diverged(xn)
     seg_step = (list(tape.lines), [tape.ref(v) for v in (nP, rv, nd, ra, aP, ad, div, *xn)])
-    return _source(seg_state, seg_sense, laws, seg_step, rows, layout.noisy), functions, layout
+    return _source(seg_state, seg_sense, laws, seg_step, ff, layout.noisy), functions, layout
 
 
 _TEMPLATE = '''import math
@@ -280,7 +388,7 @@ import numba
 {prelude}
 
 {jit}
-def block(k0, m, n, dt, alive, X, U, G, SV, SA, GV, GA, P, UNC, REF, WHICH, BIAS, NOISE,
+def block(k0, m, n, dt, alive, X, U, G, SV, SA, GV, GA, P, UNC, SC, REF, WHICH, BIAS, NOISE,
           OX, OA, OC, SMASK, CMASK, FAULTS, END, DIVX):
     for j in range(X.shape[1]):
         if not alive[j]:
@@ -332,7 +440,7 @@ def block(k0, m, n, dt, alive, X, U, G, SV, SA, GV, GA, P, UNC, REF, WHICH, BIAS
 '''
 
 
-def _source(seg_state, seg_sense, laws, seg_step, rows, noisy) -> str:
+def _source(seg_state, seg_sense, laws, seg_step, factors: str, noisy) -> str:
     load = [f"x{i} = X[{i}, j]" for i in range(9)] + ["Pa = U[0, j]", "da = U[1, j]", "gP = G[0, j]",
                                                        "gd = G[1, j]", "gv = GV[j]", "ga = GA[j]", "w = WHICH[j]"]
     if noisy:
@@ -342,7 +450,8 @@ def _source(seg_state, seg_sense, laws, seg_step, rows, noisy) -> str:
     state_lines, alpha, out = seg_state
     state = state_lines + [f"alpha = {alpha}"] + [f"OX[i, {q}, j] = x{q}" for q in range(9)] + ["OA[i, j] = alpha"]
     refs = [f"r{q} = REF[w, k, {q}]" for q in range(8)]
-    sense = ([f"nz{q} = NOISE[{q}, i, j]" for q in range(len(SENSORS))] if noisy else []) + list(seg_sense)
+    sense = [f"{factors}(k, t, dt, UNC, j, SC)"] + \
+        ([f"nz{q} = NOISE[{q}, i, j]" for q in range(len(SENSORS))] if noisy else []) + list(seg_sense)
     step_lines, (nP, rv, nd, ra, aP, ad, div, *xn) = seg_step
     advance = [", ".join(f"x{q}" for q in range(9)) + " = " + ", ".join(xn), f"Pa = {aP}", f"da = {ad}"]
     divx = [f"DIVX[{q}, j] = {v}" for q, v in enumerate(xn)]

@@ -124,7 +124,7 @@ class ModelChoice:
     def _true_model(self, t: float, model: NominalModel) -> None:
         if self.truth is not None:
             c = self.truth.coefficients(t)
-            model.use_coefficients(c if self.xp.name == "numpy" else tuple(float(v[0]) for v in c))
+            model.use_coefficients(tuple(float(v[0]) for v in c) if self.xp.name == "scalar" else c)
 
 
 class CrossInput:
