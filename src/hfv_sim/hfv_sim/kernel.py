@@ -127,13 +127,17 @@ def _function(name: str, args: list, lines: list, result: str, prologue=(), epil
 
 class _TracedTruth:
     """An oracle law's Truth in the trace: the plant's coefficients at the step's t, as the
-    kernel computes them for the plant (the law function's arguments ``tc0..tc26``)."""
+    kernel computes them for the plant (the law function's arguments ``tc0..tc26``); the rest
+    is the law's own TruthTable."""
 
-    def __init__(self, coefficients: tuple):
-        self._c = coefficients
+    def __init__(self, coefficients: tuple, table):
+        self._c, self._table = coefficients, table
 
     def coefficients(self, t) -> tuple:
         return self._c
+
+    def __getattr__(self, name):
+        return getattr(self._table, name)
 
 
 #: an oracle law's extra arguments: the plant's coefficients at t
@@ -153,7 +157,7 @@ def _law_function(law) -> tuple:
     clone = _clone(law, tape, law_width(law), params, {})
     oracle = getattr(law, "truth", None) is not None
     if oracle:
-        clone.truth = _TracedTruth(tuple(tape.value(a) for a in _TRUTH_ARGS))
+        clone.truth = _TracedTruth(tuple(tape.value(a) for a in _TRUTH_ARGS), law.truth)
     names = tuple(law.STATE)
     for name in names:
         setattr(clone, name, tape.value(f"s_{name}"))

@@ -15,8 +15,6 @@ from hfv_plant.params import ModelDataError
 from hfv_plant.trim import TrimError
 from hfv_runtime.contract import EXIT_DEPARTED
 
-from .sim_bag import write_bag
-
 REPO = Path(__file__).resolve().parents[3]
 
 
@@ -124,6 +122,7 @@ def main(argv=None) -> int:
     print(format_summary(res))
     if bag:
         try:
+            from .sim_bag import write_bag   # here: a run without a bag skips the bag writer's imports
             write_bag(res, str(bag))
         except OSError as exc:
             print(f"simulate.py: error: cannot write the bag {bag}: {exc.strerror or exc}", file=sys.stderr)
