@@ -20,7 +20,9 @@ n steps are equal when
 equal by the same rule, a departure's verdict quotes states). Measured worst cases, in units of
 n EPS: 1.2 (the altitude RMS of a 100 s HB run, 2.6e-12 relative at n = 10^4), 83 (a velocity
 RMS of 0.0136 ft/s under sensor noise, 1.1e-11 at 600 steps), 15 (HB's tuned velocity gains,
-a total variation, 2e-12 at 600 steps), 12 (a run that departs, 1.3e-12 at 500 steps); 1024
+a total variation, 2e-12 at 600 steps), 12 (a run that departs, 1.3e-12 at 500 steps), 15
+(the compiled engine's angle additions against the oracle laws' numpy sines, the final state
+of a 10 s run under eq. 60 and per-coefficient draws); 1024
 keeps an order of magnitude of margin and is still 2e-9 of the number at 100 s, far below any
 difference between two flights that are not the same one (a different draw, gain or law
 changes a score in its third digit).
