@@ -1,8 +1,11 @@
 """When two flights of one run are the same flight: the one equality rule between engines.
 
-The batched engine and ``simulate()`` evaluate the same equations, but numpy's exp, sin and
-arcsin round differently from libm's in the last bit for some inputs (hfv_plant.backend), so
-the two flights part at rounding level. Each step can add such a difference, relative
+The batched engines and ``simulate()`` evaluate the same equations, but numpy's exp, sin and
+arcsin round differently from libm's in the last bit for some inputs (hfv_plant.backend), and
+both engines evaluate the uncertainty's sines by angle addition (hfv_plant.uncertainty's
+GridFactors formulas, in numpy and in the compiled kernel), which differs from a sine by a
+few EPS growing at most linearly over the SPAN steps between two exact evaluations, so the
+two flights part at rounding level. Each step can add such a difference, relative
 EPS = 2^-52, to the states. In a run that stays bounded the closed loop does not amplify it
 exponentially, but the integrating states (the plant's V and h, the laws' integrals and
 adaptive estimates) accumulate it, at most linearly: after n steps a state differs by about
@@ -17,7 +20,9 @@ n steps are equal when
 equal by the same rule, a departure's verdict quotes states). Measured worst cases, in units of
 n EPS: 1.2 (the altitude RMS of a 100 s HB run, 2.6e-12 relative at n = 10^4), 83 (a velocity
 RMS of 0.0136 ft/s under sensor noise, 1.1e-11 at 600 steps), 15 (HB's tuned velocity gains,
-a total variation, 2e-12 at 600 steps), 12 (a run that departs, 1.3e-12 at 500 steps); 1024
+a total variation, 2e-12 at 600 steps), 12 (a run that departs, 1.3e-12 at 500 steps), 15
+(the compiled engine's angle additions against the oracle laws' numpy sines, the final state
+of a 10 s run under eq. 60 and per-coefficient draws); 1024
 keeps an order of magnitude of margin and is still 2e-9 of the number at 100 s, far below any
 difference between two flights that are not the same one (a different draw, gain or law
 changes a score in its third digit).
