@@ -82,7 +82,7 @@ def test_batch_equals_simulate_on_the_compiled_engine(capsys):
     simulator's under hfv_sim.equality's rule, and none falls back to the numpy engine."""
     T = 3.0
     rows = []
-    for ks, (a, b) in ((1.75, (0.3, 0.2)), (1.4, (0.1, 0.35))):
+    for ks, (a, b) in ((1.3, (0.3, 0.2)), (1.4, (0.1, 0.35))):
         unc = UncertaintySettings(True, 1.0, 0.0, 1.0, 0.0, 0.5,
                                   overrides=(("CL_delta_e", a, 0.9, 0.3), ("c_e", b, 0.6, 2.0)))
         rows.append(RunSpec(dataclasses.replace(SC, uncertainty=unc), "hb", "hb_robust",
@@ -99,8 +99,9 @@ def test_batch_equals_simulate_on_the_compiled_engine(capsys):
 
 def test_the_default_k_scale_centres_the_ratio_window():
     """The margin screen (C_L^de alone scaled, frozen, sampled loop at the trim): HB flies ratios
-    up to about 1.1 x nominal; hb_robust's default a window centred on the nominal ratio."""
-    _, hb_hi = ratio_window("hb", rel_tol=0.05)
+    in a window lopsided below the nominal ratio; hb_robust's default in one centred on it, reaching
+    further above it."""
+    hb_lo, hb_hi = ratio_window("hb", rel_tol=0.05)
     lo, hi = ratio_window("hb_robust", rel_tol=0.05)
-    assert hb_hi < 1.2 and hi > 1.5 * hb_hi
+    assert math.sqrt(hb_lo * hb_hi) < 0.8 and hi > 1.2 * hb_hi
     assert math.sqrt(lo * hi) == pytest.approx(1.0, abs=0.1)

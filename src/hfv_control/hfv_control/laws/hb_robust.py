@@ -9,13 +9,14 @@ nominal one, and the sampled loop is unstable from r ~ 1.1 (docs/questions.md §
 of ratios it flies is lopsided: under-cancelling (r > 1) brings the non-minimum-phase zero of
 delta_e -> gamma back, over-cancelling (r < 1) only slows y; the margin screen
 (``python -m hfv_sim.stability --ratio``: the sampled loop at the trim, C_L^de alone scaled,
-frozen) finds HB's tuned law stable for r below 0.1 up to 1.10.
+frozen) finds HB's tuned law (the 2026-12-22 re-tuning) stable for r in 0.41-1.29.
 
 What. The same law, same signals, same gains, with k = ``k_scale`` x the nominal k. A larger k
-moves the window up and narrows it (k_scale 1.4: r in 0.28-1.51; 1.75: 0.55-1.76; 2.2:
-0.93-1.75). The default 1.75 is the k_scale whose window is centred on the nominal ratio on a
-log scale (sqrt(lo hi) = 0.99), as the per-coefficient families' ratio f_CLde/f_ce is: it flies
-ratios within about x/÷ 1.8 of the nominal where HB flies up to x 1.1. k_scale = 1 is ``hb``.
+moves the window up (HB's re-tuned gains, rel_tol 0.02-0.05: k_scale 1.3: r in 0.60-1.63;
+1.4: 0.67-1.72; 1.75: 0.93-2.05; 2.0: unstable at r = 1). The default 1.3 is the k_scale whose
+window is centred on the nominal ratio on a log scale (sqrt(lo hi) = 0.99), as the
+per-coefficient families' ratio f_CLde/f_ce is; HB's is centred at 0.72. (On the gains before
+the re-tuning the centring k_scale was 1.75.) k_scale = 1 is ``hb``.
 
 ``ratio: true`` (a diagnostic oracle, built with the plant's Truth like ``hb_oracle``): k
 from the plant's instantaneous C_L^de / c_e instead of the nominal one, and nothing else of
@@ -35,7 +36,7 @@ _CL, _CE = UNCERTAIN_COEFFICIENTS.index("CL_delta_e"), UNCERTAIN_COEFFICIENTS.in
 
 #: the gains hb_robust adds to HB's
 OWN_GAINS = {
-    "k_scale": Gain(1.75, "positive", "synthetic output gain k as a multiple of its ratio's k (1: HB's); "
+    "k_scale": Gain(1.3, "positive", "synthetic output gain k as a multiple of its ratio's k (1: HB's); "
                     "default: centres the ratio margin screen's window (hfv_sim.stability.ratio_window)"),
     "ratio": Gain(RATIOS[0], "choice", "the C_L^de/c_e ratio in k: the nominal one, or the plant's true one at "
                   "each instant (a diagnostic oracle: needs the plant's Truth)", choices=RATIOS),
