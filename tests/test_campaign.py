@@ -17,7 +17,7 @@ import yaml
 
 from hfv_campaign import cli
 from hfv_sim.equality import same
-from hfv_campaign.engine import TIMING_COLUMNS, TRACE_COLUMNS, run_rows
+from hfv_campaign.engine import REFERENCE_COLUMNS, TIMING_COLUMNS, TRACE_COLUMNS, run_rows
 from hfv_campaign.runner import RESULTS
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, scenario_of, studies
 from hfv_plant.params import UNCERTAIN_COEFFICIENTS
@@ -65,6 +65,7 @@ def _rows(path) -> list:
     ({"vary": {"gains.*.hb.centres": {"grid": ["lattice", "hex"]}}},
      "gains.*.hb.centres: 'hex' unknown; allowed: lattice, halton, random"),
     ({"vary": {"gains.*.pid.N": 5}}, "no channel flies a law 'pid' with a gain 'N'"),
+    ({"references": "no"}, "references must be true or false, got 'no'"),
 ])
 def test_a_bad_spec_is_one_line_and_exit_2(tmp_path, capsys, change, message):
     out = tmp_path / "out"
@@ -137,14 +138,18 @@ def test_a_row_reproduces_from_its_seed(tmp_path, capsys):
 def test_every_bounded_row_of_a_robustness_campaign_reruns(tmp_path, capsys):
     """``campaign.py robustness --runs 10``: 20 runs of 100 s, both laws; --rerun re-flies
     each bounded row on the scalar simulator and finds it equal under the one equality rule
-    (row 0 of ``--runs 4`` used to fail it at 2.6e-12 relative against a fixed 1e-12)."""
+    (row 0 of ``--runs 4`` used to fail it at 2.6e-12 relative against a fixed 1e-12).
+    ``--no-references``: the rule is about the laws' rows; the oracle bound's columns (on the
+    numpy engine, three quarters of each rerun's time) are test_every_row_says_what_its_draw_allows's."""
     out = tmp_path / "out"
     proc = subprocess.run([sys.executable, str(SCRIPTS / "campaign.py"), "robustness", "--runs", "10", "--out",
-                           str(out), "--no-progress", "--workers", "1"], capture_output=True, text=True, timeout=900)
+                           str(out), "--no-progress", "--workers", "1", "--no-references"],
+                          capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr
     rows = pq.read_table(out / RESULTS).to_pylist()
     bounded = [r for r in rows if r["bounded"]]
     assert len(rows) == 20 and {r["velocity_law"] for r in bounded} == {"hb", "tbc"}
+    assert not set(REFERENCE_COLUMNS) & set(rows[0])   # the laws' rows only: no bound was flown
     for r in bounded:
         code = cli.main(["--rerun", str(out), str(r["run_id"]), "--bag", str(tmp_path / f"bag{r['run_id']}")])
         assert code == 0 and "rerun equals the row" in capsys.readouterr().out, r["run_id"]
@@ -374,8 +379,6 @@ def test_every_row_says_what_its_draw_allows():
     """The bound and the screen of each draw on every row (REFERENCE_COLUMNS), the same for the
     law pairs that fly one draw; every coefficient x 0.4 from 1 s needs delta_e beyond +20 deg:
     beyond authority from the first instant after the onset."""
-    from hfv_campaign.engine import REFERENCE_COLUMNS
-
     spec = parse_spec({**TINY, "duration": 2.0, "samples": 2}, "t")
     runs = list(expand(spec))
     rows = run_rows(spec, runs)

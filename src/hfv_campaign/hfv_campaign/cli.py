@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from .engine import DEFAULT_CHUNK, ENGINES, default_chunk
-from .spec import SpecError, expand, load_spec, rescaled, studies
+from .spec import SpecError, expand, load_spec, parse_spec, rescaled, studies
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="campaign.py", description=__doc__.splitlines()[0])
@@ -30,6 +30,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--engine", choices=ENGINES, default=None,
                    help="batch: each chunk flown as one batch (hfv_sim.batch); scalar: run by run, each "
                         "run's control-step cost measured (default: the spec's engine key, else batch)")
+    p.add_argument("--no-references", action="store_true",
+                   help="the laws' rows only: the spec with references: false (the oracle bound not flown)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", nargs=2, metavar=("DIR", "RUN_ID"), help="re-fly one row of DIR and write its bag")
     p.add_argument("--bag", metavar="PATH", help="with --rerun: the bag to write")
@@ -68,7 +70,8 @@ def rerun(out: Path, run_id: int, bag: str) -> int:
     steps = len(res.t)   # a row equals its rerun under the one equality rule (hfv_sim.equality)
     row = row_from_score(run, score_bag(bag), res.diverged, float(res.t[-1]), res.wall_time, step_cost_us(res),
                          trace_chattering(res))
-    row.update(reference_columns(spec, [run])[0])
+    if spec.references:
+        row.update(reference_columns(spec, [run])[0])
     # a batched row has no trace columns (NaN): the rerun's own are printed, not compared
     diff = [k for k in stored if k not in TIMING_COLUMNS and not same(stored[k], row.get(k), steps)
             and not (k in TRACE_COLUMNS and math.isnan(stored[k]))]
@@ -103,6 +106,8 @@ def main(argv=None) -> int:
         spec = load_spec(args.spec)
         if args.runs:
             spec = rescaled(spec, args.runs)
+        if args.no_references:
+            spec = parse_spec({**spec.raw, "references": False}, spec.name)
         from .families import resolve
         spec = resolve(spec, Path(args.out))   # keep: flyable: the kept draws, chosen once
         from .runner import Interrupted, planned_workers, prepare, run_campaign

@@ -271,9 +271,11 @@ def reference_columns(spec: Spec, runs: list) -> list:
     return [dict(cols[k]) for k in keys]
 
 
-def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0], references: bool = True) -> list:
+def run_rows(spec: Spec, runs: list, engine: str = ENGINES[0], references: bool | None = None) -> list:
     """The engine interface: a chunk of runs -> their rows, in order (see the module docstring);
-    ``references``: with the bound's and the screen's columns (REFERENCE_COLUMNS)."""
+    ``references``: with the bound's and the screen's columns (REFERENCE_COLUMNS; default: the
+    spec's ``references``)."""
+    references = spec.references if references is None else references
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     rows = _batch_rows(spec, runs, engine) if engine != "scalar" else [None] * len(runs)

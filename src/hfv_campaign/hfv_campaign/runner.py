@@ -48,7 +48,7 @@ def schema(spec: Spec, runs: list | None = None) -> pa.Schema:
     fields += [("bounded", pa.bool_()), ("departure_time", pa.float64()), ("reason", pa.string())]
     fields += [(c, pa.float64()) for c in SCORE_COLUMNS]
     fields += [(c, pa.bool_() if c == BOUND_COLUMNS[0] else pa.string() if c == "bound_reason" else pa.float64())
-               for c in REFERENCE_COLUMNS]
+               for c in (REFERENCE_COLUMNS if spec.references else ())]
     return pa.schema(fields)
 
 

@@ -71,6 +71,9 @@ SPEC_KEYS = {
     "engine": Key(f"how a chunk flies: {' or '.join(ENGINES)} (batch: the compiled batched engine; numpy: the "
                   "batch on numpy arrays; scalar: run by run, measuring each run's control-step cost)",
                   ENGINES[0]),
+    "references": Key("true: every row carries what its draw allows (the oracle bound's and the authority screen's "
+                      "columns, hfv_campaign.engine.REFERENCE_COLUMNS); false: the laws' rows only (the bound is "
+                      "not flown)", True),
 }
 KEYS = tuple(SPEC_KEYS)
 _STEP_KEYS = tuple(CONTROL_KEYS["reference.<channel>.steps[i]"])
@@ -307,6 +310,8 @@ class Spec:
     keep: str = KEEPS[0]
     #: the sample indices flown (None: 0 .. samples - 1), each drawing from sample_seed(seed, index)
     sample_ids: tuple | None = None
+    #: whether every row carries REFERENCE_COLUMNS (hfv_campaign.engine.reference_columns)
+    references: bool = True
 
     def axes(self, pair: Pair) -> tuple:
         """The grid axes (Params) of a pair's runs."""
@@ -375,10 +380,13 @@ def parse_spec(data, source: str = "<spec>") -> Spec:
                 or any(isinstance(i, bool) or not isinstance(i, int) or i < 0 for i in ids)):
             raise SpecError(f"{source}: sample_ids must be a list of {samples} distinct integers >= 0 (samples)")
         ids = tuple(ids)
+    references = data.get("references", SPEC_KEYS["references"].default)
+    if not isinstance(references, bool):
+        raise SpecError(f"{source}: references must be true or false, got {references!r}")
     name = str(data.get("name", Path(source).stem))
     spec = Spec(name, str(data.get("description", SPEC_KEYS["description"].default)), str(scen_path),
                 duration, seed, samples, tuple(pairs), tuple(plants), vary, mode, figures, copy.deepcopy(data), engine,
-                str(data.get("family", name)), keep, ids)
+                str(data.get("family", name)), keep, ids, references)
     first = next(expand(spec), None)   # the scenario with the first run's values must parse
     if first is not None:
         try:
