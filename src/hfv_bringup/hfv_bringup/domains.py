@@ -15,9 +15,12 @@ from .errors import GraphError
 #: The checkout this module runs from (src/hfv_bringup/hfv_bringup/domains.py), or None when
 #: it runs installed (e.g. ros2_ws/install/hfv_bringup/...): the children then import the
 #: installed packages, and run files go to $ROS_HOME/hfv_graphs (default ~/.ros/hfv_graphs).
+#: HFV_GRAPHS_DIR overrides either: a registry of one's own (tests that need to be the only
+#: graph swap_controller sees while other tests fly graphs beside them).
 _CHECKOUT = Path(__file__).resolve().parents[3]
 REPO = _CHECKOUT if (_CHECKOUT / "scripts" / "_bootstrap.py").is_file() else None
-GRAPHS_DIR = (REPO / "ros2_ws" / "graphs" if REPO is not None
+GRAPHS_DIR = (Path(os.environ["HFV_GRAPHS_DIR"]) if os.environ.get("HFV_GRAPHS_DIR")
+              else REPO / "ros2_ws" / "graphs" if REPO is not None
               else Path(os.environ.get("ROS_HOME") or Path.home() / ".ros") / "hfv_graphs")
 MAX_DOMAIN = 232  # Fast DDS: "Calculated port number is too high" above
 
