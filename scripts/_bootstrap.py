@@ -153,7 +153,8 @@ def _ensure_venv(system: bool) -> Path:
 def _missing_requirements(py: Path) -> list:
     """Requirements of common.txt whose module the system-site venv cannot import yet."""
     modules = {"pyyaml": "yaml", "mcap-ros2-support": "mcap_ros2", "foxglove-sdk": "foxglove",
-               "mkdocs-material": "material", "mkdocstrings-python": "mkdocstrings_handlers.python"}
+               "pytest-xdist": "xdist", "mkdocs-material": "material",
+               "mkdocstrings-python": "mkdocstrings_handlers.python"}
     missing = []
     for line in COMMON_FILE.read_text().splitlines():
         line = line.split("#")[0].strip()
