@@ -48,17 +48,6 @@ def _check(row, res):
         assert row["departure"] is None
 
 
-@pytest.fixture
-def faulty_laws(monkeypatch):
-    """tests/ros/faulty_laws.py's laws, registered for this test only: the registry is global
-    and other tests list the laws it holds."""
-    from hfv_control.laws import base
-    monkeypatch.setattr(base, "_REGISTRY", {ch: dict(laws) for ch, laws in base._REGISTRY.items()})
-    from ros import faulty_laws as laws
-    for cls in (laws.NaNAtStepVelocity, laws.KickAtStepVelocity):
-        base.register_law(cls)
-
-
 def _scenario(start=2.0, amplitude=0.4, frequency=0.1 * math.pi, V=None, h=None):
     sc = dataclasses.replace(SC, uncertainty=UncertaintySettings(True, start, amplitude, frequency))
     if V is not None:

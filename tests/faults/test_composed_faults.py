@@ -46,9 +46,8 @@ def _fly(tmp_path, on_fault: str, composed: bool, *extra: str):
 
 
 @pytest.mark.parametrize("composed", [False, True], ids=["process", "composed"])
-def test_a_crashed_controller_is_flown_by_the_fallback_as_in_process_mode(tmp_path, composed):
-    import ros.faulty_laws  # noqa: F401  (registers raise_hb here too)
-    from hfv_control.scenario import load_scenario
+def test_a_crashed_controller_is_flown_by_the_fallback_as_in_process_mode(tmp_path, composed, faulty_laws):
+    from hfv_control.scenario import load_scenario   # faulty_laws: raise_hb registered here too
     from hfv_sim.simulator import simulate
     from hfv_runtime.contract import EXIT_FALLBACK, STATE_X_FIELDS
 
