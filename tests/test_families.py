@@ -30,7 +30,7 @@ def test_every_family_holds_out_draws_its_training_set_never_sees(study, family)
 def test_eq60_family_is_one_common_factor_with_random_onset():
     spec = load_spec("heldout_eq60")
     runs = list(expand(spec))
-    assert spec.mode == "common" and len(runs) == 2 * 200
+    assert spec.mode == "common" and len(runs) == len(spec.pairs) * 200   # HB, TBC, hb_robust
     assert {r["params"]["uncertainty.start"] for r in runs} == {40.0, 45.0, 50.0, 55.0, 60.0}
     assert all(0 <= r["params"]["uncertainty.amplitude"] <= 0.4 for r in runs)
 

@@ -16,6 +16,9 @@ moves the window up and narrows it (k_scale 1.4: r in 0.28-1.51; 1.75: 0.55-1.76
 0.93-1.75). The default 1.75 is the k_scale whose window is centred on the nominal ratio on a
 log scale (sqrt(lo hi) = 0.99), as the per-coefficient families' ratio f_CLde/f_ce is: it flies
 ratios within about x/÷ 1.8 of the nominal where HB flies up to x 1.1. k_scale = 1 is ``hb``.
+The rule looks at the ratio alone: where the ratio stays nominal and every coefficient falls
+together (eq. 60's family) the over-cancelled output costs margin, and its altitude tracking
+is slower everywhere (measured: docs/questions.md §4). HB's tuned gains, not re-tuned.
 
 ``ratio: true`` (a diagnostic oracle, built with the plant's Truth like ``hb_oracle``): k
 from the plant's instantaneous C_L^de / c_e instead of the nominal one, and nothing else of
