@@ -17,6 +17,9 @@ moves the window up (HB's re-tuned gains, rel_tol 0.02-0.05: k_scale 1.3: r in 0
 window is centred on the nominal ratio on a log scale (sqrt(lo hi) = 0.99), as the
 per-coefficient families' ratio f_CLde/f_ce is; HB's is centred at 0.72. (On the gains before
 the re-tuning the centring k_scale was 1.75.) k_scale = 1 is ``hb``.
+The rule looks at the ratio alone: where the ratio stays nominal and every coefficient falls
+together (eq. 60's family) the over-cancelled output costs margin, and its altitude tracking
+is slower everywhere (measured: docs/questions.md §4). HB's tuned gains, k_scale not tuned on flights.
 
 ``ratio: true`` (a diagnostic oracle, built with the plant's Truth like ``hb_oracle``): k
 from the plant's instantaneous C_L^de / c_e instead of the nominal one, and nothing else of
