@@ -133,6 +133,16 @@ def _compile_time(duration: float | None) -> dict:
             "warm_wall_s": round(warm[1], 2), "compile_cpu_s": round(cold[0] - warm[0], 2),
             "load_1min": round(os.getloadavg()[0], 2)}
 
+
+def _timed(fn, spent: list):
+    """``fn`` adding its CPU time to spent[0] (the kernel's share of a flight)."""
+    def call(*a):
+        c0 = time.process_time()
+        fn(*a)
+        spent[0] += time.process_time() - c0
+    return call
+
+
 def _per_call_us(fn, harness: str, args: tuple, n: int) -> float:
     """CPU microseconds per call of the compiled function ``fn`` in a numba loop (``harness``:
     the source of ``loop(n, ...)``, whose inputs vary with the iteration so nothing is hoisted)."""
@@ -164,7 +174,9 @@ def _profile(duration: float) -> dict:
     per-coefficient uncertainty, 100 s): the batch's CPU time per run-step, the kernel's share
     (its block calls, the rest is the engine's Python: score sums, set-up, results), and each
     recorded function timed alone in a compiled loop (best of 5) times its calls per step:
-    the coefficients c(t) (27 sines each), eqs. 1-7, the sensors' readings, each law group."""
+    the coefficients at a grid point, the factors (the sines' angle additions), eqs. 1-7, the
+    sensors' readings, each law group; and the same flight with the nominal coefficients
+    (removal: what the uncertainty costs inside the loop, overlap included)."""
     from hfv_campaign.engine import plant_of, scenario_of
     from hfv_plant.sensors import measurement, true_readings
     from hfv_plant.trace import Tape
@@ -180,13 +192,8 @@ def _profile(duration: float) -> dict:
     flight = batch._Flight(sorted(runs, key=lambda r: batch._law_order(r, seen)))
     block, layout = kernel.compile_flight(flight)
     spent = [0.0]
-
-    def timed(*a):
-        c0 = time.process_time()
-        block(*a)
-        spent[0] += time.process_time() - c0
     c0 = time.process_time()
-    flight.fly_compiled(timed, layout)
+    flight.fly_compiled(_timed(block, spent), layout)
     total = time.process_time() - c0
     rows = flight.results(0.0)
     run_steps = sum(r["states"] - 1 for r in rows)
@@ -209,14 +216,10 @@ def _profile(duration: float) -> dict:
         T[:, 0] = math.inf
         return T
 
-    def timed_nominal(*a):
-        c0 = time.process_time()
-        block(*a)
-        spent_nominal[0] += time.process_time() - c0
     kernel.uncertainty_table = nominal_table
     try:
         again = batch._Flight(flight.runs)
-        again.fly_compiled(timed_nominal, layout)
+        again.fly_compiled(_timed(block, spent_nominal), layout)
     finally:
         kernel.uncertainty_table = table
     out["kernel_nominal_us"] = spent_nominal[0] / sum(r["states"] - 1 for r in again.results(0.0)) * 1e6
