@@ -8,11 +8,10 @@ eqs. 5-7 reduce to M = 0 and eta_i = N_i / omega_i^2, and none of T, D, L, M dep
 eta, so the rigid unknowns (alpha, delta_e, Phi) decouple from the flexible ones. The
 initial guess comes from the model itself: lift = weight and pitch moment = 0 with the
 thrust's lift and moment and the alpha^2 moment term dropped (a 2x2 linear system), then
-Phi from thrust = drag (thrust is affine in Phi), and eta from N/omega^2. From there Newton
-with the analytic Jacobian on the scaled 5x5 system, accepted only while its residual falls
-at every iteration (the guess's basin), or else Powell's hybrid method (scipy, imported only
-then), lands on the physical root (the spurious one near alpha = -2.6 deg, delta_e = 39 deg,
-Phi = 3 is far from this guess), and a Newton polish takes the relative residual to round-off.
+Phi from thrust = drag (thrust is affine in Phi), and eta from N/omega^2. From there
+Powell's hybrid method on the scaled 5x5 system lands on the physical root (the spurious
+one near alpha = -2.6 deg, delta_e = 39 deg, Phi = 3 is far from this guess) and a
+Newton polish with the analytic Jacobian takes the relative residual to round-off.
 """
 from __future__ import annotations
 
@@ -140,28 +139,6 @@ def _initial_guess(qS, gamma, p: ModelParams, c) -> np.ndarray:
     return np.array([a, de, Phi, eta1, eta2])
 
 
-def _newton(F, J, z0, iterations: int = 10):
-    """Newton on the scaled system from the initial guess, accepted only when the residual falls
-    at every iteration to 1e-13 within ``iterations`` with |alpha| <= 30 deg (the guess's own
-    basin, not a far root); None otherwise (the caller falls back to Powell's hybrid method)."""
-    z = np.array(z0, float)
-    r = F(z)
-    size = np.max(np.abs(r))
-    for _ in range(iterations):
-        if not size > 1e-13:
-            break
-        try:
-            z = z + np.linalg.solve(J(z), -r)
-        except np.linalg.LinAlgError:
-            return None
-        r = F(z)
-        new = np.max(np.abs(r))
-        if not new < size:
-            return None
-        size = new
-    return z if size <= 1e-13 and abs(z[0]) <= math.radians(30.0) else None
-
-
 def trim(V: float, h: float, params: ModelParams | None = None, gamma: float = 0.0,
          rigid: bool = False, limits: ActuatorLimits = ActuatorLimits()) -> TrimResult:
     """Trim at speed V [ft/s], altitude h [ft], flight-path angle gamma [rad].
@@ -209,14 +186,13 @@ def trim(V: float, h: float, params: ModelParams | None = None, gamma: float = 0
         cols = np.column_stack([A[:, 3], B[:, 1], B[:, 0], A[:, 5], A[:, 7]])
         return cols[list(_EQS), :] / eq_scale[:, None]
 
+    from scipy.optimize import root  # here: a module that only imports trim (a controller node) skips its 0.3 s
+
     z0 = _initial_guess(qS, gamma, p, c)
-    z, message = _newton(F, J, z0), "Newton from the initial guess converged"
-    if z is None:   # Powell's hybrid method, as robust as it is slow to import (scipy: 0.3-0.5 s)
-        from scipy.optimize import root
-        sol = root(F, z0, jac=J, method="hybr", options={"xtol": 1e-14, "maxfev": 400})
-        z, message = sol.x, sol.message
+    sol = root(F, z0, jac=J, method="hybr", options={"xtol": 1e-14, "maxfev": 400})
+    z = sol.x
     if not np.all(np.isfinite(z)):
-        raise TrimError(f"trim at V = {V} ft/s, h = {h} ft: solver produced non-finite values ({message})")
+        raise TrimError(f"trim at V = {V} ft/s, h = {h} ft: solver produced non-finite values ({sol.message})")
     for _ in range(5):  # Newton polish
         step = np.linalg.lstsq(J(z), -F(z), rcond=None)[0]
         z = z + step
@@ -230,7 +206,7 @@ def trim(V: float, h: float, params: ModelParams | None = None, gamma: float = 0
     if not math.isfinite(res) or res > TOLERANCE:
         worst = STATE_NAMES[int(np.nanargmax(np.abs(rel)))]
         raise TrimError(f"{where} did not converge: relative residual {res:.3g} (worst: d{worst}/dt) "
-                        f"> {TOLERANCE:g}; the solver reported: {' '.join(str(message).split())}")
+                        f"> {TOLERANCE:g}; scipy root (hybr) reported: {' '.join(str(sol.message).split())}")
     a, de, Phi, e1, e2 = (float(v) for v in z)
     if not limits.contains(Phi, de):
         raise TrimError(
