@@ -195,9 +195,10 @@ def test_the_protocol_reproduces_from_its_seeds(tmp_path):
     sel = a["selection"]["tbc"]
     assert sel["best_seed"] == min(seeds, key=lambda s: seeds[s]["pair"]["objective"])
     winner = {ch: seeds[sel["best_seed"]][ch]["gains"] for ch in ("altitude", "velocity")}
-    kept = a["gain_sets"][PREVIOUS]["tbc"]
-    assert kept == {ch: pytest.approx(g) for ch, g in previous_pair("tbc").items()}
-    assert {ch: e["gains"] for ch, e in a["laws"]["tbc"].items()} == (winner if sel["adopted"] else kept)
+    kept = a["gain_sets"][PREVIOUS]["tbc"]                  # the file's named set stays as it is
+    assert kept == {ch: read_gain_sets()[PREVIOUS][(ch, "tbc")] for ch in ("altitude", "velocity")}
+    current = {ch: pytest.approx(g) for ch, g in previous_pair("tbc").items()}
+    assert {ch: e["gains"] for ch, e in a["laws"]["tbc"].items()} == (winner if sel["adopted"] else current)
     path = tmp_path / "tuned.yaml"
     write_tuned(a, path)
     assert read_tuned(path)[("altitude", "tbc")] == a["laws"]["tbc"]["altitude"]["gains"]

@@ -237,7 +237,8 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
     """The whole protocol: the document written to the tuned-gains file (``write_tuned``).
     ``family``, ``flyable``, ``training_seed``: the training draws (``training_spec``);
     ``seeds``: the search seeds (``protocol.seed`` is replaced by each); ``previous``: the
-    tuned file whose pairs a law's winner must beat. ``log``: print each channel's winner;
+    tuned file whose pairs a law's winner must beat (its named gain sets are kept; its pairs
+    become gain set PREVIOUS unless it has one). ``log``: print each channel's winner;
     ``jobs`` > 1: the (law, seed) searches in parallel, one Dask task each on a LocalCluster
     of ``jobs`` worker processes, or on the running cluster at ``scheduler`` (the same
     result: each search is its own)."""
@@ -288,9 +289,12 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
         old_scores = [pair_objective(base, law, olds[law], engine) for law in laws]
     doc["history"] = {law: {s: found[i] for i, (lw, s) in enumerate(tasks) if lw == law} for law in laws}
     doc["selection"] = {law: select(doc["history"][law], score) for law, score in zip(laws, old_scores)}
-    doc["gain_sets"] = {PREVIOUS: {law: {ch: _gains(olds[law][ch]) for ch in CHANNELS} for law in laws}}
+    # the previous file's named sets stay; the pairs replaced become PREVIOUS where it has none
+    kept = (yaml.safe_load(Path(previous).read_text()) or {}).get("gain_sets") or {} if Path(previous).is_file() else {}
+    doc["gain_sets"] = {**kept, PREVIOUS: kept.get(PREVIOUS) or
+                        {law: {ch: _gains(olds[law][ch]) for ch in CHANNELS} for law in laws}}
     doc["laws"] = {law: {ch: {"gains": dict(sel["seeds"][sel["best_seed"]][ch]["gains"] if sel["adopted"]
-                                            else doc["gain_sets"][PREVIOUS][law][ch])} for ch in CHANNELS}
+                                            else _gains(olds[law][ch]))} for ch in CHANNELS}
                    for law, sel in doc["selection"].items()}
     return doc
 

@@ -40,6 +40,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="laws tuned in parallel: Dask worker processes on this machine (default 1: in this process)")
     p.add_argument("--scheduler", metavar="ADDR", help="tune the laws on the Dask cluster at ADDR (tcp://HOST:PORT)")
     p.add_argument("--out", type=Path, default=TUNED_FILE, help=f"winners file (default {TUNED_FILE.name} of the laws)")
+    p.add_argument("--previous", type=Path, default=TUNED_FILE,
+                   help="tuned file whose pairs a law's best seed must beat (default: the laws' current one)")
     p.add_argument("--history", type=Path, help="also write every evaluated gain set to this YAML file")
     p.add_argument("--summary", type=Path, metavar="TUNED",
                    help="only print the markdown tables of a tuned file: seeds, winners and the previous pair; "
@@ -85,6 +87,8 @@ def main(argv=None) -> int:
         seeds = _integers(args.search_seeds, "--search-seeds")
         proto = Protocol(budget=args.budget, n_initial=args.initial, margin=args.margin,
                          growth={**GROWTH, **_growth(args.growth)})
+        if not args.previous.is_file():
+            raise ValueError(f"--previous: no file {args.previous}")
         if not args.out.parent.is_dir():
             raise ValueError(f"--out: no directory {args.out.parent}")
         t0 = time.perf_counter()
@@ -92,7 +96,7 @@ def main(argv=None) -> int:
             raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
         doc = tune_all(laws, proto, args.training, args.duration, args.engine, log=True, jobs=args.jobs,
                        scheduler=args.scheduler, family=args.family, flyable=args.flyable, seeds=seeds,
-                       training_seed=args.seed)
+                       training_seed=args.seed, previous=args.previous)
     except ValueError as exc:
         print(f"tune.py: {exc}", file=sys.stderr)
         return 2
