@@ -137,8 +137,9 @@ def test_a_state_without_readings_is_refused_by_the_measured_reading_only():
 @pytest.mark.parametrize("law", ["hb", "tbc"])
 def test_the_linearisation_holds_the_estimator_states(law):
     """Flexible plant at the initial trim, the 2026-12-16 winners (HB's 2026-12-22 gains,
-    tuned on measured rates, are unstable on the model's: +0.44 1/s): both readings stable; measured, the observer's and notches' states are in the
-    loop (HB: 3 observers x 3 + 2 notches x 2, TBC: 3 + 4)."""
+    tuned on measured rates, are unstable on the model's: +0.44 1/s): both readings stable;
+    measured, the observer's and notches' states are in the loop (HB: 3 observers x 3 + 2
+    notches x 2, TBC: 3 + 4)."""
     from hfv_control.laws.tuned import read_gain_sets
     g = {ch: read_gain_sets()["tuned_2026_12_16"][(ch, law)] for ch in ("velocity", "altitude")}
     meas = closed_loop_modes(law, law, g["velocity"], g["altitude"])

@@ -13,6 +13,7 @@ from hfv_campaign import cli
 from hfv_campaign.engine import TRACE_COLUMNS, run_rows
 from hfv_campaign.figures import draw, elevator_ratio_excess
 from hfv_campaign.spec import SpecError, expand, load_spec, parse_spec, plant_of, scenario_of
+from hfv_control.laws.tuned import read_gain_sets
 from hfv_control.nominal import NominalModel
 from hfv_sim.scoring import chattering, score_result
 from hfv_sim.simulator import simulate
@@ -108,13 +109,14 @@ def test_largest_stable_gain_brackets_the_crossing():
     again here); a loop stable over the whole range (rigid plant, model rates) gives inf, one
     unstable at its lowest value gives 0."""
     p = load_params()
-    K = largest_stable_gain("K_h", low=0.5, high=50.0, plant_params=p)
+    g = read_gain_sets()["tuned_2026_12_16"][("altitude", "hb")]   # a crossing within 0.5-50 (today's: none)
+    K = largest_stable_gain("K_h", low=0.5, high=50.0, plant_params=p, altitude_gains=g)
     assert 0.5 < K < 50.0
-    assert max_real(closed_loop_modes(altitude_gains={"K_h": K}, plant_params=p)) < 0
-    assert max_real(closed_loop_modes(altitude_gains={"K_h": K * 1.0101}, plant_params=p)) >= 0
+    assert max_real(closed_loop_modes(altitude_gains={**g, "K_h": K}, plant_params=p)) < 0
+    assert max_real(closed_loop_modes(altitude_gains={**g, "K_h": K * 1.0101}, plant_params=p)) >= 0
     assert largest_stable_gain("K_h", low=1.0, high=5.0, plant_params=p.rigid(),
                                altitude_gains={"derivatives": "model"}) == math.inf
-    assert largest_stable_gain("K_h", low=1.0, high=5.0, plant_params=p.scaled_flexible(2.0)) == 0.0
+    assert largest_stable_gain("K_h", low=1.0, high=5.0, plant_params=p.scaled_flexible(2.0), altitude_gains=g) == 0.0
 
 
 def test_plant_of_applies_the_scales_and_the_batch_flies_them():
@@ -229,10 +231,13 @@ def test_the_measured_y_dot_keeps_the_elevator_lift_the_nominal_synthetic_gain_d
 
 @pytest.mark.parametrize("law", ["hb", "tbc"])
 def test_measured_rates_lose_the_loop_when_the_elevator_lift_outgrows_the_synthetic_gain(law):
-    """The sampled closed loop at the trim (tuned gains): on measured rates stable at the
-    nominal C_L^de and below it, unstable at 1.3x; on the model's rates stable at 1.3x."""
+    """The sampled closed loop at the trim (the 2026-12-16 winners, §4's gains; the re-tuning's
+    screen of C_L^de alone refuses this): on measured rates stable at the nominal C_L^de and
+    below it, unstable at 1.3x; on the model's rates stable at 1.3x."""
+    g = {ch: read_gain_sets()["tuned_2026_12_16"][(ch, law)] for ch in ("velocity", "altitude")}
+
     def worst(f, reading):
-        return max_real(closed_loop_modes(law, law, altitude_gains={"derivatives": reading},
+        return max_real(closed_loop_modes(law, law, g["velocity"], {**g["altitude"], "derivatives": reading},
                                           plant_params=_lift_scaled(f)))
 
     assert worst(1.0, "measured") < 0 and worst(0.8, "measured") < 0

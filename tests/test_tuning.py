@@ -185,8 +185,9 @@ def test_the_protocol_reproduces_from_its_seeds(tmp_path):
     from hfv_control.laws.tuned import apply_tuned, read_gain_sets, read_tuned
     proto = Protocol(budget=3, n_initial=3, growth=dict.fromkeys(DIRECTIONS, 50.0))
     a, b = (tune_all(("tbc",), proto, n_training=1, duration=6.0, jobs=jobs, seeds=(2, 3)) for jobs in (1, 2))
-    strip = lambda d: {s: {ch: {k: v for k, v in e.items() if k != "wall_s"} if ch in ("altitude", "velocity") else e  # noqa: E731
-                           for ch, e in c.items()} for s, c in d["history"]["tbc"].items()}
+    def strip(d):
+        return {s: {ch: {k: v for k, v in e.items() if k != "wall_s"} if ch != "pair" else e for ch, e in c.items()}
+                for s, c in d["history"]["tbc"].items()}
     assert strip(a) == strip(b) and a["laws"] == b["laws"]
     seeds = a["history"]["tbc"]
     assert seeds[2]["altitude"]["history"][0]["gains"] != seeds[3]["altitude"]["history"][0]["gains"]
@@ -233,7 +234,8 @@ def test_the_laws_defaults_are_the_tuned_file_and_the_other_gain_sets_are_kept()
     previous = read_gain_sets()[PREVIOUS]
     assert set(previous) == set(tuned)
     for (ch, law), gains in previous.items():                  # selectable like untuned and paper
-        assert make_law(ch, law, 0.01, gain_set=PREVIOUS).gains | gains == make_law(ch, law, 0.01, gain_set=PREVIOUS).gains
+        flown = make_law(ch, law, 0.01, gain_set=PREVIOUS).gains
+        assert {k: flown[k] for k in gains} == gains
     assert previous[("altitude", "hb")]["K_h"] == 2.66657 and previous[("altitude", "hb")]["omega_d"] == 10.0
     assert law_class("altitude", "hb").GAIN_SETS["paper"]["K_h"] == 50.0   # the paper's set stays
 

@@ -260,8 +260,8 @@ def tune_all(laws=("hb", "tbc"), protocol: Protocol = Protocol(), n_training: in
                         "duration": duration, "sample_ids": base.get("sample_ids"),
                         "sample_seeds": training_seeds(n_training, training_seed, base.get("sample_ids")),
                         "wall_s": round(training_wall, 1)},
-           "bounds": {f"{ch}.{law}": {k: [b.low, b.high, "log" if b.log else "linear"] + ([b.levels] if b.levels else [])
-                                      for k, b in sorted(BOUNDS[ch, law].items())}
+           "bounds": {f"{ch}.{law}": {k: [b.low, b.high, "log" if b.log else "linear"] +
+                                      ([b.levels] if b.levels else []) for k, b in sorted(BOUNDS[ch, law].items())}
                       for law in laws for ch in CHANNELS},
            "laws": {}}
     say = _print if log else None
