@@ -23,3 +23,12 @@ def faulty_laws(monkeypatch):
     from ros import faulty_laws as laws
     for cls in (laws.NaNAtStepVelocity, laws.KickAtStepVelocity, laws.RaiseAtStepAltitude):
         base.register_law(cls)
+
+
+@pytest.fixture
+def own_registry(tmp_path, monkeypatch):
+    """Run files of this test's own (HFV_GRAPHS_DIR, inherited by the scripts it starts):
+    swap_controller.py and echo.py without --domain see this test's graph alone, or none,
+    whatever graphs other tests fly beside it (pytest -n; their domains stay apart by the
+    ports in use)."""
+    monkeypatch.setenv("HFV_GRAPHS_DIR", str(tmp_path / "graphs"))

@@ -7,7 +7,7 @@ from ros.graph_support import domain_of, kill_group, run_script, start_script, w
 from ros.support import require_ros
 
 
-def test_echo_once_prints_a_state_of_the_running_graph_as_the_bag_recorded_it(tmp_path):
+def test_echo_once_prints_a_state_of_the_running_graph_as_the_bag_recorded_it(tmp_path, own_registry):
     require_ros()
     from hfv_tools.bag_io import fields_of, open_bag
 

@@ -13,14 +13,6 @@ from ros.graph_support import (domain_of, kill_group, processes_in_domain, run_s
 from ros.support import require_ros
 
 
-@pytest.fixture
-def own_registry(tmp_path, monkeypatch):
-    """Run files of this test's own (HFV_GRAPHS_DIR, inherited by the scripts it starts):
-    swap_controller.py without --domain sees this test's graph alone, or none, whatever graphs
-    other tests fly beside it (pytest -n; their domains stay apart by the ports in use)."""
-    monkeypatch.setenv("HFV_GRAPHS_DIR", str(tmp_path / "graphs"))
-
-
 def test_swap_controller_without_a_graph_says_so(own_registry):
     res = run_script("swap_controller.py", "altitude", "tbc", timeout=30)
     assert res.returncode == 2
