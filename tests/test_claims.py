@@ -45,21 +45,21 @@ def written(tmp_path, rows):
 def test_paired_claims_from_a_table_with_known_answers(tmp_path):
     rows = read_rows(written(tmp_path, synthetic()))
     c1, c4, c5 = claims(rows)
-    v = c1["measures"]["RMS V error 50-100 s, ft/s"]
+    v = c1["measures"]["RMS V error under uncertainty, ft/s"]
     assert v["pairs"] == 9                                        # sample 9: TBC departed
     assert v["tbc"]["median"] == 5.0 and v["tbc"]["iqr"] == [3.0, 7.0]
     assert v["hb"]["median"] == pytest.approx(0.9 + 0.9 * 4) and v["hb"]["iqr"] == pytest.approx([2.7, 6.3])
     assert v["diff"]["median"] == pytest.approx(-0.5) and v["diff"]["hb_smaller"] == 1.0
     assert v["p_wilcoxon"] == pytest.approx(2.0 / 2 ** 9)         # exact: all 9 differences negative
     assert v["outcome"] == "smaller"
-    h = c1["measures"]["RMS h error 50-100 s, ft"]
+    h = c1["measures"]["RMS h error under uncertainty, ft"]
     assert h["outcome"] == "larger" and h["p_wilcoxon"] == pytest.approx(2.0 / 2 ** 9)
     assert c1["bounded"]["bounded"] == {"hb": 1.0, "tbc": 0.9}
     assert c1["bounded"]["only_hb_bounded"] == 1 and c1["bounded"]["p_sign"] == 1.0
-    assert c1["verdict"] == "holds only for RMS V error 50-100 s, ft/s"
+    assert c1["verdict"] == "holds only for RMS V error under uncertainty, ft/s"
     tv = c4["measures"]
-    assert tv["total variation of Phi 50-100 s"]["p_wilcoxon"] == 1.0   # identical: nothing to test
-    e = tv["total variation of delta_e 50-100 s, rad"]
+    assert tv["total variation of Phi under uncertainty"]["p_wilcoxon"] == 1.0   # identical: nothing to test
+    e = tv["total variation of delta_e under uncertainty, rad"]
     assert e["p_wilcoxon"] > ALPHA and e["diff"]["hb_smaller"] == pytest.approx(4 / 9)
     assert c4["verdict"] == "does not hold" and "no measure distinguishes" in c4["why"]
     assert c5["verdict"] == "holds"
@@ -78,8 +78,8 @@ def test_hb_departing_more_often_is_part_of_c1s_verdict():
     b = c1["bounded"]
     assert b["only_tbc_bounded"] == 8 and b["only_hb_bounded"] == 1 and b["bounded"] == {"hb": 0.6, "tbc": 0.95}
     assert b["p_sign"] == pytest.approx(2 * sum(math.comb(9, k) for k in (0, 1)) / 2 ** 9)
-    assert c1["measures"]["RMS V error 50-100 s, ft/s"]["p_wilcoxon"] == pytest.approx(2 / 2 ** 11)
-    assert b["p_sign"] > ALPHA and c1["verdict"] == "holds only for RMS V error 50-100 s, ft/s"
+    assert c1["measures"]["RMS V error under uncertainty, ft/s"]["p_wilcoxon"] == pytest.approx(2 / 2 ** 11)
+    assert b["p_sign"] > ALPHA and c1["verdict"] == "holds only for RMS V error under uncertainty, ft/s"
     for r in rows:
         if r["velocity_law"] == "hb" and 8 <= r["sample"] < 11:
             r["bounded"] = False      # 11 against 1: p = 26/2^12 < ALPHA; 8 pairs left, p = 2/2^8
@@ -111,7 +111,7 @@ def test_any_pair_of_laws_gives_the_same_statistics_under_its_own_names():
     rows = synthetic()
     renamed = [dict(r, velocity_law="mine", altitude_law="mine") if r["velocity_law"] == "hb" else r for r in rows]
     ours, theirs = claims(rows), claims(renamed, laws=("mine", "tbc"))
-    v, w = ours[0]["measures"]["RMS V error 50-100 s, ft/s"], theirs[0]["measures"]["RMS V error 50-100 s, ft/s"]
+    v, w = ours[0]["measures"]["RMS V error under uncertainty, ft/s"], theirs[0]["measures"]["RMS V error under uncertainty, ft/s"]
     assert w["mine"] == v["hb"] and w["diff"]["mine_smaller"] == v["diff"]["hb_smaller"] == 1.0
     assert w["p_wilcoxon"] == v["p_wilcoxon"] and theirs[0]["bounded"]["only_mine_bounded"] == 1
     assert [c["verdict"] for c in theirs] == [c["verdict"] for c in ours]

@@ -28,10 +28,15 @@ def test_every_family_holds_out_draws_its_training_set_never_sees(study, family)
 
 
 def test_eq60_family_is_one_common_factor_with_random_onset():
+    """Each draw its own onset U[40, 60] s, the same for every law on it (the score splits each
+    run's phases at its own onset: tests/test_campaign.py, test_drawn_onsets_share_one_batch_per_plant)."""
     spec = load_spec("heldout_eq60")
     runs = list(expand(spec))
-    assert spec.mode == "common" and len(runs) == 2 * 200
-    assert {r["params"]["uncertainty.start"] for r in runs} == {40.0, 45.0, 50.0, 55.0, 60.0}
+    laws = len(spec.pairs)
+    assert spec.mode == "common" and len(runs) == laws * 200
+    onsets = {r["sample"]: r["params"]["uncertainty.start"] for r in runs}
+    assert len(set(onsets.values())) == 200 and all(40.0 <= t <= 60.0 for t in onsets.values())
+    assert all(r["params"]["uncertainty.start"] == onsets[r["sample"]] for r in runs)
     assert all(0 <= r["params"]["uncertainty.amplitude"] <= 0.4 for r in runs)
 
 

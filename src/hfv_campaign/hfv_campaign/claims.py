@@ -39,13 +39,20 @@ ALPHA = 0.01
 #: the claims table's pair: the paper's law, then the baseline it is claimed to beat
 LAWS = ("hb", "tbc")
 METRICS = {
-    "C1": (("velocity_rms_uncertain", "RMS V error 50-100 s, ft/s"),
-           ("altitude_rms_uncertain", "RMS h error 50-100 s, ft")),
-    "C4": (("throttle_tv_uncertain", "total variation of Phi 50-100 s"),
-           ("elevator_tv_uncertain", "total variation of delta_e 50-100 s, rad")),
-    "C5": (("eta1_std_uncertain", "std of eta1 50-100 s"),
-           ("eta2_std_uncertain", "std of eta2 50-100 s")),
+    "C1": (("velocity_rms_uncertain", "RMS V error under uncertainty, ft/s"),
+           ("altitude_rms_uncertain", "RMS h error under uncertainty, ft")),
+    "C4": (("throttle_tv_uncertain", "total variation of Phi under uncertainty"),
+           ("elevator_tv_uncertain", "total variation of delta_e under uncertainty, rad")),
+    "C5": (("eta1_std_uncertain", "std of eta1 under uncertainty"),
+           ("eta2_std_uncertain", "std of eta2 under uncertainty")),
 }
+#: every paired measure of the claims: row column -> what it is
+MEASURES = {m: label for claim in ("C1", "C4", "C5") for m, label in METRICS[claim]}
+#: the same, short, for the tables that put several measures in one cell
+SHORT = {"velocity_rms_uncertain": "V RMS", "altitude_rms_uncertain": "h RMS", "throttle_tv_uncertain": "TV Phi",
+         "elevator_tv_uncertain": "TV delta_e", "eta1_std_uncertain": "std eta1", "eta2_std_uncertain": "std eta2"}
+#: the row column that splits the draws a reference can fly from the others (hfv_campaign.engine)
+SPLIT = "flyable"
 TITLES = {"C1": "smaller tracking errors under uncertainty", "C2": "one learned scalar is cheaper",
           "C3": "larger stable region", "C4": "smooth inputs", "C5": "smoother flexible states"}
 
@@ -264,3 +271,87 @@ def table(results: list, command: str, laws: tuple = LAWS) -> str:
         lines.append(f"| {c['claim']} {c['title']} | {text} | **{c['verdict']}**: {c['why']} |")
     lines.append(f"\n`{command}`")
     return "\n".join(lines)
+
+
+def comparison_table(by_group: dict, law: str, base: str, labels: dict) -> list:
+    """Markdown lines: one ``compare`` of ``law`` against ``base``, a row per measure (``labels``:
+    column -> what it is) and one for the bounded fractions, a column per group of draws."""
+    lines = ["| measure | " + " | ".join(f"{g} draws" for g in by_group) + " |", "|---" * (1 + len(by_group)) + "|"]
+    for m, what in labels.items():
+        lines.append(f"| {what} | " + " | ".join(
+            f"**{c['measures'][m]['outcome']}**: {measure_text(c['measures'][m], (law, base))}" if m in c["measures"]
+            else "-" for c in by_group.values()) + " |")
+    lines.append("| bounded | " + " | ".join(bounded_text(c["bounded"], (law, base)) for c in by_group.values()) + " |")
+    return lines
+
+
+def laws_of(rows: list) -> list:
+    """The laws that fly both channels of some row, in the rows' order (the spec's)."""
+    return list(dict.fromkeys(r["velocity_law"] for r in rows if r["velocity_law"] == r["altitude_law"]))
+
+
+def oracle_of(law: str, laws: list) -> str | None:
+    """The name of ``law``'s oracle version (hfv_control.laws.oracle) if ``laws`` has it."""
+    from hfv_control.laws.oracle import SUFFIX
+
+    return law + SUFFIX if not law.endswith(SUFFIX) and law + SUFFIX in laws else None
+
+
+def bound_rows(rows: list) -> list:
+    """The oracle bound as a law of its own: one row per draw (sample, plant) from the bound's
+    columns that every row carries (hfv_campaign.engine.BOUND_COLUMNS: bounded = flyable, its
+    RMS errors under their plain names), so that ``compare`` pairs any law with it."""
+    from .engine import BOUND_COLUMNS, BOUND_LAW
+
+    out = {}
+    for r in rows:
+        if SPLIT in r and (r["sample"], r["plant"]) not in out:
+            out[r["sample"], r["plant"]] = {
+                "sample": r["sample"], "plant": r["plant"], "velocity_law": BOUND_LAW, "altitude_law": BOUND_LAW,
+                "bounded": bool(r[SPLIT]), SPLIT: r[SPLIT],
+                **{c[len("bound_"):]: r[c] for c in BOUND_COLUMNS if c.startswith("bound_") and c in r}}
+    return list(out.values())
+
+
+def family_report(rows: list, plant: str = "flexible", pair: tuple = LAWS) -> dict:
+    """One family's campaign (every law on the same draws) against what its draws allow, on all
+    draws and on the flyable ones (``SPLIT``): the draws, how many are flyable and how many
+    the authority screen calls within authority; each law's bounded count; each law against
+    its oracle version (every measure) and against the bound (the measures the bound's
+    columns have); the claims C1, C4, C5 for ``pair`` (when the rows fly both). JSON-ready."""
+    from .engine import BOUND_COLUMNS, BOUND_LAW
+
+    mine = [r for r in rows if r["plant"] == plant]
+    every = laws_of(mine)
+    ref = bound_rows(mine)
+    plain = groups(mine, SPLIT)
+    report = {"family": ", ".join(sorted({str(r.get("family")) for r in mine})), "plant": plant, "laws": every,
+              "bound_law": BOUND_LAW,
+              "draws": {g: len(_one_per_draw(grp)) for g, grp in plain.items()},
+              "within_authority": {g: sum(map(_within, _one_per_draw(grp))) for g, grp in plain.items()},
+              "bounded": {g: {law: _count(grp, law, plant) for law in every + ([BOUND_LAW] if ref else [])}
+                          for g, grp in groups(mine + ref, SPLIT).items()}}
+    report["oracle"] = {law: {"oracle": oracle_of(law, every),
+                              "compare": compare(mine, law, oracle_of(law, every), list(MEASURES), plant, SPLIT)}
+                        for law in every if oracle_of(law, every)}
+    reach = [m for m in MEASURES if "bound_" + m in BOUND_COLUMNS]
+    report["bound"] = {law: compare(mine + ref, law, BOUND_LAW, reach, plant, SPLIT) for law in every} if ref else {}
+    report["pair"] = list(pair)
+    report["claims"] = {g: [paired_claim(grp, c, plant, pair) for c in ("C1", "C4", "C5")]
+                        for g, grp in plain.items()} if all(p in every for p in pair) else {}
+    return report
+
+
+def _one_per_draw(rows: list) -> list:
+    return list({(r["sample"], r["plant"]): r for r in rows}.values())
+
+
+def _within(row: dict) -> bool:
+    """The authority screen finds a trim inside the limits at every instant (no first instant beyond)."""
+    t = row.get("screen_beyond_t")
+    return t is not None and math.isnan(t)
+
+
+def _count(rows: list, law: str, plant: str) -> dict:
+    mine = law_rows(rows, law, plant)
+    return {"bounded": sum(bool(r["bounded"]) for r in mine.values()), "runs": len(mine)}

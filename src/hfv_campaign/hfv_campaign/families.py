@@ -17,6 +17,8 @@ from pathlib import Path
 from .engine import reference_columns
 from .spec import Spec, SpecError, expand, parse_spec
 
+#: the family studies of the verdict (hfv_campaign.verdict) and of the scorecard's ``families`` suite
+FAMILY_STUDIES = ("heldout", "heldout_20", "heldout_eq60", "heldout_40_flyable")
 #: candidate samples flown with the bound at once
 BLOCK = 64
 #: candidates tried per sample asked for, at most, before giving up

@@ -2,9 +2,12 @@
 law paired against each baseline with the claims table's statistics (hfv_campaign.claims).
 
 ``python scripts/scorecard.py --law mylaw [--against hb,tbc] [--suite heldout|families|quick]
---out DIR``. A suite is a campaign study (SUITES: adding one is one line) whose law pairs are
-replaced by the laws scored, each flying both channels; it runs on the campaign engine
-(hfv_campaign.runner, Dask, resumable, with progress) into DIR/<suite>/. Then per suite:
+--out DIR``. A suite is a list of campaign studies (SUITES: adding one is one line; ``families``
+is the verdict's family studies, hfv_campaign.families.FAMILY_STUDIES), each with its law pairs
+replaced by the laws scored, each flying both channels (a ``keep: flyable`` study's draws
+chosen once, hfv_campaign.families.resolve); each runs on the campaign engine
+(hfv_campaign.runner, Dask, resumable, with progress) into DIR/<suite>/ (one study) or
+DIR/<suite>/<study>/. Then per suite and study:
 
 * per law: the bounded fraction (with a split by ``flyable`` when the rows have that column),
   the medians over its bounded runs of the tracking errors, input smoothness and flexible-mode
@@ -13,7 +16,7 @@ replaced by the laws scored, each flying both channels; it runs on the campaign 
   scenario (a batch has no per-run step cost: hfv_campaign.engine);
 * per law and baseline: ``claims.compare`` (paired differences, Wilcoxon, sign test on the
   bounded fractions), per group of draws (all, and flyable when the column exists);
-* a box plot per measure (scorecard_<suite>.png).
+* a box plot per measure (scorecard_<suite>.png, or scorecard_<suite>_<study>.png).
 
 Written to ``--report`` (default DIR): scorecard.md (the report), scorecard.json (every
 number, to compare many laws) and the figures; the campaigns' tables stay in DIR, so a report
@@ -31,36 +34,25 @@ from pathlib import Path
 
 import numpy as np
 
-from .claims import ALPHA, compare, groups, law_rows, measure_text
+from .claims import ALPHA, MEASURES, SPLIT, compare, comparison_table, groups, law_rows
+from .families import FAMILY_STUDIES
 
-#: the measures of the report: row column -> what it is
-MEASURES = {
-    "velocity_rms_uncertain": "RMS V error under uncertainty, ft/s",
-    "altitude_rms_uncertain": "RMS h error under uncertainty, ft",
-    "throttle_tv_uncertain": "total variation of Phi under uncertainty",
-    "elevator_tv_uncertain": "total variation of delta_e under uncertainty, rad",
-    "eta1_std_uncertain": "std of eta1 under uncertainty",
-    "eta2_std_uncertain": "std of eta2 under uncertainty",
-}
-#: the row column split on when present (the draws a reference law can fly at all)
-SPLIT = "flyable"
 DEFAULT_AGAINST = ("hb", "tbc")
 
 
 @dataclass(frozen=True)
 class Suite:
-    """A study (a name of hfv_campaign/studies or a YAML file; None: not there yet) and how
-    long the control-step timing flies the paper scenario."""
+    """Studies (names of hfv_campaign/studies or YAML files), reported one by one, and how long
+    the control-step timing flies the paper scenario."""
 
-    study: str | None
+    studies: tuple
     timing_s: float
-    note: str = ""
 
 
 SUITES = {
-    "heldout": Suite("heldout", 20.0),
-    "families": Suite(None, 20.0, "the family studies have not landed yet: fill in its study here"),
-    "quick": Suite("scorecard_quick", 2.0),
+    "heldout": Suite(("heldout",), 20.0),
+    "families": Suite(FAMILY_STUDIES, 20.0),
+    "quick": Suite(("scorecard_quick",), 2.0),
 }
 
 
@@ -68,19 +60,20 @@ class ScorecardError(ValueError):
     """A bad law, suite or argument: one line."""
 
 
-def suite_spec(suite: str, laws: list):
-    """The suite's study with its law pairs replaced by ``laws`` (each on both channels)."""
+def suite_specs(suite: str, laws: list) -> dict:
+    """study -> the suite's study with its law pairs replaced by ``laws`` (each on both channels)."""
     from .spec import load_spec, parse_spec
 
     s = SUITES.get(suite)
     if s is None:
         raise ScorecardError(f"unknown suite '{suite}'; allowed: {', '.join(SUITES)}")
-    if s.study is None:
-        raise ScorecardError(f"suite '{suite}' has no study yet ({s.note})")
-    base = load_spec(s.study)
-    raw = dict(base.raw, name=f"scorecard_{suite}", figures="none",
-               laws=[{"velocity": law, "altitude": law} for law in laws])
-    return parse_spec(raw, f"scorecard suite {suite} ({s.study})")
+    out = {}
+    for study in s.studies:
+        base = load_spec(study)
+        raw = dict(base.raw, name=f"scorecard_{suite}" + (f"_{base.name}" if len(s.studies) > 1 else ""),
+                   figures="none", laws=[{"velocity": law, "altitude": law} for law in laws])
+        out[base.name] = parse_spec(raw, f"scorecard suite {suite} ({study})")
+    return out
 
 
 def check_laws(laws: list) -> None:
@@ -148,25 +141,37 @@ def figure(rows: list, laws: list, path: Path, title: str) -> Path:
     return path
 
 
-def score_suite(suite: str, laws: list, against: list, out: Path, report_dir: Path, workers: int | None,
+def score_study(spec, where: Path, laws: list, against: list, steps: dict, figure_path: Path, workers: int | None,
                 progress: bool) -> dict:
-    """Fly one suite for the laws and the baselines; its part of the JSON summary."""
+    """Fly one study of a suite for the laws and the baselines; its part of the JSON summary."""
+    from .families import resolve
     from .runner import run_campaign
 
     every = list(dict.fromkeys(laws + against))
-    spec = suite_spec(suite, every)
-    where = out / suite
-    timing = SUITES[suite].timing_s
-    steps = {law: step_times(law, timing) for law in every}   # before the workers start: less load
+    spec = resolve(spec, where)
     t0 = time.perf_counter()
     rows = run_campaign(spec, where, workers=workers, progress=progress).to_pylist()
     flown = time.perf_counter() - t0
-    return {"study": SUITES[suite].study, "description": spec.description, "runs": len(rows),
-            "samples": spec.samples, "campaign_s": flown, "timing_s": timing, "dir": str(where),
-            "laws": {law: {**law_summary(rows, law), "step": steps[law]} for law in every},
+    return {"description": spec.description, "runs": len(rows), "samples": spec.samples, "campaign_s": flown,
+            "dir": str(where), "laws": {law: {**law_summary(rows, law), "step": steps[law]} for law in every},
             "paired": {law: {base: compare(rows, law, base, list(MEASURES), split=SPLIT) for base in against
                              if base != law} for law in laws},
-            "figure": figure(rows, every, report_dir / f"scorecard_{suite}.png", f"scorecard, suite {suite}").name}
+            "figure": figure(rows, every, figure_path, f"scorecard, {spec.name}").name}
+
+
+def score_suite(suite: str, laws: list, against: list, out: Path, report_dir: Path, workers: int | None,
+                progress: bool) -> dict:
+    """Fly every study of one suite; its part of the JSON summary: the timing, then per study."""
+    every = list(dict.fromkeys(laws + against))
+    specs = suite_specs(suite, every)
+    timing = SUITES[suite].timing_s
+    steps = {law: step_times(law, timing) for law in every}   # before the workers start: less load
+    one = len(specs) == 1
+    return {"timing_s": timing, "studies": {
+        study: score_study(spec, out / suite if one else out / suite / study, laws, against, steps,
+                           report_dir / (f"scorecard_{suite}.png" if one else f"scorecard_{suite}_{study}.png"),
+                           workers, progress)
+        for study, spec in specs.items()}}
 
 
 def _f(v: float) -> str:
@@ -177,45 +182,37 @@ def report(summary: dict, command: str) -> str:
     """The Markdown report of a scorecard's JSON summary."""
     lines = [f"# Scorecard: {', '.join(summary['laws'])} against {', '.join(summary['against'])}", "",
              f"`{command}` (load average {summary['load']}; compute times are wall time on this machine)", ""]
-    for suite, s in summary["suites"].items():
-        law0 = next(iter(s["laws"].values()))
-        split = [g for g in law0["bounded"] if g != "all"]
-        lines += [f"## Suite `{suite}`: {s['description']}", "",
-                  f"{s['samples']} draws, every law on each ({s['runs']} runs, {s['campaign_s']:.0f} s); "
-                  f"results in `{s['dir']}`. Medians over each law's bounded runs; control step timed over "
-                  f"{s['timing_s']:g} s of the paper scenario.", "",
-                  "| law | bounded | " + "".join(f"bounded, {g} draws | " for g in split)
-                  + " | ".join(MEASURES) + " | step µs, velocity (median / p99) | step µs, altitude (median / p99) |",
-                  "|---" * (3 + len(split) + len(MEASURES)) + "|---|"]
-        for law, d in s["laws"].items():
-            st = d["step"]
-            lines.append(f"| {law} | {d['bounded']['all']:.0%} of {d['runs']['all']} | "
-                         + "".join(f"{d['bounded'][g]:.0%} of {d['runs'][g]} | " for g in split)
-                         + " | ".join(_f(d["median"][m]) for m in MEASURES)
-                         + f" | {st['velocity']['median_us']:.1f} / {st['velocity']['p99_us']:.1f}"
-                         + f" | {st['altitude']['median_us']:.1f} / {st['altitude']['p99_us']:.1f} |")
-        lines += ["", "Measures: " + "; ".join(f"`{m}` {w}" for m, w in MEASURES.items()) + ".", ""]
-        for law, bases in s["paired"].items():
-            for base, by_group in bases.items():
-                lines += [f"### {law} against {base}", "",
-                          f"Paired on the same draws; a measure is smaller or larger at p < {ALPHA} (Wilcoxon "
-                          "signed-rank on the draws both keep bounded), the bounded fractions by the exact sign test.",
-                          "", "| measure | " + " | ".join(f"{g} draws" for g in by_group) + " |",
-                          "|---" * (1 + len(by_group)) + "|"]
-                for m in MEASURES:
-                    lines.append(f"| {MEASURES[m]} | " + " | ".join(
-                        f"**{c['measures'][m]['outcome']}**: {measure_text(c['measures'][m], (law, base))}"
-                        for c in by_group.values()) + " |")
-                lines.append("| bounded | " + " | ".join(
-                    _bounded(c["bounded"], law, base) for c in by_group.values()) + " |")
-                lines.append("")
-        lines += [f"![suite {suite}]({s['figure']})", ""]
+    for suite, su in summary["suites"].items():
+        for study, s in su["studies"].items():
+            lines += _study_report(suite if len(su["studies"]) == 1 else f"{suite}`, study `{study}", s, su["timing_s"])
     return "\n".join(lines)
 
 
-def _bounded(b: dict, law: str, base: str) -> str:
-    return (f"{law} {b['bounded'][law]:.0%}, {base} {b['bounded'][base]:.0%} of {b['samples']} (only {law} "
-            f"{b[f'only_{law}_bounded']}, only {base} {b[f'only_{base}_bounded']}, sign test p = {b['p_sign']:.2g})")
+def _study_report(title: str, s: dict, timing: float) -> list:
+    law0 = next(iter(s["laws"].values()))
+    split = [g for g in law0["bounded"] if g != "all"]
+    lines = [f"## Suite `{title}`: {s['description']}", "",
+             f"{s['samples']} draws, every law on each ({s['runs']} runs, {s['campaign_s']:.0f} s); "
+             f"results in `{s['dir']}`. Medians over each law's bounded runs; control step timed over "
+             f"{timing:g} s of the paper scenario.", "",
+             "| law | bounded | " + "".join(f"bounded, {g} draws | " for g in split)
+             + " | ".join(MEASURES) + " | step µs, velocity (median / p99) | step µs, altitude (median / p99) |",
+             "|---" * (3 + len(split) + len(MEASURES)) + "|---|"]
+    for law, d in s["laws"].items():
+        st = d["step"]
+        lines.append(f"| {law} | {d['bounded']['all']:.0%} of {d['runs']['all']} | "
+                     + "".join(f"{d['bounded'][g]:.0%} of {d['runs'][g]} | " for g in split)
+                     + " | ".join(_f(d["median"][m]) for m in MEASURES)
+                     + f" | {st['velocity']['median_us']:.1f} / {st['velocity']['p99_us']:.1f}"
+                     + f" | {st['altitude']['median_us']:.1f} / {st['altitude']['p99_us']:.1f} |")
+    lines += ["", "Measures: " + "; ".join(f"`{m}` {w}" for m, w in MEASURES.items()) + ".", ""]
+    for law, bases in s["paired"].items():
+        for base, by_group in bases.items():
+            lines += [f"### {law} against {base}", "",
+                      f"Paired on the same draws; a measure is smaller or larger at p < {ALPHA} (Wilcoxon "
+                      "signed-rank on the draws both keep bounded), the bounded fractions by the exact sign test.", ""]
+            lines += comparison_table(by_group, law, base, MEASURES) + [""]
+    return lines + [f"![suite {title.replace('`', '')}]({s['figure']})", ""]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -243,7 +240,7 @@ def main(argv=None) -> int:
     try:
         check_laws(laws + against)
         for suite in suites:
-            suite_spec(suite, list(dict.fromkeys(laws + against)))   # every suite checked before any flies
+            suite_specs(suite, list(dict.fromkeys(laws + against)))   # every suite checked before any flies
         report_dir = args.report or args.out
         for d in (args.out, report_dir):
             d.mkdir(parents=True, exist_ok=True)

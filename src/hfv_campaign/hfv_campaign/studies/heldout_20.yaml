@@ -11,6 +11,9 @@ uncertainty_mode: independent
 laws:
   - {velocity: hb, altitude: hb}
   - {velocity: tbc, altitude: tbc}
+  # their oracle versions (laws/oracle.py): the same laws and gains on the plant's true model
+  - {velocity: hb_oracle, altitude: hb_oracle}
+  - {velocity: tbc_oracle, altitude: tbc_oracle}
 plants: [flexible]
 vary:
   uncertainty.amplitude: {uniform: [0.0, 0.2]}
