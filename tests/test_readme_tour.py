@@ -69,6 +69,7 @@ TOUR = {
     "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph":
         (RUN, "python scripts/run_graph.py --altitude-law pid --bag runs/pid-graph --duration 2", None,
          _example_installed),
+    "python scripts/verdict.py": (SEE, "tests/test_verdict.py::test_the_verdict_command_flies_the_families_and_writes_the_docs"),
     "python scripts/scorecard.py --law pid --suite quick --out runs/scorecard":
         (RUN, "python scripts/scorecard.py --law pid --suite quick --out runs/scorecard --workers 1 --no-progress",
          None, _example_installed),

@@ -128,7 +128,7 @@ def _assert_rendered(root: Path) -> None:
     heldout = json.loads((root / "docs" / "claims.json").read_text())
     reports = fam["families"]
     assert (root / "docs" / "claims_table.md").read_text() == family_tables.full_page(reports, heldout, fam["command"])
-    generated = family_tables.blocks(reports, heldout)
+    generated = family_tables.blocks(reports, heldout, fam["command"])
     filled = 0
     for page in ("README.md", "docs/verdict.md", "docs/questions.md"):
         if (root / page).is_file():

@@ -206,10 +206,11 @@ def full_page(reports: dict, heldout_claims: list, command: str) -> str:
     return "\n".join(lines)
 
 
-def blocks(reports: dict, heldout_claims: list) -> dict:
+def blocks(reports: dict, heldout_claims: list, command: str) -> dict:
     """name -> Markdown of every block a page may mark."""
     return {"allows": allows_table(reports), "laws": laws_table(reports), "claims": claims_table(reports),
-            "readme": readme_table(reports, heldout_claims), "findings": findings(reports)}
+            "readme": readme_table(reports, heldout_claims), "findings": findings(reports),
+            "heldout": table(heldout_claims, command) if heldout_claims else "(no `heldout` study flown)"}
 
 
 def rewrite(path: Path, generated: dict) -> bool:

@@ -91,7 +91,7 @@ def write_docs(root: Path, family_rows: dict, stability: dict, claim2: dict | No
     written += family_figures(reports, figs)
     (docs / "claims_table.md").write_text(family_tables.full_page(reports, heldout, command))
     written.append(docs / "claims_table.md")
-    generated = family_tables.blocks(reports, heldout)
+    generated = family_tables.blocks(reports, heldout, command)
     for page in PAGES:
         if (root / page).is_file() and family_tables.rewrite(root / page, generated):
             written.append(root / page)
