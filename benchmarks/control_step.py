@@ -158,6 +158,8 @@ def run(quick: bool = False) -> dict:
     out = {"steps": {}, "claim2": {}, "fwnn": {}, "message": _message_path(pairs, dt, repeats), "closed_loop_s": {}}
     for ch in ("velocity", "altitude"):
         for name in available_laws(ch):
+            if law_class(ch, name).needs_truth({}):   # an oracle steps on the plant's truth, which a replay has not
+                continue
             out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits), pairs, repeats)
             if "derivatives" in make_law(ch, name, dt).gains:
                 out["steps"][f"{ch}/{name} (model)"] = _time_law(

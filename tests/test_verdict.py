@@ -66,7 +66,7 @@ def test_the_tables_name_every_law_the_rows_fly():
     assert [line.split(" | ")[1] for line in laws.splitlines()[2:]] == ["`hb`", "`tbc`", "`hb_oracle`", "`mine`"]
     assert "| `hb` | 50 % (4/8) | 50 % (5/10) | 100 % (8/8); 4 / 0 (p 0.1) | V RMS +2 (p 0.1), h RMS +2 (p 0.1); 4 pairs" \
         in laws
-    assert family_tables.allows_table(reports).splitlines()[2] == "| fam (`st`) | 10 | 80 % (8/10) | 60 % (6/10) | 2 |"
+    assert family_tables.allows_table(reports).splitlines()[2] == "| fam (`st`) | 10 | 80 % (8/10) | 60 % (6/10) | 2 | - |"
     readme = family_tables.readme_table(reports, [])
     assert "`hb` (its oracle) | `tbc` (its oracle) | `mine` (its oracle)" in readme and "| 50 % (100 %) | 88 % | 88 % |" \
         in readme
@@ -111,6 +111,7 @@ def test_the_verdict_command_flies_the_families_and_writes_the_docs(tmp_path, mo
     assert verdict.main(argv, root=root) == 0
     fam = json.loads((root / "docs" / "claims_families.json").read_text())
     assert list(fam["families"]) == ["heldout", "second"] and fam["command"].startswith("python scripts/verdict.py")
+    assert fam["families"]["second"]["flown"].endswith(" UTC")
     assert [c["claim"] for c in json.loads((root / "docs" / "claims.json").read_text())] == ["C1", "C4", "C5"]
     for f in ("claims_paired", "heldout_ecdf", "families_flyable", "families_bounded", "families_gaps"):
         assert (root / "docs" / "figures" / f"{f}.png").stat().st_size > 0, f
@@ -141,3 +142,26 @@ def _assert_rendered(root: Path) -> None:
 
 def test_the_committed_verdict_pages_are_what_the_committed_json_renders():
     _assert_rendered(ROOT)
+
+
+def test_claims_py_given_several_campaigns_prints_the_tables_per_family(tmp_path, capsys):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from hfv_campaign.claims_cli import main
+
+    dirs = []
+    for name, family in (("one", "fam1"), ("two", "fam2")):
+        (tmp_path / name).mkdir()
+        pq.write_table(pa.Table.from_pylist([dict(r, family=family) for r in _rows()]),
+                       tmp_path / name / "results.parquet")
+        dirs.append(str(tmp_path / name))
+    (tmp_path / "fig").mkdir()
+    assert main(dirs + ["--json", str(tmp_path / "f.json"), "--figures", str(tmp_path / "fig")]) == 0
+    out = capsys.readouterr().out
+    assert out.count("| fam1 (`one`) |") == 1 + 3 + 3 and "| fam2 (`two`) | `hb_oracle` |" in out
+    assert "## What each family's draws allow" in out and "## The claims per family (hb against tbc" in out
+    assert list(json.loads((tmp_path / "f.json").read_text())) == ["one", "two"]
+    assert sorted(p.name for p in (tmp_path / "fig").iterdir()) == \
+        ["families_bounded.png", "families_flyable.png", "families_gaps.png"]
+    assert main(dirs + ["--pair", "hb"]) == 2 and "--pair: two laws" in capsys.readouterr().err

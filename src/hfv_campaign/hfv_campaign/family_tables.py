@@ -63,13 +63,13 @@ def heading(study: str, report: dict) -> str:
 def allows_table(reports: dict) -> str:
     """Per family: its draws, the flyable ones, the screen's reading."""
     lines = ["| family (study) | draws | flyable (the bound keeps them bounded) | within authority (the screen) "
-             "| flyable beyond authority |", "|---|---|---|---|---|"]
+             "| flyable beyond authority | flown |", "|---|---|---|---|---|---|"]
     for study, r in reports.items():
         n, f = r["draws"]["all"], r["draws"].get(SPLIT)
         within = r["within_authority"]
         beyond = f - within.get(SPLIT, 0) if f is not None else None
         lines.append(f"| {heading(study, r)} | {n} | {_pct(f, n) if f is not None else '-'} | {_pct(within['all'], n)} "
-                     f"| {beyond if beyond is not None else '-'} |")
+                     f"| {beyond if beyond is not None else '-'} | {r.get('flown', '-')} |")
     return "\n".join(lines)
 
 

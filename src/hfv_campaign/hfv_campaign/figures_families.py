@@ -21,8 +21,8 @@ import numpy as np  # noqa: E402
 from .claims import METRICS, SHORT, SPLIT  # noqa: E402
 
 
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
+def _save(fig, path: Path, rect=None) -> Path:
+    fig.tight_layout(**({"rect": rect} if rect else {}))
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
@@ -107,8 +107,9 @@ def gaps(reports: dict, out: Path) -> Path:
         _bars(axes[1 + i], names, {k: [v[s][1][i] if s in v else math.nan for s in reports] for k, v in series.items()},
               f"paired median {SHORT[m]} difference")
         axes[1 + i].set_title(f"{SHORT[m]}: law minus oracle / bound, draws both keep bounded", fontsize=10)
-    axes[0].legend(fontsize=7, loc="upper left")
-    return _save(fig, out / "families_gaps.png")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=8)
+    return _save(fig, out / "families_gaps.png", rect=(0, 0.08, 1, 1))
 
 
 def family_figures(reports: dict, out: Path) -> list:

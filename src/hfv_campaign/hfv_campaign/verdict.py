@@ -24,6 +24,7 @@ import json
 import shutil
 import sys
 import time
+from datetime import datetime, timezone
 from pathlib import Path
 
 from . import families
@@ -65,8 +66,13 @@ def read_back(study: str, out: Path, *_) -> tuple | None:
     return name, read_rows(out / name)
 
 
-def write_docs(root: Path, family_rows: dict, stability: dict, claim2: dict | None, heldout_dir: Path | None,
-               command: str) -> list:
+def flown(folder: Path) -> str:
+    """When a campaign's table was written (UTC, to the minute)."""
+    t = (Path(folder) / "results.parquet").stat().st_mtime
+    return datetime.fromtimestamp(t, timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+
+
+def write_docs(root: Path, family_rows: dict, stability: dict, claim2: dict | None, out: Path, command: str) -> list:
     """Every file of step 3 from the flown rows; the paths written."""
     from . import family_tables
     from .claims import claims, family_report
@@ -76,8 +82,11 @@ def write_docs(root: Path, family_rows: dict, stability: dict, claim2: dict | No
     docs, figs = root / "docs", root / "docs" / "figures"
     figs.mkdir(parents=True, exist_ok=True)
     # through JSON, so that the pages are what the committed JSON renders (tests/test_verdict.py)
-    reports = json.loads(json.dumps({s: family_report(rows) for s, rows in family_rows.items()}))
-    heldout_dir = heldout_dir if HELDOUT in family_rows else None
+    reports = {s: family_report(rows) for s, rows in family_rows.items()}
+    for s, r in reports.items():   # when its campaign finished: which families a page's numbers are from
+        r["flown"] = flown(out / s)
+    reports = json.loads(json.dumps(reports))
+    heldout_dir = out / HELDOUT
     heldout = json.loads(json.dumps(claims(family_rows[HELDOUT], stability or None, claim2))) \
         if HELDOUT in family_rows else []
     written = [docs / "claims_families.json"]
@@ -86,7 +95,7 @@ def write_docs(root: Path, family_rows: dict, stability: dict, claim2: dict | No
         (docs / "claims.json").write_text(json.dumps(heldout, indent=1))
         written.append(docs / "claims.json")
         written.append(claims_differences(family_rows[HELDOUT], figs, f"{HELDOUT}: paired differences, HB − TBC"))
-        if heldout_dir is not None and (heldout_dir / "robustness_ecdf.png").is_file():
+        if (heldout_dir / "robustness_ecdf.png").is_file():
             written.append(Path(shutil.copyfile(heldout_dir / "robustness_ecdf.png", figs / "heldout_ecdf.png")))
     written += family_figures(reports, figs)
     (docs / "claims_table.md").write_text(family_tables.full_page(reports, heldout, command))
@@ -138,7 +147,7 @@ def main(argv=None, root: Path | None = None, claim2=None) -> int:
         if not family_rows:
             raise ValueError(f"no family study's results in {args.out}")
         timed = claim2() if claim2 is not None and not args.no_claim2 else None
-        written = write_docs(root, family_rows, stability, timed, args.out / HELDOUT, command.strip())
+        written = write_docs(root, family_rows, stability, timed, args.out, command.strip())
     except (Interrupted, KeyboardInterrupt) as exc:
         print(f"verdict.py: interrupted ({exc or 'SIGINT'}): finished runs are in {args.out}; run the same "
               "command again to resume", file=sys.stderr)
