@@ -114,7 +114,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs", type=int, metavar="N", help="N draws per study (N points per grid axis): a trial run")
     p.add_argument("--workers", type=int, metavar="N", help="local Dask workers (default: every core)")
     p.add_argument("--study", action="append", choices=families.FAMILY_STUDIES, metavar="STUDY",
-                   help=f"only these family studies (repeatable; default all: {', '.join(families.FAMILY_STUDIES)})")
+                   help=f"only these family studies, flown in this order (repeatable; default all: "
+                        f"{', '.join(families.FAMILY_STUDIES)})")
     p.add_argument("--no-stability", action="store_true", help="no stability grids (no claim C3)")
     p.add_argument("--no-claim2", action="store_true", help="do not time the control steps (no claim C2)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
@@ -146,6 +147,9 @@ def main(argv=None, root: Path | None = None, claim2=None) -> int:
             r for r in (get(s, args.out, args.runs, args.workers, progress) for s in STABILITY_STUDIES) if r)
         if not family_rows:
             raise ValueError(f"no family study's results in {args.out}")
+        # flown in the order asked (the one that matters most first), reported in the studies' order
+        order = {s: i for i, s in enumerate(families.FAMILY_STUDIES)}
+        family_rows = dict(sorted(family_rows.items(), key=lambda kv: order.get(kv[0], len(order))))
         timed = claim2() if claim2 is not None and not args.no_claim2 else None
         written = write_docs(root, family_rows, stability, timed, args.out, command.strip())
     except (Interrupted, KeyboardInterrupt) as exc:
