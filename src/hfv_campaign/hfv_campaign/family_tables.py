@@ -148,10 +148,28 @@ def readme_table(reports: dict, heldout_claims: list) -> str:
         f, n = r["draws"].get(SPLIT), r["draws"]["all"]
         lines.append(f"| {heading(study, r)} | {_pct(f, n) if f is not None else '-'} | " + " | ".join(cells)
                      + " | " + " | ".join(claims) + " |")
+    lines += ["", "Where both keep the vehicle bounded (flyable draws), each law's RMS errors under uncertainty "
+              "minus its oracle's / minus the bound's (paired medians, V in ft/s, h in ft):", "",
+              "| family | " + " | ".join(f"`{law}`" for law in laws) + " |", "|---" * (1 + len(laws)) + "|"]
+    for study, r in reports.items():
+        lines.append(f"| {heading(study, r)} | " + " | ".join(_gaps(r, law) for law in laws) + " |")
     rest = [c for c in heldout_claims if c["claim"] in ("C2", "C3")]
     if rest:
         lines += [""] + [f"{c['claim']} ({c['title']}): **{c['verdict']}**." for c in rest]
     return "\n".join(lines)
+
+
+def _gaps(r: dict, law: str) -> str:
+    """A law's paired median tracking gaps to its oracle and to the bound, one cell."""
+    if law not in r["laws"]:
+        return "-"
+    g, o, b = _g(r), r["oracle"].get(law), r["bound"].get(law)
+    cells = []
+    for m in TRACKING:
+        vo = _num(o["compare"][g]["measures"][m]["diff"]["median"]) if o else "-"
+        vb = _num(b[g]["measures"][m]["diff"]["median"]) if b and m in b[g]["measures"] else "-"
+        cells.append(f"{SHORT[m].split()[0]} {vo} / {vb}")
+    return ", ".join(cells)
 
 
 def findings(reports: dict) -> str:
