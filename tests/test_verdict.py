@@ -59,17 +59,17 @@ def test_a_family_report_with_known_answers():
 
 def test_the_tables_name_every_law_the_rows_fly():
     rows = _rows()
-    rows += [dict(r, velocity_law="mine", altitude_law="mine", run_id=100 + i)
+    rows += [dict(r, velocity_law="hb", altitude_law="mine", run_id=100 + i)    # a pair: HB's velocity law
              for i, r in enumerate(rows) if r["velocity_law"] == "tbc"]
     reports = json.loads(json.dumps({"st": family_report(rows)}))
     laws = family_tables.laws_table(reports)
-    assert [line.split(" | ")[1] for line in laws.splitlines()[2:]] == ["`hb`", "`tbc`", "`hb_oracle`", "`mine`"]
+    assert [line.split(" | ")[1] for line in laws.splitlines()[2:]] == ["`hb`", "`tbc`", "`hb_oracle`", "`hb/mine`"]
     assert "| `hb` | 50 % (4/8) | 50 % (5/10) | 100 % (8/8); 4 / 0 (p 0.1) | V RMS +2 (p 0.1), h RMS +2 (p 0.1); 4 pairs" \
         in laws
     assert family_tables.allows_table(reports).splitlines()[2] == "| fam (`st`) | 10 | 80 % (8/10) | 60 % (6/10) | 2 | - |"
     readme = family_tables.readme_table(reports, [])
-    assert "`hb` (its oracle) | `tbc` (its oracle) | `mine` (its oracle)" in readme and "| 50 % (100 %) | 88 % | 88 % |" \
-        in readme
+    assert "| family | flyable | `hb` | `tbc` | `hb/mine` | C1 | C4 | C5 |" in readme
+    assert "| 50 % (oracle 100 %) | 88 % | 88 % |" in readme and "| V +2 / +4, h +2 / +2 | V - / +2, h - / +0 |" in readme
     claims = family_tables.claims_table(reports)
     assert claims.count("| C1 smaller tracking errors") == 1 and "only tbc 3" in claims
 

@@ -67,11 +67,18 @@ def read_rows(results_dir) -> list:
     return pq.read_table(path).to_pylist()
 
 
+def pair_label(row: dict) -> str:
+    """The name a row's law pair goes by: the law, when it flies both channels, else
+    "velocity/altitude" (e.g. ``hb/hb_robust``: HB's velocity law, hb_robust's altitude law)."""
+    v, h = row["velocity_law"], row["altitude_law"]
+    return v if v == h else f"{v}/{h}"
+
+
 def law_rows(rows: list, law: str, plant: str = "flexible") -> dict:
-    """sample -> the row of ``law`` (flying both channels) on ``plant``."""
+    """sample -> the row of ``law`` (a ``pair_label``: one law on both channels, or a pair) on ``plant``."""
     out = {}
     for r in rows:
-        if r["velocity_law"] == law and r["altitude_law"] == law and r["plant"] == plant:
+        if pair_label(r) == law and r["plant"] == plant:
             if r["sample"] in out:
                 raise ValueError(f"two {law} rows of sample {r['sample']} on the {plant} plant: "
                                  f"the claims need one pair of laws per sample")
@@ -286,8 +293,8 @@ def comparison_table(by_group: dict, law: str, base: str, labels: dict) -> list:
 
 
 def laws_of(rows: list) -> list:
-    """The laws that fly both channels of some row, in the rows' order (the spec's)."""
-    return list(dict.fromkeys(r["velocity_law"] for r in rows if r["velocity_law"] == r["altitude_law"]))
+    """The law pairs of the rows (``pair_label``), in the rows' order (the spec's)."""
+    return list(dict.fromkeys(map(pair_label, rows)))
 
 
 def oracle_of(law: str, laws: list) -> str | None:

@@ -130,7 +130,7 @@ def readme_table(reports: dict, heldout_claims: list) -> str:
     beside it), and the claims' verdicts there; C2 and C3 (not per family) below."""
     laws = [law for law in dict.fromkeys(x for r in reports.values() for x in r["laws"])
             if not any(law == o["oracle"] for r in reports.values() for o in r["oracle"].values())]
-    lines = ["| family | flyable | " + " | ".join(f"`{law}` (its oracle)" for law in laws)
+    lines = ["| family | flyable | " + " | ".join(f"`{law}`" for law in laws)
              + " | C1 | C4 | C5 |", "|---" * (5 + len(laws)) + "|"]
     for study, r in reports.items():
         g = _g(r)
@@ -143,7 +143,7 @@ def readme_table(reports: dict, heldout_claims: list) -> str:
             o = r["oracle"].get(law)
             oc = r["bounded"][g][o["oracle"]] if o else None
             cells.append(f"{100.0 * c['bounded'] / c['runs']:.0f} %"
-                         + (f" ({100.0 * oc['bounded'] / oc['runs']:.0f} %)" if oc else ""))
+                         + (f" (oracle {100.0 * oc['bounded'] / oc['runs']:.0f} %)" if oc else ""))
         claims = [_short_verdict(c) for c in r["claims"].get(g, [])] or ["-"] * 3
         f, n = r["draws"].get(SPLIT), r["draws"]["all"]
         lines.append(f"| {heading(study, r)} | {_pct(f, n) if f is not None else '-'} | " + " | ".join(cells)
