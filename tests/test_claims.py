@@ -93,7 +93,7 @@ def test_a_measure_without_a_draw_both_keep_bounded_says_so():
     rows = synthetic(4)
     for r in rows:
         r["bounded"] = r["velocity_law"] == "tbc"
-    measure = claims(rows)[0]["measures"]["RMS V error 50-100 s, ft/s"]
+    measure = claims(rows)[0]["measures"]["RMS V error under uncertainty, ft/s"]
     assert measure["pairs"] == 0 and measure["outcome"] == "not distinguishable"
     assert measure_text(measure) == "no draw that HB and TBC both keep bounded: nothing to pair"
 

@@ -99,7 +99,8 @@ def laws_table(reports: dict) -> str:
 def _claim_cell(c: dict, pair: list) -> str:
     a, b = pair
     parts = [f"{SHORT.get(m['metric'], m['metric'])} {_num(m['diff']['median'])} ({m['diff'][a + '_smaller']:.0%} "
-             f"{a} smaller, {_p(m['p_wilcoxon'])})" for m in c["measures"].values()]
+             f"{a} smaller, {_p(m['p_wilcoxon'])})" if m["pairs"] else f"{SHORT.get(m['metric'], m['metric'])} -"
+             for m in c["measures"].values()]
     pairs = {m["pairs"] for m in c["measures"].values()}
     text = f"**{c['verdict']}**: " + ", ".join(parts) + f"; {'/'.join(map(str, sorted(pairs)))} pairs"
     if "bounded" in c:
