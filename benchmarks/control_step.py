@@ -150,6 +150,15 @@ def _message_path(pairs, dt: float, repeats: int) -> dict:
     return out
 
 
+def _takes_model_rates(channel: str, name: str, dt: float) -> bool:
+    """Whether the law flies on the model's rates too (hb_robust refuses them: its k is for measured rates)."""
+    try:
+        make_law(channel, name, dt, derivatives="model")
+    except ValueError:
+        return False
+    return True
+
+
 def run(quick: bool = False) -> dict:
     """Timings in microseconds (the closed loops in seconds); ``quick``: fewer repeats, no 100 s runs."""
     sc, pairs = _samples(2.0 if quick else 10.0)
@@ -161,7 +170,7 @@ def run(quick: bool = False) -> dict:
             if law_class(ch, name).needs_truth({}):   # an oracle steps on the plant's truth, which a replay has not
                 continue
             out["steps"][f"{ch}/{name}"] = _time_law(lambda: make_law(ch, name, dt, limits=sc.limits), pairs, repeats)
-            if "derivatives" in make_law(ch, name, dt).gains:
+            if "derivatives" in make_law(ch, name, dt).gains and _takes_model_rates(ch, name, dt):
                 out["steps"][f"{ch}/{name} (model)"] = _time_law(
                     lambda: make_law(ch, name, dt, limits=sc.limits, derivatives="model"), pairs, repeats)
     for ch, cls in (("velocity", ConventionalVelocity), ("altitude", ConventionalAltitude)):
