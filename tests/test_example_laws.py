@@ -20,12 +20,15 @@ import json
 from hfv_sim.batch import RunSpec, run_batch
 from hfv_control.scenario import load_scenario
 from hfv_sim.scoring import score_result
+from hfv_sim.equality import differences
 from hfv_sim.simulator import simulate
 sc = load_scenario()
-s = score_result(simulate(sc, "pid", "pid"))
-row, = run_batch([RunSpec(sc, "pid", "pid", duration=5.0)])
-short = score_result(simulate(sc, "pid", "pid", duration=5.0))
-print(json.dumps({"full": s, "batch": row, "short": short}, default=str))
+res = simulate(sc, "pid", "pid")
+s = score_result(res)
+row, = run_batch([RunSpec(sc, "pid", "pid")])   # the compiled engine, the whole 100 s
+expected = {k: v for k, v in s.items() if k not in ("bag", "metadata", "label")}
+print(json.dumps({"full": s, "differ": differences({k: row[k] for k in expected}, expected, len(res.t))},
+                 default=str))
 """
 
 
@@ -53,10 +56,9 @@ def test_the_example_flies_the_paper_scenario_bounded_offline_and_batched(tmp_pa
     assert s["altitude"]["max_abs_error"]["whole"] < 40.0
     assert s["velocity"]["rms_error"]["uncertain"] < 2.0 and s["velocity"]["max_abs_error"]["whole"] < 5.0
     assert s["elevator"]["time_saturated"]["whole"] < 0.5 and s["throttle"]["time_saturated"]["whole"] == 0.0
-    # the batched engine runs the same law code on arrays: the same flight to rounding
-    b, short = out["batch"], out["short"]
-    for ch in ("velocity", "altitude"):
-        assert abs(b[ch]["rms_error"]["whole"] - short[ch]["rms_error"]["whole"]) <= 1e-9 * (1 + short[ch]["rms_error"]["whole"])
+    # the compiled engine records the same law code: the same flight under the equality rule
+    # (a Python branch on xp.any in the law's first-step takeover once made it re-match every step)
+    assert out["differ"] == []
 
 
 def test_the_example_flies_in_the_graph_with_law_and_a_swap_to_it(tmp_path):

@@ -209,7 +209,9 @@ def _minimum(xs):
 
 
 #: the namespace of a traced law or model (hfv_plant.backend's functions, recorded). ``any``
-#: answers True ("maybe"): the code it guards is a shortcut that gives the same result either way
+#: answers True ("maybe"): the code it guards must be a shortcut that gives the same result either
+#: way (hb._seeded); a takeover or any other state change under it is recorded into every step
+#: (a law's first step: xp.where on isnan, docs/tutorials/own-law.md)
 TRACE = SimpleNamespace(
     name="trace", sin=_call("math.sin", math.sin), cos=_call("math.cos", math.cos),
     exp=_call("math.exp", math.exp), sqrt=_call("math.sqrt", math.sqrt), asin=_call("math.asin", math.asin),

@@ -55,8 +55,9 @@ class PIDVelocity(ControlLaw):
         self.integral = value - self._rest(s, r)
 
     def _step(self, s, r):
-        if self.xp.any(self.xp.isnan(self.integral)):   # the first step: from the inputs flown with
-            self._match(s, r, s.Phi_applied)
+        # the first step takes over from the inputs flown with; a ``where``, not a Python branch,
+        # so the compiled engine records it per run (docs/tutorials/own-law.md)
+        self.integral = self.xp.where(self.xp.isnan(self.integral), s.Phi_applied - self._rest(s, r), self.integral)
         e = r.V - sensed_state(s).V
         value = self.integral + self._rest(s, r)
         lim = self.limits
@@ -93,15 +94,19 @@ class PIDAltitude(ControlLaw):
         gamma_c = self.xp.clip(raw, -g["gamma_max"], g["gamma_max"])
         return gamma_c, gamma_c - x.gamma, (raw > g["gamma_max"]) | (raw < -g["gamma_max"])
 
-    def _match(self, s, r, value):
+    def _matched(self, s, r, value):
         x = sensed_state(s)
         _, eg, _ = self._gamma_error(s, r)
-        self.theta_i = x.theta - self.gains["k_gamma"] * eg   # theta_c = theta: no pitch error
-        self.delta_e0 = value - self.gains["k_q"] * x.Q
+        return x.theta - self.gains["k_gamma"] * eg, value - self.gains["k_q"] * x.Q   # theta_c = theta
+
+    def _match(self, s, r, value):
+        self.theta_i, self.delta_e0 = self._matched(s, r, value)
 
     def _step(self, s, r):
-        if self.xp.any(self.xp.isnan(self.theta_i)):   # the first step: from the inputs flown with
-            self._match(s, r, s.delta_e_applied)
+        # the first step takes over from the inputs flown with (a ``where``: see PIDVelocity)
+        first, (theta_i, delta_e0) = self.xp.isnan(self.theta_i), self._matched(s, r, s.delta_e_applied)
+        self.theta_i = self.xp.where(first, theta_i, self.theta_i)
+        self.delta_e0 = self.xp.where(first, delta_e0, self.delta_e0)
         g = self.gains
         x = sensed_state(s)
         gamma_c, eg, clipped = self._gamma_error(s, r)
